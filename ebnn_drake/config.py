@@ -1,0 +1,159 @@
+"""Configuration dataclasses, loadable from YAML with ``pydrake.common.yaml``.
+
+Every field has the default used by the paper reproduction; a YAML file only needs the keys it
+changes. Unknown keys are an error (``yaml_load_typed`` with ``allow_yaml_with_no_schema=False``).
+"""
+
+import dataclasses
+import math
+from dataclasses import dataclass, field
+from pathlib import Path
+
+from pydrake.common.yaml import yaml_load_typed
+
+# One tick of every controller, policy, selector and sampled sensor (20 Hz).
+TICK_S = 0.05
+
+
+class ConfigError(ValueError):
+    """A configuration value or file is invalid; the message names the key."""
+
+
+@dataclass
+class TrackConfig:
+    """A closed oval: two straights joined by two semicircles (counter-clockwise laps)."""
+
+    straight_length_m: float = 15.0
+    radius_m: float = 6.0
+    width_m: float = 3.0
+
+
+@dataclass
+class VehicleConfig:
+    """1/5-scale rally car (AutoRally-like), dynamic bicycle with Pacejka tyres."""
+
+    mass_kg: float = 21.5
+    yaw_inertia_kgm2: float = 1.2
+    lf_m: float = 0.34
+    lr_m: float = 0.23
+    cg_height_m: float = 0.12
+    wheel_radius_m: float = 0.095
+    length_m: float = 1.0
+    width_m: float = 0.6
+    steer_rad_per_unit: float = 0.25
+    drive_torque_nm_per_unit: float = 7.8
+    brake_force_n_per_unit: float = 120.0
+    rolling_resistance: float = 0.02
+    drag_n_per_mps2: float = 0.5
+    pacejka_b: float = 2.95
+    pacejka_c: float = 0.83
+    pacejka_d: float = 0.96
+    pacejka_e: float = -0.33
+    roll_per_lateral_accel: float = 0.0046
+    roll_time_constant_s: float = 0.1
+    # Below this speed the slip angles use a blended forward speed (no division by ~0).
+    low_speed_mps: float = 1.0
+
+
+@dataclass
+class GpsConfig:
+    """GPS noise (std per state component, seeded) and the off-track jump geometry."""
+
+    position_noise_m: float = 0.02
+    yaw_noise_rad: float = 0.005
+    velocity_noise_mps: float = 0.02
+    yaw_rate_noise_radps: float = 0.01
+    # A jump lands uniformly this far beyond the track edge (metres, min..max).
+    jump_min_offset_m: float = 1.0
+    jump_max_offset_m: float = 6.0
+
+
+@dataclass
+class CameraConfig:
+    """Two forward cameras on the car, rendered by RenderEngineVtk."""
+
+    width_px: int = 128
+    height_px: int = 64
+    fov_y_deg: float = 60.0
+    lateral_offset_m: float = 0.15
+    height_m: float = 0.4
+    forward_offset_m: float = 0.2
+    pitch_down_deg: float = 20.0
+    bar_period_px: int = 8
+    bar_thickness_px: int = 3
+    bar_gray: int = 128
+
+
+@dataclass
+class ExpertConfig:
+    """Receding-horizon box-constrained DDP (iLQR with Gauss-Newton cost Hessians)."""
+
+    horizon_steps: int = 36
+    substeps: int = 2
+    max_iterations: int = 4
+    lateral_weight: float = 4.0
+    speed_weight: float = 1.0
+    control_weight: float = 0.5
+    yaw_rate_weight: float = 0.02
+    edge_margin_m: float = 0.5
+    edge_weight: float = 200.0
+    terminal_scale: float = 2.0
+
+
+@dataclass
+class Config:
+    """Everything a run needs; load with :func:`load_config`."""
+
+    track: TrackConfig = field(default_factory=TrackConfig)
+    target_speed_mps: float = 5.0
+    initial_speed_mps: float = 0.0
+    seed: int = 0
+    vehicle: VehicleConfig = field(default_factory=VehicleConfig)
+    gps: GpsConfig = field(default_factory=GpsConfig)
+    cameras: CameraConfig = field(default_factory=CameraConfig)
+    expert: ExpertConfig = field(default_factory=ExpertConfig)
+
+    def validate(self):
+        """Raises ConfigError naming the first invalid key."""
+        positive = {
+            "track.straight_length_m": self.track.straight_length_m,
+            "track.radius_m": self.track.radius_m,
+            "track.width_m": self.track.width_m,
+            "target_speed_mps": self.target_speed_mps,
+            "vehicle.mass_kg": self.vehicle.mass_kg,
+            "vehicle.yaw_inertia_kgm2": self.vehicle.yaw_inertia_kgm2,
+            "cameras.width_px": self.cameras.width_px,
+            "cameras.height_px": self.cameras.height_px,
+            "expert.horizon_steps": self.expert.horizon_steps,
+            "expert.substeps": self.expert.substeps,
+            "expert.max_iterations": self.expert.max_iterations,
+        }
+        for key, value in positive.items():
+            if not (isinstance(value, (int, float)) and math.isfinite(value) and value > 0):
+                raise ConfigError(f"{key} must be a positive number, got {value!r}")
+        if self.track.width_m >= 2 * self.track.radius_m:
+            raise ConfigError(
+                f"track.width_m ({self.track.width_m}) must be less than twice track.radius_m "
+                f"({self.track.radius_m})")
+        if self.initial_speed_mps < 0:
+            raise ConfigError(f"initial_speed_mps must be >= 0, got {self.initial_speed_mps}")
+        return self
+
+
+def load_config(path=None, **overrides):
+    """Returns a validated Config from a YAML file (or the defaults when path is None).
+
+    ``overrides`` replace top-level fields after loading (e.g. ``seed=3``).
+    """
+    config = Config()
+    if path is not None:
+        path = Path(path)
+        if not path.is_file():
+            raise ConfigError(f"config file not found: {path}")
+        try:
+            config = yaml_load_typed(schema=Config, filename=str(path))
+        except Exception as e:  # Drake's YAML errors are RuntimeError or yaml.YAMLError.
+            message = " ".join(str(e).split())
+            raise ConfigError(f"invalid config {path}: {message}") from None
+    config = dataclasses.replace(config, **overrides)
+    return config.validate()
