@@ -52,7 +52,7 @@ class VehicleConfig:
     roll_per_lateral_accel: float = 0.0046
     roll_time_constant_s: float = 0.1
     # Below this speed the slip angles use a blended forward speed (no division by ~0).
-    low_speed_mps: float = 1.0
+    low_speed_mps: float = 0.7
 
 
 @dataclass
@@ -79,6 +79,9 @@ class CameraConfig:
     height_m: float = 0.4
     forward_offset_m: float = 0.2
     pitch_down_deg: float = 20.0
+    # Each camera turned away from the centre line (left camera to the left), so the left one
+    # sees more of the left (inner) edge and the right one more of the right edge.
+    yaw_outward_deg: float = 10.0
     bar_period_px: int = 8
     bar_thickness_px: int = 3
     bar_gray: int = 128
@@ -91,6 +94,12 @@ class ExpertConfig:
     horizon_steps: int = 36
     substeps: int = 2
     max_iterations: int = 4
+    # The first solve after a reset starts from zero controls and may iterate longer.
+    cold_start_iterations: int = 20
+    # Stop iterating when an iteration lowers the cost by less than this fraction.
+    tolerance: float = 1e-3
+    # Line-search step sizes 1, 1/2, 1/4, ... (this many), all rolled out in one batch.
+    line_search_steps: int = 6
     lateral_weight: float = 4.0
     speed_weight: float = 1.0
     control_weight: float = 0.5

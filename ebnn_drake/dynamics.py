@@ -58,8 +58,9 @@ def vehicle_derivatives(x, u, p):
     steer = np.minimum(np.maximum(u[:, 0], -1.0), 1.0)
     throttle = np.minimum(np.maximum(u[:, 1], -1.0), 1.0)
     delta = p.steer_gain * steer
-    # Low-speed blend: sqrt(V_x^2 + v0^2) keeps slip angles finite as V_x -> 0.
-    vx_blend = np.sqrt(vx * vx + p.low_speed * p.low_speed)
+    # Low-speed blend: a smooth max(|V_x|, v0/2) keeps slip angles finite as V_x -> 0
+    # (within 3% of V_x above 3 v0).
+    vx_blend = 0.5 * (np.abs(vx) + np.sqrt(vx * vx + p.low_speed * p.low_speed))
     alpha_f = delta - np.arctan2(vy + p.lf * r, vx_blend)
     alpha_r = -np.arctan2(vy - p.lr * r, vx_blend)
     f_fy = p.fz_front * pacejka(alpha_f, p.b, p.c, p.d, p.e)

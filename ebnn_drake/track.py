@@ -98,7 +98,8 @@ def _wrap(angle):
 
 
 def unwrap_progress(s, lap_length):
-    """Cumulative distance travelled (m) from a sequence of arc lengths s in [0, lap)."""
+    """Distance travelled (m) since the first sample, from a sequence of arc lengths in [0, lap)
+    sampled often enough that the car moves less than half a lap between samples."""
     ds = np.diff(np.asarray(s, dtype=float))
     ds = np.mod(ds + 0.5 * lap_length, lap_length) - 0.5 * lap_length
-    return np.concatenate([[0.0], np.cumsum(ds)]) + (s[0] if len(s) else 0.0)
+    return np.concatenate([[0.0], np.cumsum(ds)])

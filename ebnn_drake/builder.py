@@ -1,0 +1,143 @@
+"""Builder helpers: each adds one component to a DiagramBuilder and wires it.
+
+The diagram scripts in ``diagrams/`` and the CLI compose these, so the wiring of the picture in
+DESIGN.md §1 lives here once::
+
+    builder = DiagramBuilder()
+    world = add_world(builder, config, scenario)          # plant, sensors, faults, monitor
+    expert = add_expert(builder, world)                   # or a learner / the ensemble
+    connect_controller(builder, world, expert.GetOutputPort("control"))
+    logs = add_logs(builder, world)
+"""
+
+from dataclasses import dataclass
+
+from pydrake.geometry import MeshcatVisualizer, MeshcatVisualizerParams, Role, SceneGraph
+from pydrake.systems.primitives import LogVectorOutput
+
+from ebnn_drake.config import TICK_S
+from ebnn_drake.faults import SENSORS, load_scenario
+from ebnn_drake.systems.camera_sensor import CameraSensor
+from ebnn_drake.systems.fault_schedule import FaultSchedule
+from ebnn_drake.systems.gps_sensor import GpsSensor
+from ebnn_drake.systems.image_log_sink import ImageLogSink
+from ebnn_drake.systems.lap_monitor import LapMonitor
+from ebnn_drake.systems.mpc_ddp_expert import MpcDdpExpert
+from ebnn_drake.systems.vehicle_geometry import VehicleGeometry
+from ebnn_drake.systems.vehicle_plant import VehiclePlant
+from ebnn_drake.track import OvalTrack
+
+CAMERA_SIDES = ("left", "right")
+
+
+@dataclass
+class World:
+    """The systems of the simulated world, for wiring controllers and loggers to."""
+
+    config: object
+    track: OvalTrack
+    scenario: object
+    plant: VehiclePlant
+    scene_graph: SceneGraph
+    geometry: VehicleGeometry
+    lap_monitor: LapMonitor
+    faults: FaultSchedule
+    gps: GpsSensor
+    cameras: dict
+
+
+def add_vehicle(builder, config, track):
+    """The car, starting at rest (or at ``initial_speed_mps``) at the track's start line."""
+    plant = builder.AddNamedSystem(
+        "vehicle", VehiclePlant(config.vehicle, track.start_state(config.initial_speed_mps)))
+    return plant
+
+
+def add_scene(builder, plant, config):
+    """SceneGraph plus the car and track geometry posed from the plant's state."""
+    scene_graph = builder.AddNamedSystem("scene_graph", SceneGraph())
+    geometry = VehicleGeometry.AddToBuilder(
+        builder, plant.GetOutputPort("state"), scene_graph, config.track, config.vehicle)
+    return scene_graph, geometry
+
+
+def add_gps(builder, plant, track, config, name="gps", noise=True):
+    gps = builder.AddNamedSystem(name, GpsSensor(track, config.gps, config.seed, noise=noise))
+    builder.Connect(plant.GetOutputPort("state"), gps.GetInputPort("state"))
+    return gps
+
+
+def add_cameras(builder, scene_graph, geometry, config):
+    """Left and right cameras on the car (dict side -> CameraSensor)."""
+    return {side: CameraSensor.AddToBuilder(
+        builder, scene_graph, geometry.car_frame_id(), side, config.cameras, config.seed)
+        for side in CAMERA_SIDES}
+
+
+def add_lap_monitor(builder, plant, track):
+    monitor = builder.AddNamedSystem("lap_monitor", LapMonitor(track))
+    builder.Connect(plant.GetOutputPort("state"), monitor.GetInputPort("state"))
+    return monitor
+
+
+def add_fault_schedule(builder, scenario, lap_monitor, sensors):
+    """Drives each sensor's ``fault`` port (sensors: dict name -> system) from the scenario."""
+    faults = builder.AddNamedSystem("fault_schedule", FaultSchedule(scenario))
+    builder.Connect(lap_monitor.GetOutputPort("progress"), faults.GetInputPort("lap_progress"))
+    for name, sensor in sensors.items():
+        builder.Connect(faults.GetOutputPort(f"{name}_fault"), sensor.GetInputPort("fault"))
+    return faults
+
+
+def add_world(builder, config, scenario="clean"):
+    """Everything but the controller: plant, geometry, GPS, cameras, faults, lap monitor."""
+    track = OvalTrack(config.track)
+    scenario = load_scenario(scenario) if isinstance(scenario, str) else scenario
+    plant = add_vehicle(builder, config, track)
+    scene_graph, geometry = add_scene(builder, plant, config)
+    gps = add_gps(builder, plant, track, config)
+    cameras = add_cameras(builder, scene_graph, geometry, config)
+    lap_monitor = add_lap_monitor(builder, plant, track)
+    faults = add_fault_schedule(builder, scenario, lap_monitor, {"gps": gps, **cameras})
+    return World(config, track, scenario, plant, scene_graph, geometry, lap_monitor, faults,
+                 gps, cameras)
+
+
+def add_expert(builder, world):
+    """The MPC-DDP expert, reading the clean state (DESIGN §1)."""
+    expert = builder.AddNamedSystem("expert", MpcDdpExpert(world.config))
+    builder.Connect(world.plant.GetOutputPort("state"), expert.GetInputPort("state"))
+    return expert
+
+
+def connect_controller(builder, world, control_port):
+    builder.Connect(control_port, world.plant.GetInputPort("control"))
+
+
+def add_meshcat(builder, world, meshcat):
+    """A MeshcatVisualizer of the illustration geometry, publishing at 20 Hz."""
+    params = MeshcatVisualizerParams(publish_period=TICK_S, role=Role.kIllustration)
+    return MeshcatVisualizer.AddToBuilder(builder, world.scene_graph, meshcat, params)
+
+
+def add_logs(builder, world, control_port, keep_images=False, on_images=None):
+    """20 Hz logs (dict name -> VectorLogSink) of the state, GPS, control, faults and progress,
+    plus the ImageLogSink that keeps both cameras rendering every tick ("images")."""
+    ports = {
+        "state": world.plant.GetOutputPort("state"),
+        "gps": world.gps.GetOutputPort("gps"),
+        "control": control_port,
+        "progress": world.lap_monitor.GetOutputPort("progress"),
+        "frenet": world.lap_monitor.GetOutputPort("frenet"),
+        "gps_fault_present": world.gps.GetOutputPort("fault_present"),
+        **{f"{side}_fault_present": camera.GetOutputPort("fault_present")
+           for side, camera in world.cameras.items()},
+        **{f"{sensor}_fault": world.faults.GetOutputPort(f"{sensor}_fault")
+           for sensor in SENSORS},
+    }
+    logs = {name: LogVectorOutput(port, builder, TICK_S) for name, port in ports.items()}
+    images = builder.AddNamedSystem(
+        "image_log", ImageLogSink(list(world.cameras), keep=keep_images, on_tick=on_images))
+    for side, camera in world.cameras.items():
+        builder.Connect(camera.GetOutputPort("image"), images.GetInputPort(side))
+    return logs, images

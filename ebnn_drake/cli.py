@@ -1,0 +1,80 @@
+"""The ``ebnn-drake`` command line."""
+
+import argparse
+import json
+import sys
+
+from ebnn_drake.config import ConfigError, load_config
+from ebnn_drake.faults import ScenarioError
+from ebnn_drake.run import DriveError
+
+
+def _drive(args):
+    from ebnn_drake.run import CONTROLLERS, drive
+
+    if args.controller not in CONTROLLERS:
+        raise ConfigError(f"unknown controller {args.controller!r}; choose from {CONTROLLERS}")
+    config = load_config(args.config)
+    summary = drive(config, args.controller, args.laps, args.scenario, args.out,
+                    live=args.meshcat, replay=not args.no_replay)
+    keys = ("laps_completed", "crashed", "mean_speed_mps", "rms_lateral_error_m",
+            "realtime_factor")
+    print(json.dumps({k: summary[k] for k in keys}))
+    print(f"wrote {args.out}/summary.json, trajectory.png, log.npz"
+          + ("" if args.no_replay else ", replay.html"))
+    return 1 if summary["crashed"] else 0
+
+
+def _bench(args):
+    from ebnn_drake.bench import run_benchmark
+    print(json.dumps(run_benchmark(load_config(args.config), quick=args.quick), indent=2))
+    return 0
+
+
+def _positive_int(text):
+    value = int(text)
+    if value <= 0:
+        raise argparse.ArgumentTypeError(f"must be a positive integer, got {text}")
+    return value
+
+
+def make_parser():
+    parser = argparse.ArgumentParser(prog="ebnn-drake", description=__doc__)
+    commands = parser.add_subparsers(dest="command", required=True)
+
+    drive = commands.add_parser("drive", help="drive laps with a controller and write results")
+    drive.add_argument("--controller", default="expert")
+    drive.add_argument("--laps", type=_positive_int, default=10)
+    drive.add_argument("--scenario", default="clean",
+                       help="a built-in scenario name (clean, paper, gps_after_4, ...) or a YAML")
+    drive.add_argument("--config", help="YAML config (see README); unknown keys are an error")
+    drive.add_argument("--out", default="runs/drive")
+    drive.add_argument("--meshcat", action="store_true",
+                       help="watch live in Meshcat (paced at real time)")
+    drive.add_argument("--no-replay", action="store_true", help="skip replay.html")
+    drive.set_defaults(run=_drive)
+
+    bench = commands.add_parser("bench", help="print timing benchmarks as JSON")
+    bench.add_argument("--config")
+    bench.add_argument("--quick", action="store_true", help="fewer samples")
+    bench.set_defaults(run=_bench)
+    return parser
+
+
+def main(argv=None):
+    args = make_parser().parse_args(argv)
+    try:
+        return args.run(args)
+    except (ConfigError, ScenarioError) as e:
+        print(f"ebnn-drake: error: {e}", file=sys.stderr)
+        return 2
+    except DriveError as e:
+        print(f"ebnn-drake: run stopped: {e}", file=sys.stderr)
+        return 1
+    except KeyboardInterrupt:
+        print("ebnn-drake: interrupted", file=sys.stderr)
+        return 130
+
+
+if __name__ == "__main__":
+    sys.exit(main())

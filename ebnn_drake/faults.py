@@ -1,0 +1,160 @@
+"""Sensor fault types, named scenarios (fault windows), and the per-tick intermittency draw.
+
+A sensor's fault input port carries ``[code, probability]``: ``code`` is a GpsFault or
+CameraFault value (0 = healthy) and ``probability`` the chance that the fault is present on a
+given 20 Hz tick (the paper's faults are frequent but not constant).
+"""
+
+import copy
+from dataclasses import dataclass, field
+from enum import IntEnum
+from pathlib import Path
+
+import numpy as np
+from pydrake.common.yaml import yaml_load_typed
+
+from ebnn_drake.config import TICK_S
+
+
+class GpsFault(IntEnum):
+    NONE = 0
+    JUMP = 1      # Position replaced by a uniform sample off the track (the paper's fault).
+    FREEZE = 2    # The fix stops updating (stale position and velocity).
+    DROPOUT = 3   # The receiver outputs NaN.
+
+
+class CameraFault(IntEnum):
+    NONE = 0
+    BARS = 1      # Rows of gray bars (periodic electromagnetic interference; the paper's).
+    BLACKOUT = 2  # All-black frame.
+
+
+FAULT_PORT_SIZE = 2  # [code, probability]
+
+
+def tick_index(time_s):
+    """The 20 Hz tick a time belongs to (robust to floating-point tick times)."""
+    return int(np.floor(time_s / TICK_S + 1e-6))
+
+
+def tick_rng(seed, stream, time_s):
+    """A generator that depends only on (seed, stream, tick): re-evaluating a port within a tick
+    gives the same draw, and runs are reproducible."""
+    return np.random.default_rng([int(seed), int(stream), tick_index(time_s)])
+
+
+def fault_present(fault, rng):
+    """(code, present) for a fault port value [code, probability] and this tick's generator."""
+    code, probability = int(round(fault[0])), float(fault[1])
+    present = code != 0 and rng.random() < probability
+    return code, present
+
+
+# --- Scenarios -----------------------------------------------------------------------------
+
+SENSORS = ("gps", "left", "right")
+_FAULTS_BY_SENSOR = {"gps": GpsFault, "left": CameraFault, "right": CameraFault}
+
+
+class ScenarioError(ValueError):
+    """An unknown scenario name or an invalid scenario file; the message says what to do."""
+
+
+@dataclass
+class FaultWindow:
+    """One fault on one sensor over [start, end) in laps completed or seconds.
+
+    In laps, ``start: 4, end: 6`` is the paper's "laps 5-6" (from 4 completed laps to 6).
+    """
+
+    sensor: str = "gps"
+    fault: str = "jump"
+    start: float = 0.0
+    end: float = 0.0
+    unit: str = "laps"
+    probability: float = 1.0
+
+    def code(self):
+        return _FAULTS_BY_SENSOR[self.sensor][self.fault.upper()].value
+
+    def validate(self, where):
+        if self.sensor not in SENSORS:
+            raise ScenarioError(f"{where}: sensor must be one of {SENSORS}, got {self.sensor!r}")
+        names = [f.name.lower() for f in _FAULTS_BY_SENSOR[self.sensor] if f.value]
+        if self.fault.lower() not in names:
+            raise ScenarioError(
+                f"{where}: fault for {self.sensor} must be one of {names}, got {self.fault!r}")
+        if self.unit not in ("laps", "seconds"):
+            raise ScenarioError(f"{where}: unit must be 'laps' or 'seconds', got {self.unit!r}")
+        if not 0.0 <= self.probability <= 1.0:
+            raise ScenarioError(f"{where}: probability must be in [0, 1], got {self.probability}")
+        if not self.end > self.start:
+            raise ScenarioError(f"{where}: end ({self.end}) must be after start ({self.start})")
+
+
+@dataclass
+class Scenario:
+    """A named list of fault windows, and the number of laps the scenario is meant to run."""
+
+    name: str = "clean"
+    laps: int = 10
+    windows: list[FaultWindow] = field(default_factory=list)
+
+    def validate(self):
+        for i, window in enumerate(self.windows):
+            window.validate(f"scenario {self.name!r} window {i}")
+        return self
+
+    def lap_blocks(self):
+        """Consecutive lap ranges [(first, last, set of faulted sensors)] (1-based, inclusive)
+        for lap-indexed windows: the blocks of the paper's Table I."""
+        faulted = [frozenset(w.sensor for w in self.windows
+                             if w.unit == "laps" and w.start <= lap < w.end)
+                   for lap in range(self.laps)]
+        blocks = []
+        for lap, sensors in enumerate(faulted, start=1):
+            if blocks and blocks[-1][2] == sensors:
+                blocks[-1] = (blocks[-1][0], lap, sensors)
+            else:
+                blocks.append((lap, lap, sensors))
+        return blocks
+
+
+# The paper's probability is not given: "frequent noise, but not always".
+PAPER_FAULT_PROBABILITY = 0.7
+
+
+def _after_four(sensor, fault, laps=17):
+    return Scenario(f"{sensor}_after_4", laps, [
+        FaultWindow(sensor, fault, 4, 1e6, "laps", PAPER_FAULT_PROBABILITY)])
+
+
+BUILTIN_SCENARIOS = {
+    "clean": Scenario("clean", 10, []),
+    # Paper §V: laps 1-4 clean, 5-6 GPS, 7-8 clean, 9-10 left, 11-12 clean, 13-14 both, 15-17.
+    "paper": Scenario("paper", 17, [
+        FaultWindow("gps", "jump", 4, 6, "laps", PAPER_FAULT_PROBABILITY),
+        FaultWindow("left", "bars", 8, 10, "laps", PAPER_FAULT_PROBABILITY),
+        FaultWindow("left", "bars", 12, 14, "laps", PAPER_FAULT_PROBABILITY),
+        FaultWindow("right", "bars", 12, 14, "laps", PAPER_FAULT_PROBABILITY)]),
+    # Paper §V, experiment 2: one learner alone, its sensor corrupted after 4 clean laps.
+    "gps_after_4": _after_four("gps", "jump"),
+    "left_after_4": _after_four("left", "bars"),
+    "right_after_4": _after_four("right", "bars"),
+}
+
+
+def load_scenario(name_or_path):
+    """A built-in scenario by name, or a Scenario from a YAML file."""
+    if name_or_path in BUILTIN_SCENARIOS:
+        return copy.deepcopy(BUILTIN_SCENARIOS[name_or_path])
+    path = Path(name_or_path)
+    if path.suffix not in (".yaml", ".yml") or not path.is_file():
+        raise ScenarioError(
+            f"unknown scenario {name_or_path!r}: use one of {sorted(BUILTIN_SCENARIOS)} "
+            "or the path of a scenario YAML file")
+    try:
+        scenario = yaml_load_typed(schema=Scenario, filename=str(path))
+    except Exception as e:
+        raise ScenarioError(f"invalid scenario {path}: {' '.join(str(e).split())}") from None
+    return scenario.validate()

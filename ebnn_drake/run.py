@@ -1,0 +1,176 @@
+"""Running a diagram to the end of a drive and writing its results.
+
+``drive()`` is what ``ebnn-drake drive`` and ``diagrams/expert_laps.py`` run; ``simulate()`` and
+``write_results()`` are its two halves, for scripts that build their own diagram.
+"""
+
+import json
+import math
+import time
+from dataclasses import asdict
+from pathlib import Path
+
+import numpy as np
+from pydrake.geometry import StartMeshcat
+from pydrake.systems.analysis import Simulator, SimulatorStatus
+from pydrake.systems.framework import DiagramBuilder
+from tqdm import tqdm
+
+from ebnn_drake import builder as b
+from ebnn_drake.plots import plot_trajectory
+from ebnn_drake.systems.vehicle_plant import NonFiniteControlError
+from ebnn_drake.track import unwrap_progress
+
+CONTROLLERS = ("expert",)
+
+
+class DriveError(RuntimeError):
+    """A run could not go on (e.g. a non-finite control); the message names the cause."""
+
+
+def producer_of(diagram, system, input_name):
+    """'name' output 'port' of the system whose output feeds `system`'s input `input_name`."""
+    port_index = system.GetInputPort(input_name).get_index()
+    for (sink, index), (source, output) in diagram.connection_map().items():
+        if sink is system and index == port_index:
+            return f"{source.get_name()!r} (output {source.get_output_port(output).get_name()!r})"
+    return "an unconnected port"
+
+
+def simulate(diagram, world, laps, max_time_s=None, meshcat=None, realtime_rate=0.0,
+             progress=True):
+    """Runs until `laps` laps are done, the car leaves the track, or `max_time_s`.
+
+    Returns (root context, RunOutcome, wall seconds). A non-finite control raises DriveError
+    naming the system that produced it.
+    """
+    simulator = Simulator(diagram)
+    simulator.set_target_realtime_rate(realtime_rate)
+    monitor, outcome = world.lap_monitor.make_monitor(simulator.get_mutable_context(), laps)
+    simulator.set_monitor(monitor)
+    if max_time_s is None:  # Generous: half the target speed on average.
+        max_time_s = laps * world.track.lap_length / (0.5 * world.config.target_speed_mps) + 5.0
+    progress_port = world.lap_monitor.GetOutputPort("progress")
+    monitor_context = world.lap_monitor.GetMyContextFromRoot(simulator.get_context())
+    visualizer = _find_meshcat_visualizer(diagram) if meshcat is not None else None
+    if visualizer is not None:
+        visualizer.StartRecording(set_transforms_while_recording=realtime_rate > 0)
+    start = time.perf_counter()
+    try:
+        simulator.Initialize()
+        with tqdm(total=laps, unit="lap", disable=not progress, desc="driving",
+                  bar_format="{l_bar}{bar}| {n:.2f}/{total} laps [{elapsed}<{remaining}]") as bar:
+            while simulator.get_context().get_time() < max_time_s:
+                status = simulator.AdvanceTo(
+                    min(simulator.get_context().get_time() + 1.0, max_time_s))
+                bar.update(min(progress_port.Eval(monitor_context)[0], laps) - bar.n)
+                if status.reason() == SimulatorStatus.ReturnReason.kReachedTerminationCondition:
+                    break
+    except NonFiniteControlError as e:
+        source = producer_of(diagram, world.plant, "control")
+        raise DriveError(f"{e}; it was produced by {source}") from None
+    wall = time.perf_counter() - start
+    if visualizer is not None:
+        visualizer.StopRecording()
+        visualizer.PublishRecording()
+    return simulator.get_context(), outcome, wall
+
+
+def _find_meshcat_visualizer(diagram):
+    from pydrake.geometry import MeshcatVisualizer
+    return next((s for s in diagram.GetSystems() if isinstance(s, MeshcatVisualizer)), None)
+
+
+def tick_logs(logs, root_context):
+    """Arrays sampled at the 20 Hz ticks: {'time', name: (ticks, size)}.
+
+    A log sink publishes before the discrete updates of its tick, so a controller's output
+    logged at tick k is what it applied over [t_(k-1), t_k). This shifts controls by one so
+    that row k holds the sensors read at t_k and the control applied over [t_k, t_(k+1)).
+    """
+    raw = {name: sink.FindLog(sink.GetMyContextFromRoot(root_context))
+           for name, sink in logs.items()}
+    n = len(raw["state"].sample_times()) - 1
+    arrays = {"time": raw["state"].sample_times()[:n]}
+    for name, log in raw.items():
+        data = log.data().T
+        arrays[name] = data[1:n + 1] if name == "control" else data[:n]
+    return arrays
+
+
+def summarize(arrays, world, outcome, controller, wall_s, sim_time_s):
+    """The summary.json dictionary of a run."""
+    track, config = world.track, world.config
+    state, frenet = arrays["state"], arrays["frenet"]
+    distance = unwrap_progress(frenet[:, 0], track.lap_length)
+    laps_done = int(math.floor(distance[-1] / track.lap_length + 1e-9)) if len(distance) else 0
+    crossings = np.interp(np.arange(1, laps_done + 1) * track.lap_length, distance,
+                          arrays["time"])
+    lateral = frenet[:, 1]
+    return {
+        "controller": controller,
+        "scenario": world.scenario.name,
+        "laps_target": None,
+        "laps_completed": laps_done,
+        "crashed": bool(outcome.crashed),
+        "crash_time_s": outcome.crash_time_s,
+        "crash_position_m": outcome.crash_position,
+        "lap_times_s": np.diff(np.concatenate([[0.0], crossings])).round(3).tolist(),
+        "mean_speed_mps": float(np.mean(state[:, 4])),
+        "rms_lateral_error_m": float(np.sqrt(np.mean(lateral ** 2))),
+        "max_abs_lateral_error_m": float(np.max(np.abs(lateral))),
+        "sim_time_s": float(sim_time_s),
+        "wall_time_s": float(wall_s),
+        "realtime_factor": float(sim_time_s / wall_s) if wall_s > 0 else None,
+        "target_speed_mps": config.target_speed_mps,
+        "seed": config.seed,
+        "track": asdict(config.track),
+        "fault_windows": [asdict(w) for w in world.scenario.windows],
+    }
+
+
+def write_results(out_dir, arrays, summary, world, meshcat=None):
+    """Writes summary.json, log.npz, trajectory.png and (with meshcat) replay.html."""
+    out = Path(out_dir)
+    out.mkdir(parents=True, exist_ok=True)
+    (out / "summary.json").write_text(json.dumps(summary, indent=2) + "\n")
+    np.savez_compressed(out / "log.npz", **arrays)
+    title = (f"{summary['controller']} on {summary['scenario']}: {summary['laps_completed']} laps"
+             + (f", crashed at t={summary['crash_time_s']:.1f} s" if summary["crashed"] else ""))
+    plot_trajectory(out / "trajectory.png", world.track, arrays["state"][:, :2],
+                    arrays["state"][:, 4], title, summary["crash_position_m"])
+    if meshcat is not None:
+        (out / "replay.html").write_text(meshcat.StaticHtml())
+    return out
+
+
+def drive(config, controller="expert", laps=10, scenario="clean", out_dir="runs/drive",
+          meshcat=None, live=False, progress=True, replay=True):
+    """Builds the world plus a controller, drives `laps`, writes the results; returns summary.
+
+    `live` paces the simulation in real time for watching in Meshcat (URL printed).
+    """
+    if controller not in CONTROLLERS:
+        raise ValueError(f"unknown controller {controller!r}; choose from {CONTROLLERS}")
+    builder = DiagramBuilder()
+    world = b.add_world(builder, config, scenario)
+    expert = b.add_expert(builder, world)
+    control_port = expert.GetOutputPort("control")
+    b.connect_controller(builder, world, control_port)
+    logs, _ = b.add_logs(builder, world, control_port)
+    if meshcat is None and (replay or live):
+        meshcat = StartMeshcat()
+    if meshcat is not None:
+        b.add_meshcat(builder, world, meshcat)
+        if live:
+            print(f"Meshcat: {meshcat.web_url()}", flush=True)
+    diagram = builder.Build()
+    diagram.set_name(f"{controller}_laps")
+    root, outcome, wall = simulate(diagram, world, laps, meshcat=meshcat,
+                                   realtime_rate=1.0 if live else 0.0, progress=progress)
+    arrays = tick_logs(logs, root)
+    summary = summarize(arrays, world, outcome, controller, wall, root.get_time())
+    summary["laps_target"] = laps
+    summary["expert_solve_ms_p50"] = float(np.median(expert.solve_times_ms))
+    write_results(out_dir, arrays, summary, world, meshcat if replay else None)
+    return summary

@@ -1,0 +1,90 @@
+"""GpsSensor: the measured 7-vector state, with injectable faults."""
+
+import numpy as np
+from pydrake.systems.framework import BasicVector, LeafSystem
+
+from ebnn_drake.config import TICK_S, GpsConfig
+from ebnn_drake.dynamics import NUM_STATES
+from ebnn_drake.faults import FAULT_PORT_SIZE, GpsFault, fault_present, tick_rng
+
+_STREAM = 0  # tick_rng stream of the GPS (cameras use others).
+
+
+class GpsSensor(LeafSystem):
+    """Measures the state [p_x, p_y, yaw, roll, V_x, V_y, yaw_rate] with seeded Gaussian noise.
+
+    .. pydrake_system::
+
+        name: GpsSensor
+        input_ports:
+        - state
+        - fault
+        output_ports:
+        - gps
+        - fault_present
+
+    ``fault`` is [code, probability] (codes in ebnn_drake.faults.GpsFault); on each 20 Hz tick
+    the fault is present with that probability:
+
+    - JUMP: the position is replaced by a uniform sample off the track (beyond either edge by
+      ``jump_min_offset_m``..``jump_max_offset_m``, anywhere along the lap);
+    - FREEZE: the output holds the last fix taken while no freeze was present;
+    - DROPOUT: the output is NaN (the consumer must cope).
+
+    All draws depend only on (seed, tick), so a port evaluated twice in a tick agrees with
+    itself and runs are reproducible. ``gps`` is direct feedthrough of ``state`` (sampled by
+    the consumers at their 20 Hz ticks); ``fault_present`` is 1.0 on faulted ticks.
+    """
+
+    def __init__(self, track, gps_config=None, seed=0, noise=True):
+        super().__init__()
+        self._track = track
+        config = gps_config or GpsConfig()
+        self._config = config
+        self._seed = seed
+        velocity = config.velocity_noise_mps
+        self._noise_std = np.array([
+            config.position_noise_m, config.position_noise_m, config.yaw_noise_rad, 0.0,
+            velocity, velocity, config.yaw_rate_noise_radps]) * float(noise)
+        self._state_port = self.DeclareVectorInputPort("state", NUM_STATES)
+        self._fault_port = self.DeclareVectorInputPort("fault", FAULT_PORT_SIZE)
+        self._held = self.DeclareDiscreteState(NUM_STATES)
+        self.DeclarePeriodicDiscreteUpdateEvent(TICK_S, 0.0, self._hold_fix)
+        self.DeclareVectorOutputPort("gps", NUM_STATES, self._calc_gps)
+        self.DeclareVectorOutputPort("fault_present", 1, self._calc_fault_present)
+
+    def _measure(self, context):
+        """(code, present, measurement) of this tick."""
+        rng = tick_rng(self._seed, _STREAM, context.get_time())
+        x = self._state_port.Eval(context)
+        noisy = x + self._noise_std * rng.standard_normal(NUM_STATES)
+        fault = self._fault_port.Eval(context) if self._fault_port.HasValue(context) else (0, 0)
+        code, present = fault_present(fault, rng)
+        jump = rng.random(3)  # Always drawn, so the noise sequence does not depend on faults.
+        if present and code == GpsFault.JUMP:
+            noisy[:2] = self._off_track_position(jump)
+        elif present and code == GpsFault.DROPOUT:
+            noisy[:] = np.nan
+        return code, present, noisy
+
+    def _off_track_position(self, u):
+        c, track = self._config, self._track
+        inside_room = min(c.jump_max_offset_m, track.radius - track.half_width - 0.25)
+        inside = u[0] < 0.5 and inside_room > c.jump_min_offset_m
+        top = inside_room if inside else c.jump_max_offset_m
+        offset = track.half_width + c.jump_min_offset_m + u[1] * (top - c.jump_min_offset_m)
+        return track.point(u[2] * track.lap_length, offset if inside else -offset)
+
+    def _calc_gps(self, context, output):
+        code, present, measurement = self._measure(context)
+        if present and code == GpsFault.FREEZE:
+            measurement = context.get_discrete_state(self._held).get_value()
+        output.SetFromVector(measurement)
+
+    def _calc_fault_present(self, context, output):
+        output.SetAtIndex(0, float(self._measure(context)[1]))
+
+    def _hold_fix(self, context, discrete_state):
+        code, present, measurement = self._measure(context)
+        if not (present and code == GpsFault.FREEZE):
+            discrete_state.set_value(self._held, measurement)
