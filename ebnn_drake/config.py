@@ -9,10 +9,15 @@ import math
 from dataclasses import dataclass, field
 from pathlib import Path
 
+import yaml
 from pydrake.common.yaml import yaml_load_typed
 
 # One tick of every controller, policy, selector and sampled sensor (20 Hz).
 TICK_S = 0.05
+
+
+# What yaml_load_typed raises: unknown or mistyped keys (RuntimeError), or bad YAML syntax.
+YAML_ERRORS = (RuntimeError, ValueError, TypeError, yaml.YAMLError)
 
 
 class ConfigError(ValueError):
@@ -161,7 +166,7 @@ def load_config(path=None, **overrides):
             raise ConfigError(f"config file not found: {path}")
         try:
             config = yaml_load_typed(schema=Config, filename=str(path))
-        except Exception as e:  # Drake's YAML errors are RuntimeError or yaml.YAMLError.
+        except YAML_ERRORS as e:
             message = " ".join(str(e).split())
             raise ConfigError(f"invalid config {path}: {message}") from None
     config = dataclasses.replace(config, **overrides)

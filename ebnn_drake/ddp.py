@@ -296,6 +296,8 @@ class DdpSolver:
     def solve(self, x0):
         """Optimises the plan from state x0 (7,) and returns its first control [steer, throttle]."""
         x0 = np.asarray(x0, dtype=float)
+        if x0.shape != (NUM_STATES,) or not np.all(np.isfinite(x0)):
+            raise ValueError(f"DdpSolver.solve needs a finite 7-vector state, got {x0}")
         T = self.horizon
         if self.plan is None:
             X, U = np.zeros((T + 1, NUM_STATES)), np.zeros((T, NUM_CONTROLS))

@@ -13,7 +13,7 @@ from pathlib import Path
 import numpy as np
 from pydrake.common.yaml import yaml_load_typed
 
-from ebnn_drake.config import TICK_S
+from ebnn_drake.config import TICK_S, YAML_ERRORS
 
 
 class GpsFault(IntEnum):
@@ -45,7 +45,7 @@ def tick_rng(seed, stream, time_s):
 
 def fault_present(fault, rng):
     """(code, present) for a fault port value [code, probability] and this tick's generator."""
-    code, probability = int(round(fault[0])), float(fault[1])
+    code, probability = round(float(fault[0])), float(fault[1])
     present = code != 0 and rng.random() < probability
     return code, present
 
@@ -155,6 +155,6 @@ def load_scenario(name_or_path):
             "or the path of a scenario YAML file")
     try:
         scenario = yaml_load_typed(schema=Scenario, filename=str(path))
-    except Exception as e:
+    except YAML_ERRORS as e:
         raise ScenarioError(f"invalid scenario {path}: {' '.join(str(e).split())}") from None
     return scenario.validate()

@@ -17,6 +17,7 @@ from pydrake.systems.framework import DiagramBuilder
 from tqdm import tqdm
 
 from ebnn_drake import builder as b
+from ebnn_drake.config import TICK_S
 from ebnn_drake.plots import plot_trajectory
 from ebnn_drake.systems.vehicle_plant import NonFiniteControlError
 from ebnn_drake.track import unwrap_progress
@@ -41,7 +42,7 @@ def simulate(diagram, world, laps, max_time_s=None, meshcat=None, realtime_rate=
              progress=True):
     """Runs until `laps` laps are done, the car leaves the track, or `max_time_s`.
 
-    Returns (root context, RunOutcome, wall seconds). A non-finite control raises DriveError
+    Returns (simulator, RunOutcome, wall seconds, simulated seconds timed). A non-finite control raises DriveError
     naming the system that produced it.
     """
     simulator = Simulator(diagram)
@@ -55,10 +56,12 @@ def simulate(diagram, world, laps, max_time_s=None, meshcat=None, realtime_rate=
     visualizer = _find_meshcat_visualizer(diagram) if meshcat is not None else None
     if visualizer is not None:
         visualizer.StartRecording(set_transforms_while_recording=realtime_rate > 0)
-    start = time.perf_counter()
     try:
         simulator.Initialize()
-        with tqdm(total=laps, unit="lap", disable=not progress, desc="driving",
+        # The first tick compiles and warms up (numba, VTK); it is not part of the rate.
+        simulator.AdvanceTo(TICK_S)
+        start, start_time = time.perf_counter(), simulator.get_context().get_time()
+        with tqdm(total=laps, unit="lap", disable=not progress, desc="driving", mininterval=2.0,
                   bar_format="{l_bar}{bar}| {n:.2f}/{total} laps [{elapsed}<{remaining}]") as bar:
             while simulator.get_context().get_time() < max_time_s:
                 status = simulator.AdvanceTo(
@@ -70,10 +73,11 @@ def simulate(diagram, world, laps, max_time_s=None, meshcat=None, realtime_rate=
         source = producer_of(diagram, world.plant, "control")
         raise DriveError(f"{e}; it was produced by {source}") from None
     wall = time.perf_counter() - start
+    timed = simulator.get_context().get_time() - start_time
     if visualizer is not None:
         visualizer.StopRecording()
         visualizer.PublishRecording()
-    return simulator.get_context(), outcome, wall
+    return simulator, outcome, wall, timed
 
 
 def _find_meshcat_visualizer(diagram):
@@ -88,7 +92,7 @@ def tick_logs(logs, root_context):
     logged at tick k is what it applied over [t_(k-1), t_k). This shifts controls by one so
     that row k holds the sensors read at t_k and the control applied over [t_k, t_(k+1)).
     """
-    raw = {name: sink.FindLog(sink.GetMyContextFromRoot(root_context))
+    raw = {name: sink.FindLog(root_context)
            for name, sink in logs.items()}
     n = len(raw["state"].sample_times()) - 1
     arrays = {"time": raw["state"].sample_times()[:n]}
@@ -98,12 +102,12 @@ def tick_logs(logs, root_context):
     return arrays
 
 
-def summarize(arrays, world, outcome, controller, wall_s, sim_time_s):
+def summarize(arrays, world, outcome, controller, wall_s, timed_s):
     """The summary.json dictionary of a run."""
     track, config = world.track, world.config
     state, frenet = arrays["state"], arrays["frenet"]
     distance = unwrap_progress(frenet[:, 0], track.lap_length)
-    laps_done = int(math.floor(distance[-1] / track.lap_length + 1e-9)) if len(distance) else 0
+    laps_done = math.floor(distance[-1] / track.lap_length + 1e-9) if len(distance) else 0
     crossings = np.interp(np.arange(1, laps_done + 1) * track.lap_length, distance,
                           arrays["time"])
     lateral = frenet[:, 1]
@@ -119,9 +123,10 @@ def summarize(arrays, world, outcome, controller, wall_s, sim_time_s):
         "mean_speed_mps": float(np.mean(state[:, 4])),
         "rms_lateral_error_m": float(np.sqrt(np.mean(lateral ** 2))),
         "max_abs_lateral_error_m": float(np.max(np.abs(lateral))),
-        "sim_time_s": float(sim_time_s),
+        "sim_time_s": float(arrays["time"][-1] + TICK_S) if len(arrays["time"]) else 0.0,
         "wall_time_s": float(wall_s),
-        "realtime_factor": float(sim_time_s / wall_s) if wall_s > 0 else None,
+        # Simulated / wall seconds after the first (warm-up) tick.
+        "realtime_factor": float(timed_s / wall_s) if wall_s > 0 else None,
         "target_speed_mps": config.target_speed_mps,
         "seed": config.seed,
         "track": asdict(config.track),
@@ -144,8 +149,18 @@ def write_results(out_dir, arrays, summary, world, meshcat=None):
     return out
 
 
+def finish(out_dir, logs, run, world, controller, laps, meshcat=None):
+    """Turns a finished simulate() into summary.json and the other outputs; returns summary."""
+    simulator, outcome, wall_s, timed_s = run
+    arrays = tick_logs(logs, simulator.get_context())
+    summary = summarize(arrays, world, outcome, controller, wall_s, timed_s)
+    summary["laps_target"] = laps
+    write_results(out_dir, arrays, summary, world, meshcat)
+    return summary
+
+
 def drive(config, controller="expert", laps=10, scenario="clean", out_dir="runs/drive",
-          meshcat=None, live=False, progress=True, replay=True):
+          live=False, progress=True, replay=True, return_solve_times=False):
     """Builds the world plus a controller, drives `laps`, writes the results; returns summary.
 
     `live` paces the simulation in real time for watching in Meshcat (URL printed).
@@ -155,22 +170,16 @@ def drive(config, controller="expert", laps=10, scenario="clean", out_dir="runs/
     builder = DiagramBuilder()
     world = b.add_world(builder, config, scenario)
     expert = b.add_expert(builder, world)
-    control_port = expert.GetOutputPort("control")
-    b.connect_controller(builder, world, control_port)
-    logs, _ = b.add_logs(builder, world, control_port)
-    if meshcat is None and (replay or live):
-        meshcat = StartMeshcat()
+    b.connect_controller(builder, world, expert.GetOutputPort("control"))
+    logs, _ = b.add_logs(builder, world, expert.GetOutputPort("control"))
+    meshcat = StartMeshcat() if (replay or live) else None
     if meshcat is not None:
         b.add_meshcat(builder, world, meshcat)
         if live:
             print(f"Meshcat: {meshcat.web_url()}", flush=True)
     diagram = builder.Build()
-    diagram.set_name(f"{controller}_laps")
-    root, outcome, wall = simulate(diagram, world, laps, meshcat=meshcat,
-                                   realtime_rate=1.0 if live else 0.0, progress=progress)
-    arrays = tick_logs(logs, root)
-    summary = summarize(arrays, world, outcome, controller, wall, root.get_time())
-    summary["laps_target"] = laps
+    run = simulate(diagram, world, laps, meshcat=meshcat, realtime_rate=1.0 if live else 0.0,
+                   progress=progress)
+    summary = finish(out_dir, logs, run, world, controller, laps, meshcat if replay else None)
     summary["expert_solve_ms_p50"] = float(np.median(expert.solve_times_ms))
-    write_results(out_dir, arrays, summary, world, meshcat if replay else None)
-    return summary
+    return (summary, list(expert.solve_times_ms)) if return_solve_times else summary

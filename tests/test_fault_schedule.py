@@ -1,8 +1,15 @@
 import numpy as np
 import pytest
 
-from ebnn_drake.faults import (BUILTIN_SCENARIOS, CameraFault, FaultWindow, GpsFault, Scenario,
-                               ScenarioError, load_scenario)
+from ebnn_drake.faults import (
+    BUILTIN_SCENARIOS,
+    CameraFault,
+    FaultWindow,
+    GpsFault,
+    Scenario,
+    ScenarioError,
+    load_scenario,
+)
 from ebnn_drake.systems.fault_schedule import FaultSchedule
 
 

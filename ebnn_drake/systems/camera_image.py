@@ -31,6 +31,7 @@ class CameraImage(LeafSystem):
         - fault
         output_ports:
         - image
+        - fault_present
 
     ``rgba`` is an ImageRgba8U (RgbdSensor's ``color_image``) with the output's aspect ratio;
     a different size is resized with cv2.INTER_AREA (so rendering larger anti-aliases). The
@@ -41,6 +42,7 @@ class CameraImage(LeafSystem):
     (period, thickness, gray from CameraConfig) at a phase drawn per tick; CameraFault.BLACKOUT
     outputs zeros. Each is present on a 20 Hz tick with the given probability, drawn from
     ``tick_rng(seed, stream, t)``, so re-evaluating within a tick gives the same image.
+    ``fault_present`` is 1.0 on the ticks where the fault was applied.
     """
 
     def __init__(self, camera_config=None, seed=0, stream=0):
@@ -52,12 +54,17 @@ class CameraImage(LeafSystem):
         self.DeclareVectorInputPort("fault", FAULT_PORT_SIZE)
         self.DeclareAbstractOutputPort(
             "image", lambda: AbstractValue.Make(np.zeros(self._shape, np.uint8)), self._calc)
+        self.DeclareVectorOutputPort(
+            "fault_present", 1, lambda context, out: out.SetAtIndex(0, self._fault(context)[1]))
+
+    def _fault(self, context):
+        """(code, present, rng) of this tick; rng continues the tick's draws."""
+        rng = tick_rng(self._seed, self._stream, context.get_time())
+        return (*fault_present(self.get_input_port(1).Eval(context), rng), rng)
 
     def _calc(self, context, output):
         image = self.clean_image(self.get_input_port(0).Eval(context))
-        fault = self.get_input_port(1).Eval(context)
-        rng = tick_rng(self._seed, self._stream, context.get_time())
-        code, present = fault_present(fault, rng)
+        code, present, rng = self._fault(context)
         if present and code == CameraFault.BARS:
             image = add_bars(image, self._config, rng.integers(self._config.bar_period_px))
         elif present and code == CameraFault.BLACKOUT:

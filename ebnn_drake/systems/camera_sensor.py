@@ -2,8 +2,16 @@
 
 import numpy as np
 from pydrake.geometry import (
-    ClippingRange, ColorRenderCamera, DepthRange, DepthRenderCamera, LightParameter,
-    MakeRenderEngineVtk, RenderCameraCore, RenderEngineVtkParams, Rgba)
+    ClippingRange,
+    ColorRenderCamera,
+    DepthRange,
+    DepthRenderCamera,
+    LightParameter,
+    MakeRenderEngineVtk,
+    RenderCameraCore,
+    RenderEngineVtkParams,
+    Rgba,
+)
 from pydrake.math import RigidTransform, RotationMatrix
 from pydrake.systems.framework import Diagram, DiagramBuilder
 from pydrake.systems.sensors import CameraInfo, RgbdSensor
@@ -19,16 +27,20 @@ SIDE_SIGN = {"left": 1.0, "right": -1.0}
 
 
 def add_render_engine(scene_graph, name=RENDERER_NAME):
-    """Adds the RenderEngineVtk the cameras use, once: a sun and a fill light fixed in the world
+    """Adds the RenderEngineVtk the cameras use, once: directional lights fixed in the world
     (the default camera-frame light renders flat ground black) and a sky-blue background."""
     if scene_graph.HasRenderer(name):
         return
+
     def light(direction, intensity, rgb):
         return LightParameter(type="directional", frame="world", direction=direction,
                               intensity=intensity, color=Rgba(*rgb, 1.0))
-    lights = [light([0.3, 0.4, -1.0], 0.75, (1.0, 0.97, 0.9)),     # Sun, high.
-              light([-1.0, -0.6, -0.5], 0.35, (0.85, 0.9, 1.0)),   # Low fills, so that the
-              light([0.8, -0.9, -0.4], 0.3, (0.9, 0.9, 1.0))]      # markers' sides show.
+    # A high sun and a sky fill light the ground; three horizontal lights (which leave the
+    # ground alone) light every vertical face of the markers about equally.
+    lights = [light([0.3, 0.4, -1.0], 0.75, (1.0, 0.97, 0.9)),
+              light([-1.0, -0.6, -0.5], 0.35, (0.85, 0.9, 1.0))]
+    lights += [light([np.cos(a), np.sin(a), 0.0], 0.45, (1.0, 1.0, 1.0))
+               for a in np.radians([30.0, 150.0, 270.0])]
     params = RenderEngineVtkParams(default_clear_color=SKY_BLUE, lights=lights)
     scene_graph.AddRenderer(name, MakeRenderEngineVtk(params))
 
@@ -57,6 +69,7 @@ class CameraSensor(Diagram):
         - fault
         output_ports:
         - image
+        - fault_present
 
     ``query_object`` comes from SceneGraph, ``fault`` is [code, probability] (see CameraImage)
     and ``image`` is the (height_px, width_px, 3) uint8 array. The sensor renders at
@@ -85,6 +98,7 @@ class CameraSensor(Diagram):
         builder.ExportInput(sensor.query_object_input_port(), "query_object")
         builder.ExportInput(image.GetInputPort("fault"), "fault")
         builder.ExportOutput(image.GetOutputPort("image"), "image")
+        builder.ExportOutput(image.GetOutputPort("fault_present"), "fault_present")
         builder.BuildInto(self)
         self.set_name(f"{side}_camera")
         self.side = side

@@ -1,7 +1,7 @@
 """GpsSensor: the measured 7-vector state, with injectable faults."""
 
 import numpy as np
-from pydrake.systems.framework import BasicVector, LeafSystem
+from pydrake.systems.framework import LeafSystem
 
 from ebnn_drake.config import TICK_S, GpsConfig
 from ebnn_drake.dynamics import NUM_STATES

@@ -32,8 +32,9 @@ class LapMonitor(LeafSystem):
         - progress
         - frenet
 
-    ``progress`` (from discrete state, updated at 20 Hz) is [laps completed (float), distance
-    along the track (m)], counted from the start pose; driving backwards subtracts.
+    ``progress`` (from discrete state, updated at 20 Hz) is the number of laps completed (a
+    float: distance along the track / lap length), counted from the start pose; driving
+    backwards subtracts.
     ``frenet`` (direct feedthrough) is [s, lateral error (m, + = left), heading error (rad)].
     Use :meth:`make_monitor` with ``Simulator.set_monitor``: leaving the track (|lateral error|
     > half width) ends the simulation as a crash, and reaching ``laps`` ends it as finished.
@@ -48,7 +49,7 @@ class LapMonitor(LeafSystem):
         self.DeclareInitializationDiscreteUpdateEvent(self._start)
         self.DeclarePeriodicDiscreteUpdateEvent(TICK_S, 0.0, self._advance)
         self.DeclareVectorOutputPort(
-            "progress", 2, self._calc_progress, prerequisites_of_calc={self.xd_ticket()})
+            "progress", 1, self._calc_progress, prerequisites_of_calc={self.xd_ticket()})
         self.DeclareVectorOutputPort("frenet", 3, self._calc_frenet)
 
     def _s(self, context):
@@ -65,7 +66,7 @@ class LapMonitor(LeafSystem):
 
     def _calc_progress(self, context, output):
         distance = context.get_discrete_state(self._odometer).get_value()[0]
-        output.SetFromVector([distance / self._track.lap_length, distance])
+        output.SetAtIndex(0, distance / self._track.lap_length)
 
     def _calc_frenet(self, context, output):
         output.SetFromVector(np.array(self._track.frenet(self._state_port.Eval(context))))

@@ -1,10 +1,19 @@
 """VehicleGeometry: poses the car in SceneGraph and registers the track scenery."""
 
 import numpy as np
-from pydrake.geometry import (
-    Box, Cylinder, FramePoseVector, GeometryFrame, GeometryInstance, IllustrationProperties,
-    Mesh, PerceptionProperties, RenderLabel, Rgba)
 from pydrake.common.value import AbstractValue
+from pydrake.geometry import (
+    Box,
+    Cylinder,
+    FramePoseVector,
+    GeometryFrame,
+    GeometryInstance,
+    IllustrationProperties,
+    Mesh,
+    PerceptionProperties,
+    RenderLabel,
+    Rgba,
+)
 from pydrake.math import RigidTransform, RollPitchYaw, RotationMatrix
 from pydrake.systems.framework import LeafSystem
 
