@@ -90,15 +90,17 @@ def tick_logs(logs, root_context):
 
     A log sink publishes before the discrete updates of its tick, so a controller's output
     logged at tick k is what it applied over [t_(k-1), t_k). This shifts controls by one so
-    that row k holds the sensors read at t_k and the control applied over [t_k, t_(k+1)).
+    that row k holds the sensors read at t_k and the control applied over [t_k, t_(k+1));
+    the last row's control, not yet computed when the run ended, is NaN.
     """
-    raw = {name: sink.FindLog(root_context)
-           for name, sink in logs.items()}
-    n = len(raw["state"].sample_times()) - 1
-    arrays = {"time": raw["state"].sample_times()[:n]}
-    for name, log in raw.items():
+    arrays = {}
+    for name, sink in logs.items():
+        log = sink.FindLog(root_context)
         data = log.data().T
-        arrays[name] = data[1:n + 1] if name == "control" else data[:n]
+        if name == "control":
+            data = np.vstack([data[1:], np.full((1, data.shape[1]), np.nan)])
+        arrays[name] = data
+        arrays["time"] = log.sample_times()
     return arrays
 
 
@@ -149,12 +151,13 @@ def write_results(out_dir, arrays, summary, world, meshcat=None):
     return out
 
 
-def finish(out_dir, logs, run, world, controller, laps, meshcat=None):
-    """Turns a finished simulate() into summary.json and the other outputs; returns summary."""
+def finish(out_dir, logs, run, world, controller, laps, meshcat=None, **extra):
+    """Turns a finished simulate() into summary.json (plus `extra` entries) and the other
+    outputs; returns the summary."""
     simulator, outcome, wall_s, timed_s = run
     arrays = tick_logs(logs, simulator.get_context())
     summary = summarize(arrays, world, outcome, controller, wall_s, timed_s)
-    summary["laps_target"] = laps
+    summary.update(laps_target=laps, **extra)
     write_results(out_dir, arrays, summary, world, meshcat)
     return summary
 
@@ -180,6 +183,6 @@ def drive(config, controller="expert", laps=10, scenario="clean", out_dir="runs/
     diagram = builder.Build()
     run = simulate(diagram, world, laps, meshcat=meshcat, realtime_rate=1.0 if live else 0.0,
                    progress=progress)
-    summary = finish(out_dir, logs, run, world, controller, laps, meshcat if replay else None)
-    summary["expert_solve_ms_p50"] = float(np.median(expert.solve_times_ms))
+    summary = finish(out_dir, logs, run, world, controller, laps, meshcat if replay else None,
+                     expert_solve_ms_p50=float(np.median(expert.solve_times_ms)))
     return (summary, list(expert.solve_times_ms)) if return_solve_times else summary

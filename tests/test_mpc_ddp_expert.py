@@ -8,7 +8,7 @@ from pydrake.systems.primitives import LogVectorOutput
 
 from ebnn_drake.config import TICK_S, Config, TrackConfig
 from ebnn_drake.ddp import DdpSolver
-from ebnn_drake.systems.mpc_ddp_expert import MpcDdpExpert, add_mpc_ddp_expert
+from ebnn_drake.systems.mpc_ddp_expert import MpcDdpExpert
 from ebnn_drake.systems.vehicle_plant import VehiclePlant
 from ebnn_drake.track import OvalTrack, unwrap_progress
 
@@ -41,7 +41,10 @@ def closed_loop():
     track = OvalTrack(SMALL_OVAL.track)
     builder = DiagramBuilder()
     plant = builder.AddSystem(VehiclePlant(SMALL_OVAL.vehicle, track.start_state()))
-    return track, builder, plant, add_mpc_ddp_expert(builder, plant, SMALL_OVAL, track)
+    expert = builder.AddSystem(MpcDdpExpert(SMALL_OVAL, track))
+    builder.Connect(plant.GetOutputPort("state"), expert.GetInputPort("state"))
+    builder.Connect(expert.GetOutputPort("control"), plant.GetInputPort("control"))
+    return track, builder, plant, expert
 
 
 @pytest.fixture(scope="module")

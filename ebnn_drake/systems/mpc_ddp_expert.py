@@ -54,12 +54,3 @@ class MpcDdpExpert(LeafSystem):
         discrete_state.set_value(0, u)
         discrete_state.set_value(self._plan_index, self.solver.plan_to_vector())
 
-
-def add_mpc_ddp_expert(builder, plant, config=None, track=None, drive=True):
-    """Adds an MpcDdpExpert fed by ``plant``'s clean state; with ``drive`` it also drives the
-    plant's ``control`` input (data collection). Returns the expert."""
-    expert = builder.AddSystem(MpcDdpExpert(config, track))
-    builder.Connect(plant.GetOutputPort("state"), expert.GetInputPort("state"))
-    if drive:
-        builder.Connect(expert.GetOutputPort("control"), plant.GetInputPort("control"))
-    return expert
