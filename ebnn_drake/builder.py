@@ -53,11 +53,12 @@ def add_vehicle(builder, config, track):
     return plant
 
 
-def add_scene(builder, plant, config):
-    """SceneGraph plus the car and track geometry posed from the plant's state."""
+def add_scene(builder, state_port, config):
+    """SceneGraph plus the car and track geometry, the car posed from `state_port` (None leaves
+    the geometry's ``state`` input for the caller to connect or export)."""
     scene_graph = builder.AddNamedSystem("scene_graph", SceneGraph())
     geometry = VehicleGeometry.AddToBuilder(
-        builder, plant.GetOutputPort("state"), scene_graph, config.track, config.vehicle)
+        builder, state_port, scene_graph, config.track, config.vehicle)
     return scene_graph, geometry
 
 
@@ -67,11 +68,11 @@ def add_gps(builder, plant, track, config, name="gps", noise=True):
     return gps
 
 
-def add_cameras(builder, scene_graph, geometry, config):
+def add_cameras(builder, scene_graph, geometry, config, supersample=1):
     """Left and right cameras on the car (dict side -> CameraSensor)."""
     return {side: CameraSensor.AddToBuilder(
-        builder, scene_graph, geometry.car_frame_id(), side, config.cameras, config.seed)
-        for side in CAMERA_SIDES}
+        builder, scene_graph, geometry.car_frame_id(), side, config.cameras, config.seed,
+        supersample) for side in CAMERA_SIDES}
 
 
 def add_lap_monitor(builder, plant, track):
@@ -94,7 +95,7 @@ def add_world(builder, config, scenario="clean"):
     track = OvalTrack(config.track)
     scenario = load_scenario(scenario) if isinstance(scenario, str) else scenario
     plant = add_vehicle(builder, config, track)
-    scene_graph, geometry = add_scene(builder, plant, config)
+    scene_graph, geometry = add_scene(builder, plant.GetOutputPort("state"), config)
     gps = add_gps(builder, plant, track, config)
     cameras = add_cameras(builder, scene_graph, geometry, config)
     lap_monitor = add_lap_monitor(builder, plant, track)

@@ -8,28 +8,21 @@ The diagram's ports: input ``state`` (the 7-vector plant state), inputs ``left_f
 import time
 
 import numpy as np
-from pydrake.geometry import SceneGraph
 from pydrake.systems.framework import DiagramBuilder
 
+from ebnn_drake.builder import CAMERA_SIDES as SIDES
+from ebnn_drake.builder import add_cameras, add_scene
 from ebnn_drake.config import Config
-from ebnn_drake.systems.camera_sensor import CameraSensor
-from ebnn_drake.systems.vehicle_geometry import VehicleGeometry
 from ebnn_drake.track import OvalTrack
-
-SIDES = ("left", "right")
 
 
 def build_camera_scene(config=None, supersample=1):
     """Returns the Diagram described in the module docstring."""
     config = config or Config()
     builder = DiagramBuilder()
-    scene_graph = builder.AddNamedSystem("scene_graph", SceneGraph())
-    geometry = VehicleGeometry.AddToBuilder(builder, None, scene_graph, config.track,
-                                            config.vehicle)
+    scene_graph, geometry = add_scene(builder, None, config)
     builder.ExportInput(geometry.get_input_port(), "state")
-    for side in SIDES:
-        camera = CameraSensor.AddToBuilder(builder, scene_graph, geometry.car_frame_id(), side,
-                                           config.cameras, config.seed, supersample)
+    for side, camera in add_cameras(builder, scene_graph, geometry, config, supersample).items():
         builder.ExportInput(camera.GetInputPort("fault"), f"{side}_fault")
         builder.ExportOutput(camera.GetOutputPort("image"), f"{side}_image")
     return builder.Build()

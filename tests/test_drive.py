@@ -65,6 +65,6 @@ def test_bad_input_is_one_line_and_exit_code_2(tmp_path, capsys, yaml_text, args
 def test_console_script_error_has_no_traceback(tmp_path):
     result = subprocess.run(
         [sys.executable, "-m", "ebnn_drake.cli", "drive", "--scenario", "nope", "--out",
-         str(tmp_path)], capture_output=True, text=True)
+         str(tmp_path)], check=False, capture_output=True, text=True)
     assert result.returncode == 2
     assert "Traceback" not in result.stderr and "unknown scenario" in result.stderr
