@@ -31,7 +31,7 @@ def main():
     expert = b.add_expert(builder, world)                 # reads the clean state
     control = expert.GetOutputPort("control")
     b.connect_controller(builder, world, control)
-    logs, _ = b.add_logs(builder, world, control)         # 20 Hz logs; cameras render each tick
+    logs = b.add_logs(builder, world, {"control": control})  # 20 Hz; cameras render each tick
     meshcat = StartMeshcat()
     b.add_meshcat(builder, world, meshcat)
     diagram = builder.Build()

@@ -121,13 +121,24 @@ def add_meshcat(builder, world, meshcat):
     return MeshcatVisualizer.AddToBuilder(builder, world.scene_graph, meshcat, params)
 
 
-def add_logs(builder, world, control_port, keep_images=False, on_images=None):
-    """20 Hz logs (dict name -> VectorLogSink) of the state, GPS, control, faults and progress,
-    plus the ImageLogSink that keeps both cameras rendering every tick ("images")."""
+@dataclass
+class Logs:
+    """The 20 Hz logs of a run: VectorLogSinks by name, the names that log a controller's
+    held output (see run.tick_logs), and the ImageLogSink of the cameras."""
+
+    vectors: dict
+    controls: tuple
+    images: ImageLogSink
+
+
+def add_logs(builder, world, controls, keep_images=False, on_images=None):
+    """20 Hz logs of the state, GPS, faults, progress and `controls` (dict name -> held output
+    port of a controller; usually {"control": the port driving the plant}), plus the
+    ImageLogSink that keeps both cameras rendering every tick."""
     ports = {
         "state": world.plant.GetOutputPort("state"),
         "gps": world.gps.GetOutputPort("gps"),
-        "control": control_port,
+        **controls,
         "progress": world.lap_monitor.GetOutputPort("progress"),
         "frenet": world.lap_monitor.GetOutputPort("frenet"),
         "gps_fault_present": world.gps.GetOutputPort("fault_present"),
@@ -136,9 +147,9 @@ def add_logs(builder, world, control_port, keep_images=False, on_images=None):
         **{f"{sensor}_fault": world.faults.GetOutputPort(f"{sensor}_fault")
            for sensor in SENSORS},
     }
-    logs = {name: LogVectorOutput(port, builder, TICK_S) for name, port in ports.items()}
+    vectors = {name: LogVectorOutput(port, builder, TICK_S) for name, port in ports.items()}
     images = builder.AddNamedSystem(
         "image_log", ImageLogSink(list(world.cameras), keep=keep_images, on_tick=on_images))
     for side, camera in world.cameras.items():
         builder.Connect(camera.GetOutputPort("image"), images.GetInputPort(side))
-    return logs, images
+    return Logs(vectors, tuple(controls), images)

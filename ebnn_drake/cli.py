@@ -6,6 +6,7 @@ import sys
 
 from ebnn_drake.config import ConfigError, load_config
 from ebnn_drake.faults import ScenarioError
+from ebnn_drake.learning.dataset import DatasetError
 from ebnn_drake.run import DriveError
 
 
@@ -23,6 +24,20 @@ def _drive(args):
     print(f"wrote {args.out}/summary.json, trajectory.png, log.npz"
           + ("" if args.no_replay else ", replay.html"))
     return 1 if summary["crashed"] else 0
+
+
+def _collect(args):
+    import time
+
+    from ebnn_drake.collect import collect
+    start = time.perf_counter()
+    manifest = collect(load_config(args.config), args.laps, args.out, args.laps_per_shard,
+                       args.scenario, args.recovery_std)
+    frames = sum(s["frames"] for s in manifest["shards"])
+    print(json.dumps({"episodes": len(manifest["shards"]), "frames": frames,
+                      "wall_time_s": round(time.perf_counter() - start, 1)}))
+    print(f"wrote {args.out}/manifest.json and {len(manifest['shards'])} shards")
+    return 0
 
 
 def _bench(args):
@@ -54,6 +69,17 @@ def make_parser():
     drive.add_argument("--no-replay", action="store_true", help="skip replay.html")
     drive.set_defaults(run=_drive)
 
+    collect = commands.add_parser("collect", help="record expert demonstrations (resumable)")
+    collect.add_argument("--laps", type=_positive_int, default=100)
+    collect.add_argument("--out", default="runs/data")
+    collect.add_argument("--config")
+    collect.add_argument("--scenario", default="clean")
+    collect.add_argument("--laps-per-shard", type=_positive_int, default=5)
+    collect.add_argument("--recovery-std", type=float, default=0.0,
+                         help="steering noise on the executed action in odd episodes "
+                              "(DART-style recovery data; labels stay the expert's)")
+    collect.set_defaults(run=_collect)
+
     bench = commands.add_parser("bench", help="print timing benchmarks as JSON")
     bench.add_argument("--config")
     bench.add_argument("--quick", action="store_true", help="fewer samples")
@@ -65,7 +91,7 @@ def main(argv=None):
     args = make_parser().parse_args(argv)
     try:
         return args.run(args)
-    except (ConfigError, ScenarioError) as e:
+    except (ConfigError, ScenarioError, DatasetError) as e:
         print(f"ebnn-drake: error: {e}", file=sys.stderr)
         return 2
     except DriveError as e:

@@ -89,15 +89,15 @@ def tick_logs(logs, root_context):
     """Arrays sampled at the 20 Hz ticks: {'time', name: (ticks, size)}.
 
     A log sink publishes before the discrete updates of its tick, so a controller's output
-    logged at tick k is what it applied over [t_(k-1), t_k). This shifts controls by one so
-    that row k holds the sensors read at t_k and the control applied over [t_k, t_(k+1));
-    the last row's control, not yet computed when the run ended, is NaN.
+    logged at tick k is what it applied over [t_(k-1), t_k). This shifts those (logs.controls)
+    by one so that row k holds the sensors read at t_k and the control applied over
+    [t_k, t_(k+1)); the last row's control, not yet computed when the run ended, is NaN.
     """
     arrays = {}
-    for name, sink in logs.items():
+    for name, sink in logs.vectors.items():
         log = sink.FindLog(root_context)
         data = log.data().T
-        if name == "control":
+        if name in logs.controls:
             data = np.vstack([data[1:], np.full((1, data.shape[1]), np.nan)])
         arrays[name] = data
         arrays["time"] = log.sample_times()
@@ -174,7 +174,7 @@ def drive(config, controller="expert", laps=10, scenario="clean", out_dir="runs/
     world = b.add_world(builder, config, scenario)
     expert = b.add_expert(builder, world)
     b.connect_controller(builder, world, expert.GetOutputPort("control"))
-    logs, _ = b.add_logs(builder, world, expert.GetOutputPort("control"))
+    logs = b.add_logs(builder, world, {"control": expert.GetOutputPort("control")})
     meshcat = StartMeshcat() if (replay or live) else None
     if meshcat is not None:
         b.add_meshcat(builder, world, meshcat)

@@ -10,6 +10,18 @@ from ebnn_drake.faults import FAULT_PORT_SIZE, GpsFault, fault_present, tick_rng
 _STREAM = 0  # tick_rng stream of the GPS (cameras use others).
 
 
+def off_track_position(track, gps_config, u):
+    """The (x, y) of a GPS jump from 3 uniforms u in [0, 1): anywhere along the lap, beyond
+    the outer edge or (where the oval leaves room) the inner one by ``jump_min_offset_m`` to
+    ``jump_max_offset_m``."""
+    c = gps_config
+    inside_room = min(c.jump_max_offset_m, track.radius - track.half_width - 0.25)
+    inside = u[0] < 0.5 and inside_room > c.jump_min_offset_m
+    top = inside_room if inside else c.jump_max_offset_m
+    offset = track.half_width + c.jump_min_offset_m + u[1] * (top - c.jump_min_offset_m)
+    return track.point(u[2] * track.lap_length, offset if inside else -offset)
+
+
 class GpsSensor(LeafSystem):
     """Measures the state [p_x, p_y, yaw, roll, V_x, V_y, yaw_rate] with seeded Gaussian noise.
 
@@ -62,18 +74,10 @@ class GpsSensor(LeafSystem):
         code, present = fault_present(fault, rng)
         jump = rng.random(3)  # Always drawn, so the noise sequence does not depend on faults.
         if present and code == GpsFault.JUMP:
-            noisy[:2] = self._off_track_position(jump)
+            noisy[:2] = off_track_position(self._track, self._config, jump)
         elif present and code == GpsFault.DROPOUT:
             noisy[:] = np.nan
         return code, present, noisy
-
-    def _off_track_position(self, u):
-        c, track = self._config, self._track
-        inside_room = min(c.jump_max_offset_m, track.radius - track.half_width - 0.25)
-        inside = u[0] < 0.5 and inside_room > c.jump_min_offset_m
-        top = inside_room if inside else c.jump_max_offset_m
-        offset = track.half_width + c.jump_min_offset_m + u[1] * (top - c.jump_min_offset_m)
-        return track.point(u[2] * track.lap_length, offset if inside else -offset)
 
     def _calc_gps(self, context, output):
         code, present, measurement = self._measure(context)

@@ -1,0 +1,93 @@
+"""Expert demonstrations: ``ebnn-drake collect`` drives the expert and writes a dataset.
+
+Each episode drives ``laps_per_shard`` laps from the start line with its own seed
+(config.seed + episode) and becomes one shard (see ebnn_drake.learning.dataset); rerunning
+with the same output directory and settings resumes with the episodes still missing (and
+re-collects any whose shard went missing or corrupt).
+"""
+
+import dataclasses
+import math
+
+import numpy as np
+from pydrake.systems.framework import DiagramBuilder
+from tqdm import tqdm
+
+from ebnn_drake import builder as b
+from ebnn_drake.learning.dataset import DatasetWriter, forget_missing_shards
+from ebnn_drake.run import simulate, tick_logs
+from ebnn_drake.systems.action_perturbation import ActionPerturbation
+
+
+def _episode_arrays(logs, simulator, episode, first_lap):
+    """The shard arrays of a finished episode: one row per tick with a computed label."""
+    arrays = tick_logs(logs, simulator.get_context())
+    n = len(arrays["time"]) - 1  # The last tick's action was never computed.
+    images = logs.images
+    return {
+        "time": arrays["time"][:n],
+        "lap": (first_lap + np.floor(arrays["progress"][:n, 0] + 1e-9)).astype(np.int32),
+        "episode": np.full(n, episode, np.int32),
+        "gps": arrays["gps"][:n].astype(np.float32),
+        "left": np.stack(images.images["left"][:n]),
+        "right": np.stack(images.images["right"][:n]),
+        "label": arrays["label"][:n].astype(np.float32),
+        "executed": arrays["control"][:n].astype(np.float32),
+        "state": arrays["state"][:n].astype(np.float32),
+        **{f"{s}_fault_present": arrays[f"{s}_fault_present"][:n, 0].astype(np.uint8)
+           for s in ("gps", "left", "right")},
+    }
+
+
+def collect_episode(config, episode, laps, scenario="clean", recovery_std=(0.0, 0.0)):
+    """Simulates one episode of the expert; returns (shard arrays, RunOutcome)."""
+    config = dataclasses.replace(config, seed=config.seed + episode)
+    builder = DiagramBuilder()
+    world = b.add_world(builder, config, scenario)
+    expert = b.add_expert(builder, world)
+    perturb = builder.AddNamedSystem(
+        "action_perturbation", ActionPerturbation(recovery_std, seed=config.seed))
+    builder.Connect(expert.GetOutputPort("control"), perturb.GetInputPort("control"))
+    b.connect_controller(builder, world, perturb.GetOutputPort("perturbed"))
+    logs = b.add_logs(builder, world, {"label": expert.GetOutputPort("control"),
+                                       "control": perturb.GetOutputPort("perturbed")},
+                      keep_images=True)
+    simulator, outcome, _, _ = simulate(builder.Build(), world, laps, progress=False)
+    return _episode_arrays(logs, simulator, episode, episode * laps), outcome
+
+
+def collect(config, laps, out_dir, laps_per_shard=5, scenario="clean", recovery_std=0.0,
+            progress=True):
+    """Collects `laps` laps of expert data into `out_dir` (resuming); returns the manifest.
+
+    ``recovery_std`` is the steering noise (std of the OU process) on the executed action,
+    applied on odd episodes only, so half the data is the expert's own line.
+    """
+    episodes = math.ceil(laps / laps_per_shard)
+    settings = {"config": dataclasses.asdict(config), "laps": laps,
+                "laps_per_shard": laps_per_shard, "scenario": scenario,
+                "recovery_steer_std": recovery_std, "recovery_episodes": "odd"}
+    writer = DatasetWriter(out_dir, settings)
+    if writer.manifest["shards"]:
+        forget_missing_shards(out_dir)
+        writer = DatasetWriter(out_dir, settings)
+    done = writer.done_episodes()
+    frames = sum(s["frames"] for s in writer.manifest["shards"])
+    with tqdm(total=episodes * laps_per_shard, initial=len(done) * laps_per_shard, unit="lap",
+              desc="collecting", disable=not progress) as bar:
+        bar.set_postfix(frames=frames)
+        for episode in range(episodes):
+            if episode in done:
+                continue
+            std = recovery_std if episode % 2 else 0.0
+            arrays, outcome = collect_episode(config, episode, laps_per_shard, scenario,
+                                              (std, 0.0))
+            if outcome.crashed:
+                raise RuntimeError(f"the expert crashed in episode {episode} at "
+                                   f"t={outcome.crash_time_s:.1f} s; lower recovery noise")
+            writer.write_shard(episode, arrays, laps=laps_per_shard, recovery_steer_std=std,
+                               seed=config.seed + episode)
+            frames += len(arrays["time"])
+            bar.update(laps_per_shard)
+            bar.set_postfix(frames=frames)
+    return writer.manifest

@@ -1,0 +1,1 @@
+"""Bayesian (Concrete Dropout) imitation learners: models, loss, MC inference, training."""

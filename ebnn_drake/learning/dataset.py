@@ -1,0 +1,169 @@
+"""Expert demonstrations on disk: chunked shards plus a manifest.
+
+A dataset directory holds ``manifest.json`` and one ``episode_NNNNN.npz`` shard per episode
+(an episode is ``laps_per_shard`` laps of the expert from the start line). Each shard has, per
+20 Hz tick: ``time``, ``lap`` (global lap index), ``episode``, ``gps`` (measured, float32, 7),
+``left``/``right`` (uint8, 64x128x3), ``label`` (the expert's action [steer, throttle]),
+``executed`` (the action applied, = label unless recovery noise was on), ``state`` (true),
+``gps_fault_present``/``left_fault_present``/``right_fault_present``.
+
+Shards are written atomically and recorded in the manifest with their SHA-256 only once
+complete, so an interrupted collection resumes with the next missing episode and a corrupt
+or missing shard is named when read.
+"""
+
+import hashlib
+import json
+import os
+from pathlib import Path
+
+import numpy as np
+
+MANIFEST = "manifest.json"
+FORMAT_VERSION = 1
+FRAME_KEYS = ("time", "lap", "episode", "gps", "left", "right", "label", "executed", "state",
+              "gps_fault_present", "left_fault_present", "right_fault_present")
+
+
+class DatasetError(RuntimeError):
+    """A dataset is missing, corrupt or inconsistent; the message says what to do."""
+
+
+def _sha256(path):
+    digest = hashlib.sha256()
+    with open(path, "rb") as f:
+        for block in iter(lambda: f.read(1 << 20), b""):
+            digest.update(block)
+    return digest.hexdigest()
+
+
+def _write_json_atomic(path, data):
+    tmp = path.with_suffix(".json.tmp")
+    tmp.write_text(json.dumps(data, indent=2) + "\n")
+    os.replace(tmp, path)
+
+
+def shard_name(episode):
+    return f"episode_{episode:05d}.npz"
+
+
+class DatasetWriter:
+    """Creates a dataset directory or reopens one to resume (same settings required)."""
+
+    def __init__(self, directory, settings):
+        self.directory = Path(directory)
+        self.directory.mkdir(parents=True, exist_ok=True)
+        path = self.directory / MANIFEST
+        if path.exists():
+            manifest = _read_manifest(path)
+            if manifest["settings"] != settings:
+                raise DatasetError(
+                    f"{self.directory} holds a dataset collected with other settings "
+                    f"({_diff(manifest['settings'], settings)}); use another --out, or the same "
+                    "settings to resume it")
+        else:
+            manifest = {"version": FORMAT_VERSION, "settings": settings, "shards": []}
+            _write_json_atomic(path, manifest)
+        self.manifest = manifest
+
+    def done_episodes(self):
+        return {shard["episode"] for shard in self.manifest["shards"]}
+
+    def write_shard(self, episode, arrays, **info):
+        """Writes one episode's arrays atomically, then records it in the manifest."""
+        missing = set(FRAME_KEYS) - set(arrays)
+        if missing:
+            raise ValueError(f"shard arrays lack {sorted(missing)}")
+        name = shard_name(episode)
+        tmp = self.directory / (name + ".tmp")
+        with open(tmp, "wb") as f:
+            np.savez(f, **{k: arrays[k] for k in FRAME_KEYS})  # Uncompressed: 10x faster.
+        os.replace(tmp, self.directory / name)
+        self.manifest["shards"] = sorted(
+            [s for s in self.manifest["shards"] if s["episode"] != episode]
+            + [{"file": name, "episode": episode, "frames": len(arrays["time"]),
+                "sha256": _sha256(self.directory / name), **info}],
+            key=lambda s: s["episode"])
+        _write_json_atomic(self.directory / MANIFEST, self.manifest)
+
+
+def _diff(old, new):
+    keys = sorted(k for k in set(old) | set(new) if old.get(k) != new.get(k))
+    return ", ".join(f"{k}: {old.get(k)!r} -> {new.get(k)!r}" for k in keys) or "format"
+
+
+def _read_manifest(path):
+    try:
+        manifest = json.loads(Path(path).read_text())
+        if manifest.get("version") != FORMAT_VERSION:
+            raise ValueError(f"format version {manifest.get('version')!r}")
+        manifest["settings"], manifest["shards"]  # noqa: B018 (presence check)
+        return manifest
+    except (OSError, ValueError, KeyError, TypeError) as e:
+        raise DatasetError(f"cannot read the dataset manifest {path}: {e}; collect again into a "
+                           "new directory") from None
+
+
+class Dataset:
+    """A collected dataset; :func:`open_dataset` opens one."""
+
+    def __init__(self, directory):
+        self.directory = Path(directory)
+        path = self.directory / MANIFEST
+        if not path.exists():
+            raise DatasetError(f"no dataset at {self.directory} (no {MANIFEST}); run "
+                               f"`ebnn-drake collect --out {self.directory}` first")
+        self.manifest = _read_manifest(path)
+        if not self.manifest["shards"]:
+            raise DatasetError(f"the dataset at {self.directory} has no complete episode yet; "
+                               "run (or resume) `ebnn-drake collect` on it")
+        self.settings = self.manifest["settings"]
+
+    @property
+    def config(self):
+        """The run Config (as a dict) the data was collected with."""
+        return self.settings["config"]
+
+    @property
+    def num_frames(self):
+        return sum(shard["frames"] for shard in self.manifest["shards"])
+
+    def episodes(self):
+        return [shard["episode"] for shard in self.manifest["shards"]]
+
+    def _shard(self, episode, keys):
+        shard = next(s for s in self.manifest["shards"] if s["episode"] == episode)
+        path = self.directory / shard["file"]
+        hint = (f"rerun `ebnn-drake collect --out {self.directory}` with the same settings to "
+                "collect that episode again")
+        if not path.exists():
+            raise DatasetError(f"dataset shard {path} is missing; {hint}")
+        if _sha256(path) != shard["sha256"]:
+            raise DatasetError(f"dataset shard {path} is corrupt (checksum mismatch); {hint}")
+        with np.load(path) as data:
+            return {key: data[key] for key in keys}
+
+    def load(self, keys=FRAME_KEYS, episodes=None):
+        """{key: array} of all frames of `episodes` (default all), concatenated in order."""
+        unknown = set(keys) - set(FRAME_KEYS)
+        if unknown:
+            raise KeyError(f"unknown dataset keys {sorted(unknown)}; known: {FRAME_KEYS}")
+        chosen = self.episodes() if episodes is None else list(episodes)
+        parts = [self._shard(episode, keys) for episode in chosen]
+        return {key: np.concatenate([p[key] for p in parts]) for key in keys}
+
+
+def open_dataset(directory):
+    return Dataset(directory)
+
+
+def forget_missing_shards(directory):
+    """Drops manifest entries whose shard file is missing or corrupt, so that a resumed
+    collection writes them again; returns the episodes dropped."""
+    directory = Path(directory)
+    manifest = _read_manifest(directory / MANIFEST)
+    bad = [s["episode"] for s in manifest["shards"] if not (directory / s["file"]).exists()
+           or _sha256(directory / s["file"]) != s["sha256"]]
+    manifest["shards"] = [s for s in manifest["shards"] if s["episode"] not in bad]
+    _write_json_atomic(directory / MANIFEST, manifest)
+    return bad

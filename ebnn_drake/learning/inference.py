@@ -1,0 +1,94 @@
+"""MC-dropout prediction (the paper's eqs. 3-4): the one place that turns a learner's sampled
+outputs into a control and its predictive variance.
+
+The input is repeated n_MC times in ONE batch and passed through the network once; every copy
+draws its own dropout masks. u = mean of the sampled means (eq. 4); epistemic = their variance
+(1/K form, eq. 3); aleatoric = mean of exp(s); variance = epistemic + aleatoric.
+"""
+
+import copy
+import os
+from dataclasses import dataclass
+
+import numpy as np
+import torch
+from torch.func import functional_call, stack_module_state, vmap
+
+DEFAULT_N_MC = 10
+
+
+@dataclass
+class Prediction:
+    """Per output [steer, throttle]: shape (2,) for one observation, (B, 2) for a batch."""
+
+    mean: np.ndarray
+    variance: np.ndarray
+    epistemic: np.ndarray
+    aleatoric: np.ndarray
+
+    def __getitem__(self, index):
+        return Prediction(self.mean[index], self.variance[index], self.epistemic[index],
+                          self.aleatoric[index])
+
+
+def set_threads(n=None):
+    """Uses ``n`` intra-op threads (default: all cores) and one inter-op thread."""
+    torch.set_num_threads(n or os.cpu_count() or 1)
+    try:
+        torch.set_num_interop_threads(1)
+    except RuntimeError:  # Only settable before the first parallel op; harmless afterwards.
+        pass
+
+
+def _as_batch(x):
+    return torch.as_tensor(np.ascontiguousarray(x)) if isinstance(x, np.ndarray) else x
+
+
+def moments(means, log_vars):
+    """Prediction from sampled outputs of shape (B, n_MC, 2)."""
+    means, log_vars = means.double(), log_vars.double()
+    epistemic = means.var(1, unbiased=False)
+    aleatoric = log_vars.exp().mean(1)
+    return Prediction(*(t.numpy() for t in (means.mean(1), epistemic + aleatoric, epistemic,
+                                            aleatoric)))
+
+
+def mc_predict_batch(model, x, n_mc=DEFAULT_N_MC, chunk=256):
+    """Prediction (arrays (B, 2)) for a batch of observations ``x`` (B, ...): one forward pass
+    per ``chunk`` observations, each repeated ``n_mc`` times."""
+    x = _as_batch(x)
+    parts = []
+    with torch.inference_mode():
+        for start in range(0, x.shape[0], chunk):
+            block = x[start:start + chunk]
+            mean, log_var = model(block.repeat_interleave(n_mc, 0))
+            parts.append((mean.view(len(block), n_mc, -1), log_var.view(len(block), n_mc, -1)))
+    return moments(torch.cat([m for m, _ in parts]), torch.cat([s for _, s in parts]))
+
+
+def mc_predict(model, x, n_mc=DEFAULT_N_MC):
+    """Prediction (arrays (2,)) for ONE observation ``x`` (e.g. (7,) GPS or (64, 128, 3) image)."""
+    return mc_predict_batch(model, _as_batch(x)[None], n_mc)[0]
+
+
+class CameraPair:
+    """The left and right camera networks evaluated as one vmapped call (same architecture,
+    stacked parameters, independent dropout masks per network and per MC copy)."""
+
+    def __init__(self, left, right):
+        self.params, self.buffers = stack_module_state([left, right])
+        base = copy.deepcopy(left).to("meta")
+
+        def one(params, buffers, x):
+            return functional_call(base, (params, buffers), (x,))
+
+        self._forward = vmap(one, randomness="different")
+
+    def predict(self, left_image, right_image, n_mc=DEFAULT_N_MC):
+        """(left Prediction, right Prediction) for one image per camera, shapes (2,)."""
+        x = torch.stack([_as_batch(left_image), _as_batch(right_image)])
+        with torch.inference_mode():
+            mean, log_var = self._forward(self.params, self.buffers,
+                                          x[:, None].expand(2, n_mc, *x.shape[1:]))
+        both = moments(mean, log_var)  # The network axis plays the batch axis here.
+        return both[0], both[1]

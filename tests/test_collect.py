@@ -1,0 +1,89 @@
+"""Collection: shards and manifest, resume after an interruption, corrupt shards named."""
+
+import numpy as np
+import pytest
+
+from ebnn_drake import collect as collect_module
+from ebnn_drake.config import Config, TrackConfig
+from ebnn_drake.learning.dataset import FRAME_KEYS, DatasetError, DatasetWriter, open_dataset
+
+SMALL = Config(track=TrackConfig(6.0, 5.0, 3.0))
+
+
+@pytest.fixture(scope="module")
+def collected(tmp_path_factory):
+    """Two one-lap episodes, the second with recovery noise, interrupted after the first."""
+    out = tmp_path_factory.mktemp("data")
+    real = collect_module.collect_episode
+    calls = []
+
+    def interrupted(config, episode, *args, **kwargs):
+        calls.append(episode)
+        if len(calls) == 2:
+            raise KeyboardInterrupt  # Killed while collecting episode 1.
+        return real(config, episode, *args, **kwargs)
+
+    collect_module.collect_episode = interrupted
+    try:
+        with pytest.raises(KeyboardInterrupt):
+            collect_module.collect(SMALL, 2, out, laps_per_shard=1, recovery_std=0.3,
+                                   progress=False)
+        first = open_dataset(out).manifest["shards"][0]["sha256"]
+        collect_module.collect(SMALL, 2, out, laps_per_shard=1, recovery_std=0.3,
+                               progress=False)
+    finally:
+        collect_module.collect_episode = real
+    return out, calls, first
+
+
+def test_resume_collects_only_what_is_missing(collected):
+    out, calls, first_sha = collected
+    assert calls == [0, 1, 1]
+    dataset = open_dataset(out)
+    assert dataset.episodes() == [0, 1]
+    assert dataset.manifest["shards"][0]["sha256"] == first_sha  # Episode 0 kept as it was.
+
+
+def test_frames_are_aligned_and_labelled(collected):
+    data = open_dataset(collected[0]).load()
+    assert set(data) == set(FRAME_KEYS)
+    n = len(data["time"])
+    assert data["left"].shape == (n, 64, 128, 3) and data["left"].dtype == np.uint8
+    assert np.isfinite(data["label"]).all() and np.all(np.abs(data["label"]) <= 1)
+    clean, noisy = data["episode"] == 0, data["episode"] == 1
+    np.testing.assert_array_equal(data["executed"][clean], data["label"][clean])
+    assert np.abs(data["executed"][noisy, 0] - data["label"][noisy, 0]).max() > 0.05
+    assert set(np.unique(data["lap"][noisy])) <= {1, 2}  # Global lap index.
+    # GPS is the state at the same tick plus small noise.
+    assert np.abs(data["gps"][:, :2] - data["state"][:, :2]).max() < 0.15
+    assert not np.array_equal(data["left"], data["right"])
+
+
+def test_corrupt_shard_is_named_and_recollected(collected, tmp_path):
+    out = collected[0]
+    corrupt = tmp_path / "corrupt"
+    corrupt.mkdir()
+    for f in out.iterdir():
+        (corrupt / f.name).write_bytes(f.read_bytes())
+    shard = corrupt / "episode_00001.npz"
+    data = bytearray(shard.read_bytes())
+    data[len(data) // 2] ^= 0xFF
+    shard.write_bytes(data)
+    with pytest.raises(DatasetError, match="episode_00001.npz is corrupt"):
+        open_dataset(corrupt).load(["label"])
+    shard.unlink()
+    with pytest.raises(DatasetError, match="episode_00001.npz is missing"):
+        open_dataset(corrupt).load(["label"])
+    collect_module.collect(SMALL, 2, corrupt, laps_per_shard=1, recovery_std=0.3,
+                           progress=False)
+    assert len(open_dataset(corrupt).load(["label"])["label"]) == open_dataset(out).num_frames
+
+
+def test_other_settings_do_not_mix(collected):
+    with pytest.raises(DatasetError, match="other settings"):
+        DatasetWriter(collected[0], {"laps": 7})
+
+
+def test_missing_dataset_says_what_to_do(tmp_path):
+    with pytest.raises(DatasetError, match="ebnn-drake collect"):
+        open_dataset(tmp_path / "nothing")
