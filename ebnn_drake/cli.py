@@ -32,7 +32,7 @@ def _collect(args):
     from ebnn_drake.collect import collect
     start = time.perf_counter()
     manifest = collect(load_config(args.config), args.laps, args.out, args.laps_per_shard,
-                       args.scenario, args.recovery_std)
+                       args.scenario, args.recovery_std, args.workers)
     frames = sum(s["frames"] for s in manifest["shards"])
     print(json.dumps({"episodes": len(manifest["shards"]), "frames": frames,
                       "wall_time_s": round(time.perf_counter() - start, 1)}))
@@ -78,6 +78,8 @@ def make_parser():
     collect.add_argument("--recovery-std", type=float, default=0.0,
                          help="steering noise on the executed action in odd episodes "
                               "(DART-style recovery data; labels stay the expert's)")
+    collect.add_argument("--workers", type=_positive_int,
+                         help="parallel collection processes (default: cores, at most 2)")
     collect.set_defaults(run=_collect)
 
     bench = commands.add_parser("bench", help="print timing benchmarks as JSON")

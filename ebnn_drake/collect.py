@@ -8,13 +8,16 @@ re-collects any whose shard went missing or corrupt).
 
 import dataclasses
 import math
+import multiprocessing
+import os
+from concurrent.futures import ProcessPoolExecutor, as_completed
 
 import numpy as np
 from pydrake.systems.framework import DiagramBuilder
 from tqdm import tqdm
 
 from ebnn_drake import builder as b
-from ebnn_drake.learning.dataset import DatasetWriter, forget_missing_shards
+from ebnn_drake.learning.dataset import DatasetWriter, forget_missing_shards, write_shard
 from ebnn_drake.run import simulate, tick_logs
 from ebnn_drake.systems.action_perturbation import ActionPerturbation
 
@@ -56,12 +59,25 @@ def collect_episode(config, episode, laps, scenario="clean", recovery_std=(0.0, 
     return _episode_arrays(logs, simulator, episode, episode * laps), outcome
 
 
+def _collect_shard(config, episode, laps, scenario, recovery_std, out_dir):
+    """Worker: simulates one episode and writes its shard; returns the manifest entry."""
+    std = recovery_std if episode % 2 else 0.0
+    arrays, outcome = collect_episode(config, episode, laps, scenario, (std, 0.0))
+    if outcome.crashed:
+        raise RuntimeError(f"the expert crashed in episode {episode} at "
+                           f"t={outcome.crash_time_s:.1f} s; lower --recovery-std")
+    return write_shard(out_dir, episode, arrays, laps=laps, recovery_steer_std=std,
+                       seed=config.seed + episode)
+
+
 def collect(config, laps, out_dir, laps_per_shard=5, scenario="clean", recovery_std=0.0,
-            progress=True):
+            workers=None, progress=True):
     """Collects `laps` laps of expert data into `out_dir` (resuming); returns the manifest.
 
     ``recovery_std`` is the steering noise (std of the OU process) on the executed action,
-    applied on odd episodes only, so half the data is the expert's own line.
+    applied on odd episodes only, so half the data is the expert's own line. Episodes are
+    independent, so ``workers`` processes (default: one per core, at most 2) collect them in
+    parallel; with 1 worker everything runs in this process.
     """
     episodes = math.ceil(laps / laps_per_shard)
     settings = {"config": dataclasses.asdict(config), "laps": laps,
@@ -71,23 +87,27 @@ def collect(config, laps, out_dir, laps_per_shard=5, scenario="clean", recovery_
     if writer.manifest["shards"]:
         forget_missing_shards(out_dir)
         writer = DatasetWriter(out_dir, settings)
-    done = writer.done_episodes()
+    todo = [e for e in range(episodes) if e not in writer.done_episodes()]
     frames = sum(s["frames"] for s in writer.manifest["shards"])
-    with tqdm(total=episodes * laps_per_shard, initial=len(done) * laps_per_shard, unit="lap",
-              desc="collecting", disable=not progress) as bar:
+    workers = min(workers or min(2, os.cpu_count() or 1), max(len(todo), 1))
+    jobs = [(config, e, laps_per_shard, scenario, recovery_std, out_dir) for e in todo]
+    with tqdm(total=episodes * laps_per_shard, initial=(episodes - len(todo)) * laps_per_shard,
+              unit="lap", desc="collecting", disable=not progress) as bar:
         bar.set_postfix(frames=frames)
-        for episode in range(episodes):
-            if episode in done:
-                continue
-            std = recovery_std if episode % 2 else 0.0
-            arrays, outcome = collect_episode(config, episode, laps_per_shard, scenario,
-                                              (std, 0.0))
-            if outcome.crashed:
-                raise RuntimeError(f"the expert crashed in episode {episode} at "
-                                   f"t={outcome.crash_time_s:.1f} s; lower recovery noise")
-            writer.write_shard(episode, arrays, laps=laps_per_shard, recovery_steer_std=std,
-                               seed=config.seed + episode)
-            frames += len(arrays["time"])
-            bar.update(laps_per_shard)
-            bar.set_postfix(frames=frames)
+        if workers == 1:
+            shards = (_collect_shard(*job) for job in jobs)
+            pool = None
+        else:
+            pool = ProcessPoolExecutor(workers, mp_context=multiprocessing.get_context("spawn"))
+            shards = (f.result() for f in as_completed(pool.submit(_collect_shard, *job)
+                                                       for job in jobs))
+        try:
+            for shard in shards:
+                writer.record(shard)
+                frames += shard["frames"]
+                bar.update(laps_per_shard)
+                bar.set_postfix(frames=frames)
+        finally:
+            if pool is not None:
+                pool.shutdown(cancel_futures=True)
     return writer.manifest

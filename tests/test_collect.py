@@ -27,10 +27,10 @@ def collected(tmp_path_factory):
     try:
         with pytest.raises(KeyboardInterrupt):
             collect_module.collect(SMALL, 2, out, laps_per_shard=1, recovery_std=0.3,
-                                   progress=False)
+                                   workers=1, progress=False)
         first = open_dataset(out).manifest["shards"][0]["sha256"]
         collect_module.collect(SMALL, 2, out, laps_per_shard=1, recovery_std=0.3,
-                               progress=False)
+                               workers=1, progress=False)
     finally:
         collect_module.collect_episode = real
     return out, calls, first
@@ -74,9 +74,12 @@ def test_corrupt_shard_is_named_and_recollected(collected, tmp_path):
     shard.unlink()
     with pytest.raises(DatasetError, match="episode_00001.npz is missing"):
         open_dataset(corrupt).load(["label"])
+    (corrupt / "episode_00000.npz").unlink()
     collect_module.collect(SMALL, 2, corrupt, laps_per_shard=1, recovery_std=0.3,
-                           progress=False)
-    assert len(open_dataset(corrupt).load(["label"])["label"]) == open_dataset(out).num_frames
+                           workers=2, progress=False)  # Both again, in parallel processes.
+    again, original = open_dataset(corrupt).load(), open_dataset(out).load()
+    for key in ("label", "gps", "left"):
+        np.testing.assert_array_equal(again[key], original[key])  # Reproducible.
 
 
 def test_other_settings_do_not_mix(collected):

@@ -69,22 +69,27 @@ class DatasetWriter:
     def done_episodes(self):
         return {shard["episode"] for shard in self.manifest["shards"]}
 
-    def write_shard(self, episode, arrays, **info):
-        """Writes one episode's arrays atomically, then records it in the manifest."""
-        missing = set(FRAME_KEYS) - set(arrays)
-        if missing:
-            raise ValueError(f"shard arrays lack {sorted(missing)}")
-        name = shard_name(episode)
-        tmp = self.directory / (name + ".tmp")
-        with open(tmp, "wb") as f:
-            np.savez(f, **{k: arrays[k] for k in FRAME_KEYS})  # Uncompressed: 10x faster.
-        os.replace(tmp, self.directory / name)
-        self.manifest["shards"] = sorted(
-            [s for s in self.manifest["shards"] if s["episode"] != episode]
-            + [{"file": name, "episode": episode, "frames": len(arrays["time"]),
-                "sha256": _sha256(self.directory / name), **info}],
-            key=lambda s: s["episode"])
+    def record(self, shard):
+        """Adds a written shard (the dict write_shard returned) to the manifest, atomically."""
+        others = [s for s in self.manifest["shards"] if s["episode"] != shard["episode"]]
+        self.manifest["shards"] = sorted(others + [shard], key=lambda s: s["episode"])
         _write_json_atomic(self.directory / MANIFEST, self.manifest)
+
+
+def write_shard(directory, episode, arrays, **info):
+    """Writes one episode's arrays atomically; returns its manifest entry (not yet recorded:
+    see DatasetWriter.record), with `info` added."""
+    missing = set(FRAME_KEYS) - set(arrays)
+    if missing:
+        raise ValueError(f"shard arrays lack {sorted(missing)}")
+    directory = Path(directory)
+    name = shard_name(episode)
+    tmp = directory / (name + ".tmp")
+    with open(tmp, "wb") as f:
+        np.savez(f, **{k: arrays[k] for k in FRAME_KEYS})  # Uncompressed: 10x faster.
+    os.replace(tmp, directory / name)
+    return {"file": name, "episode": episode, "frames": len(arrays["time"]),
+            "sha256": _sha256(directory / name), **info}
 
 
 def _diff(old, new):
