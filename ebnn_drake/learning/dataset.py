@@ -102,7 +102,9 @@ def _read_manifest(path):
         manifest = json.loads(Path(path).read_text())
         if manifest.get("version") != FORMAT_VERSION:
             raise ValueError(f"format version {manifest.get('version')!r}")
-        manifest["settings"], manifest["shards"]  # noqa: B018 (presence check)
+        if not isinstance(manifest.get("settings"), dict) or not isinstance(
+                manifest.get("shards"), list):
+            raise ValueError("no settings or shards")
         return manifest
     except (OSError, ValueError, KeyError, TypeError) as e:
         raise DatasetError(f"cannot read the dataset manifest {path}: {e}; collect again into a "

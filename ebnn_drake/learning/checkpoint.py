@@ -1,0 +1,80 @@
+"""Atomic training checkpoints and loading a trained policy.
+
+A checkpoint is one ``torch.save`` dict: ``version``, ``spec`` (architecture, see
+models.model_spec), ``model`` (state dict; it includes the input-normalisation buffers, also
+copied to ``normalization`` for inspection), ``optimizer``, ``epoch`` (completed epochs),
+``rng`` (torch RNG state), ``train_config``, ``history`` (per-epoch metrics so far) and
+``train_seconds``. It is written to a temporary file and renamed over the old one, so a crash
+leaves either the previous or the new checkpoint, never a torn one.
+"""
+
+import os
+from pathlib import Path
+
+import torch
+
+from ebnn_drake.learning.models import build_model
+
+VERSION = 1
+REQUIRED = ("version", "spec", "model", "epoch")
+
+
+class CheckpointError(RuntimeError):
+    """A checkpoint is missing, corrupt or for another architecture; the message names the
+    file and what to do."""
+
+
+def normalization_of(model):
+    """The model's normalisation buffers as {name: list}."""
+    return {name: buf.flatten().tolist() for name, buf in model.named_buffers()}
+
+
+def save_checkpoint(path, model, spec, **state):
+    """Writes ``model`` (with its spec) and the extra ``state`` entries to ``path`` atomically."""
+    path = Path(path)
+    path.parent.mkdir(parents=True, exist_ok=True)
+    tmp = path.with_name(path.name + ".tmp")
+    torch.save({"version": VERSION, "spec": spec, "model": model.state_dict(),
+                "normalization": normalization_of(model), **state}, tmp)
+    os.replace(tmp, path)
+
+
+def load_checkpoint(path, expected_spec=None):
+    """The checkpoint dict at ``path``; raises CheckpointError if it is missing, unreadable,
+    incomplete, or (given ``expected_spec``) for another architecture."""
+    path = Path(path)
+    if not path.is_file():
+        raise CheckpointError(f"no checkpoint at {path}; train one first "
+                              "(ebnn_drake.learning.train.train) or pass the right path")
+    try:
+        state = torch.load(path, map_location="cpu", weights_only=True)
+    except Exception as e:  # torch raises several types for a truncated or foreign file.
+        raise CheckpointError(f"checkpoint {path} is corrupt or truncated ({type(e).__name__}: "
+                              f"{e}); delete it to retrain, or restore a good copy") from None
+    missing = [key for key in REQUIRED if not isinstance(state, dict) or key not in state]
+    if missing or state["version"] != VERSION:
+        raise CheckpointError(f"checkpoint {path} is not a version-{VERSION} ebnn_drake "
+                              f"checkpoint (missing {missing}); delete it to retrain")
+    if expected_spec is not None and state["spec"] != expected_spec:
+        raise CheckpointError(f"checkpoint {path} holds architecture {state['spec']}, but "
+                              f"{expected_spec} was asked for; use another output directory "
+                              "or the matching learner/profile")
+    return state
+
+
+def model_from_checkpoint(state, path="checkpoint"):
+    """A model built from a checkpoint dict's spec with its weights loaded."""
+    model = build_model(state["spec"])
+    try:
+        model.load_state_dict(state["model"])
+    except RuntimeError as e:
+        raise CheckpointError(f"{path}: weights do not fit architecture {state['spec']}: "
+                              f"{' '.join(str(e).split())[:300]}") from None
+    return model
+
+
+def load_policy(path):
+    """The trained model of a checkpoint, ready for mc_predict (dropout stays on)."""
+    model = model_from_checkpoint(load_checkpoint(path), path)
+    model.requires_grad_(False)
+    return model

@@ -1,0 +1,232 @@
+"""Batch imitation learning of one learner from a collected dataset, resumable.
+
+``train(dataset_dir, "gps" | "left" | "right", profile, out_dir, ...)`` writes to ``out_dir``:
+``checkpoint.pt`` (after every epoch, atomically), ``metrics.json`` and ``loss.png``.
+Rerunning with the same ``out_dir`` continues after the last completed epoch; an interrupted
+epoch is redone from its start. Each epoch's shuffling and dropout masks come from a seed
+derived from (seed, epoch), so a resumed run gives the same weights as an uninterrupted one
+(on the same machine and thread count).
+
+Validation holds out whole laps: every k-th lap by global lap index, k = round(1/val_fraction).
+"""
+
+import dataclasses
+import json
+import os
+import time
+from dataclasses import dataclass
+from pathlib import Path
+
+import numpy as np
+import torch
+from tqdm import tqdm
+
+from ebnn_drake.learning.checkpoint import (
+    CheckpointError, load_checkpoint, model_from_checkpoint, save_checkpoint)
+from ebnn_drake.learning.concrete_dropout import dropout_probabilities
+from ebnn_drake.learning.dataset import open_dataset
+from ebnn_drake.learning.evaluate import prediction_metrics, variance_ratio
+from ebnn_drake.learning.inference import mc_predict_batch, set_threads
+from ebnn_drake.learning.loss import DEFAULT_LENGTH_SCALE, heteroscedastic_nll, imitation_loss
+from ebnn_drake.learning.models import LEARNERS, build_model, model_spec, parameter_count
+
+CHECKPOINT = "checkpoint.pt"
+
+
+@dataclass
+class TrainConfig:
+    """Training settings; all but ``epochs`` must match to resume an output directory."""
+
+    learner: str = "gps"
+    profile: str = "cpu"
+    epochs: int = 20
+    batch_size: int = 64
+    lr: float = 1e-3
+    seed: int = 0
+    val_fraction: float = 0.1
+    length_scale: float = DEFAULT_LENGTH_SCALE
+    n_mc: int = 10
+    # Held-out frames used for the uncertainty check (a random subset; all if fewer).
+    check_frames: int = 2000
+
+
+def split_by_lap(laps, val_fraction):
+    """(train mask, val mask, held-out laps, rule): every k-th distinct lap is held out."""
+    unique = np.unique(laps)
+    if len(unique) < 2:
+        raise ValueError(f"a lap-wise validation split needs at least 2 laps, got {len(unique)}")
+    k = max(2, round(1.0 / val_fraction))
+    val_laps = unique[k - 1::k] if len(unique) >= k else unique[-1:]
+    val = np.isin(laps, val_laps)
+    rule = f"every {k}th distinct lap (sorted global lap index), i.e. laps {val_laps.tolist()}"
+    return ~val, val, val_laps.tolist(), rule
+
+
+def _epoch_seed(seed, epoch):
+    return seed * 1_000_003 + epoch
+
+
+def _batch(array, index):
+    return torch.from_numpy(np.ascontiguousarray(array[index]))
+
+
+def train_step(model, optimizer, x, y, dataset_size, length_scale=DEFAULT_LENGTH_SCALE):
+    """One Adam step on a batch; returns the LossTerms (detached floats are up to the caller)."""
+    mean, log_var = model(x)
+    terms = imitation_loss(model, mean, log_var, y, dataset_size, length_scale)
+    optimizer.zero_grad(set_to_none=True)
+    terms.total.backward()
+    optimizer.step()
+    return terms
+
+
+def _val_nll(model, x, y, chunk=512):
+    """Heteroscedastic NLL of one stochastic pass over the held-out frames."""
+    total = 0.0
+    with torch.inference_mode():
+        for start in range(0, len(x), chunk):
+            mean, log_var = model(_batch(x, slice(start, start + chunk)))
+            target = _batch(y, slice(start, start + chunk))
+            total += float(heteroscedastic_nll(mean, log_var, target)) * len(target)
+    return total / max(len(x), 1)
+
+
+def _load_data(dataset, learner):
+    """(inputs, labels, laps, frames dropped) of clean, finite frames."""
+    data = dataset.load([learner, "label", "lap", f"{learner}_fault_present"])
+    keep = data[f"{learner}_fault_present"] == 0
+    if learner == "gps":
+        keep &= np.isfinite(data["gps"]).all(1)
+    return (data[learner][keep], data["label"][keep].astype(np.float32), data["lap"][keep],
+            int((~keep).sum()))
+
+
+def _write_json(path, data):
+    tmp = path.with_name(path.name + ".tmp")
+    tmp.write_text(json.dumps(data, indent=2) + "\n")
+    os.replace(tmp, path)
+
+
+def _plot_losses(history, path):
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    epochs = [h["epoch"] for h in history]
+    fig, ax = plt.subplots(figsize=(6, 4))
+    ax.plot(epochs, [h["train_nll"] for h in history], label="train NLL")
+    ax.plot(epochs, [h["val_nll"] for h in history], label="val NLL (held-out laps)")
+    ax.plot(epochs, [h["train_loss"] for h in history], "--", label="train NLL + regulariser")
+    ax.set_xlabel("epoch")
+    ax.set_ylabel("loss per sample")
+    ax.legend()
+    ax.grid(alpha=0.3)
+    fig.tight_layout()
+    fig.savefig(path, dpi=100)
+    plt.close(fig)
+
+
+def train(dataset_dir, learner="gps", profile="cpu", out_dir="runs/learner", epochs=20,
+          batch_size=64, lr=1e-3, seed=0, val_fraction=0.1, progress=True, **options):
+    """Trains (or resumes training) one learner; returns the metrics dict also written to
+    ``out_dir/metrics.json``. ``dataset_dir`` may also be an opened Dataset. ``options`` are
+    the other TrainConfig fields (length_scale, n_mc, check_frames)."""
+    if learner not in LEARNERS:
+        raise ValueError(f"learner must be one of {LEARNERS}, got {learner!r}")
+    cfg = TrainConfig(learner, profile, epochs, batch_size, lr, seed, val_fraction, **options)
+    set_threads()
+    started = time.perf_counter()
+    out = Path(out_dir)
+    out.mkdir(parents=True, exist_ok=True)
+    dataset = (open_dataset(dataset_dir) if isinstance(dataset_dir, (str, os.PathLike))
+               else dataset_dir)
+    inputs, labels, laps, dropped = _load_data(dataset, learner)
+    train_mask, val_mask, val_laps, rule = split_by_lap(laps, val_fraction)
+    x_train, y_train = inputs[train_mask], labels[train_mask]
+    x_val, y_val = inputs[val_mask], labels[val_mask]
+    n_train = len(x_train)
+    spec = model_spec(learner, profile, image_shape=list(inputs.shape[1:]))  # gps ignores it
+
+    path = out / CHECKPOINT
+    if path.exists():
+        state = load_checkpoint(path, spec)
+        _check_resumable(path, state["train_config"], cfg)
+        model = model_from_checkpoint(state, path)
+        optimizer = torch.optim.Adam(model.parameters(), lr=lr)
+        optimizer.load_state_dict(state["optimizer"])
+        torch.set_rng_state(state["rng"])
+        start_epoch, history = state["epoch"], state["history"]
+        train_seconds = state["train_seconds"]
+    else:
+        torch.manual_seed(seed)
+        model = build_model(spec)
+        model.set_normalization(x_train)
+        optimizer = torch.optim.Adam(model.parameters(), lr=lr)
+        start_epoch, history, train_seconds = 0, [], 0.0
+
+    epoch_bar = tqdm(total=epochs, initial=start_epoch, desc=f"{learner} epochs",
+                     disable=not progress)
+    for epoch in range(start_epoch, epochs):
+        torch.manual_seed(_epoch_seed(seed, epoch))
+        order = torch.randperm(n_train).numpy()
+        sums = np.zeros(3)
+        tick = time.perf_counter()
+        batches = range(0, n_train, batch_size)
+        for start in tqdm(batches, desc=f"epoch {epoch + 1}", leave=False, disable=not progress):
+            index = np.sort(order[start:start + batch_size])  # Sorted: faster uint8 gathers.
+            terms = train_step(model, optimizer, _batch(x_train, index), _batch(y_train, index),
+                               n_train, cfg.length_scale)
+            sums += len(index) * np.array([float(terms.total), float(terms.nll),
+                                           float(terms.regularizer)])
+            if progress:
+                epoch_bar.set_postfix(loss=f"{float(terms.total):.3f}")
+        train_seconds += time.perf_counter() - tick
+        mean_terms = (sums / n_train).tolist()  # Python floats: checkpoints load weights_only.
+        history.append({"epoch": epoch + 1, "train_loss": mean_terms[0],
+                        "train_nll": mean_terms[1], "regularizer": mean_terms[2],
+                        "val_nll": _val_nll(model, x_val, y_val),
+                        "dropout_p": dropout_probabilities(model),
+                        "train_seconds": train_seconds})
+        save_checkpoint(path, model, spec, optimizer=optimizer.state_dict(), epoch=epoch + 1,
+                        rng=torch.get_rng_state(), train_config=dataclasses.asdict(cfg),
+                        history=history, train_seconds=train_seconds)
+        epoch_bar.update(1)
+        epoch_bar.set_postfix(val_nll=f"{history[-1]['val_nll']:.3f}")
+    epoch_bar.close()
+
+    metrics = _final_metrics(model, dataset, cfg, x_val, y_val, spec)
+    samples = n_train * len(history)
+    metrics.update({
+        "train_frames": n_train, "val_frames": int(len(x_val)), "dropped_frames": dropped,
+        "val_laps": val_laps, "val_split": rule, "epochs": len(history),
+        "train_seconds": train_seconds, "samples_per_s": samples / max(train_seconds, 1e-9),
+        "wall_time_s": time.perf_counter() - started,  # This call only (load, train, evaluate).
+        "recovery_steer_std": sorted({s.get("recovery_steer_std") for s in
+                                      dataset.manifest["shards"]} - {None}),
+        "train_config": dataclasses.asdict(cfg), "history": history})
+    _write_json(out / "metrics.json", metrics)
+    _plot_losses(history, out / "loss.png")
+    return metrics
+
+
+def _check_resumable(path, saved, cfg):
+    new = dataclasses.asdict(cfg)
+    changed = {k: (saved.get(k), v) for k, v in new.items() if k != "epochs" and saved.get(k) != v}
+    if changed:
+        raise CheckpointError(
+            f"{path} was trained with other settings ({changed}); use another out_dir, or "
+            "the same settings to resume it")
+
+
+def _final_metrics(model, dataset, cfg, x_val, y_val, spec):
+    """Held-out metrics and the fault/clean steering-variance ratio (seeded)."""
+    torch.manual_seed(_epoch_seed(cfg.seed, 10_000))
+    rng = np.random.default_rng([cfg.seed, 7])
+    prediction = mc_predict_batch(model, x_val, cfg.n_mc)
+    check = rng.permutation(len(x_val))[:cfg.check_frames]
+    run_config = getattr(dataset, "config", None) or dataset.manifest.get("config", {})
+    ratio = variance_ratio(model, cfg.learner, x_val[check], run_config, rng, cfg.n_mc,
+                           clean=prediction[check])
+    return {"learner": cfg.learner, "profile": cfg.profile, "spec": spec,
+            "parameter_count": parameter_count(model), **prediction_metrics(prediction, y_val),
+            "dropout_p": dropout_probabilities(model), "variance_ratio": ratio}

@@ -1,0 +1,73 @@
+import numpy as np
+import torch
+
+from ebnn_drake.learning.concrete_dropout import concrete_layers
+from ebnn_drake.learning.inference import CameraPair, mc_predict, mc_predict_batch
+from ebnn_drake.learning.models import build_model, model_spec
+
+
+def set_p(model, logit):
+    with torch.no_grad():
+        for layer in concrete_layers(model):
+            layer.p_logit.fill_(logit)
+
+
+def gps_model(seed=0):
+    torch.manual_seed(seed)
+    return build_model(model_spec("gps", "tiny"))
+
+
+def test_p_to_zero_gives_zero_epistemic_variance():
+    model = gps_model()
+    set_p(model, -30.0)
+    prediction = mc_predict(model, np.ones(7, np.float32), n_mc=10)
+    assert prediction.mean.shape == (2,)
+    assert np.all(prediction.epistemic < 1e-12)
+    assert np.allclose(prediction.variance, prediction.aleatoric)
+
+
+def test_nonzero_p_gives_epistemic_variance():
+    prediction = mc_predict(gps_model(), np.ones(7, np.float32), n_mc=10)
+    assert np.all(prediction.epistemic > 0)
+
+
+def test_mc_batch_is_one_forward_call_and_matches_numpy_decomposition():
+    model = gps_model()
+    calls = []
+    model.register_forward_hook(lambda m, args, out: calls.append((args[0].shape, out)))
+    x = np.random.default_rng(0).normal(size=7).astype(np.float32)
+    prediction = mc_predict(model, x, n_mc=10)
+    assert len(calls) == 1 and calls[0][0] == (10, 7)
+    means, log_vars = (t.double().numpy() for t in calls[0][1])
+    assert np.allclose(prediction.mean, means.mean(0))
+    epistemic = (means ** 2).mean(0) - means.mean(0) ** 2  # The paper's eq. (3).
+    assert np.allclose(prediction.epistemic, epistemic, atol=1e-12)
+    assert np.allclose(prediction.aleatoric, np.exp(log_vars).mean(0))
+    assert np.allclose(prediction.variance, epistemic + np.exp(log_vars).mean(0))
+
+
+def test_batched_prediction_shapes_and_chunks():
+    model = gps_model()
+    x = np.random.default_rng(1).normal(size=(25, 7)).astype(np.float32)
+    prediction = mc_predict_batch(model, x, n_mc=4, chunk=10)
+    assert prediction.mean.shape == prediction.variance.shape == (25, 2)
+    assert prediction[3].mean.shape == (2,)
+
+
+def test_camera_pair_matches_the_separate_networks():
+    torch.manual_seed(0)
+    left, right = (build_model(model_spec(side, "tiny")) for side in ("left", "right"))
+    rng = np.random.default_rng(0)
+    images = rng.integers(0, 256, size=(2, 64, 128, 3), dtype=np.uint8)
+    for model in (left, right):
+        set_p(model, -30.0)
+    pair = CameraPair(left, right)
+    got = pair.predict(images[0], images[1], n_mc=5)
+    for prediction, model, image in zip(got, (left, right), images):
+        expected = mc_predict(model, image, n_mc=5)
+        assert np.allclose(prediction.mean, expected.mean, atol=1e-5)
+        assert np.allclose(prediction.aleatoric, expected.aleatoric, rtol=1e-4)
+    for model in (left, right):
+        set_p(model, -2.0)
+    noisy = CameraPair(left, right).predict(images[0], images[1], n_mc=5)
+    assert all(np.all(p.epistemic > 0) for p in noisy)  # Masks differ per copy under vmap.

@@ -1,0 +1,108 @@
+import math
+
+import numpy as np
+import pytest
+import torch
+from torch import nn
+
+from ebnn_drake.learning.concrete_dropout import ConcreteDropout, concrete_layers
+from ebnn_drake.learning.loss import dropout_regularizer, heteroscedastic_nll, imitation_loss
+from ebnn_drake.learning.models import (
+    CameraNet, GpsNet, build_model, conv_linear_flops, model_spec, parameter_count)
+
+
+def layer_input(module, x):
+    """What ``module``'s wrapped layer receives (the masked input)."""
+    seen = []
+    handle = module.layer.register_forward_pre_hook(lambda m, args: seen.append(args[0]))
+    module(x)
+    handle.remove()
+    return seen[0]
+
+
+def test_elementwise_masks_differ_across_copies_of_one_input():
+    torch.manual_seed(0)
+    cd = ConcreteDropout(nn.Linear(50, 3))
+    masked = layer_input(cd, torch.ones(10, 50))
+    assert len({tuple(row.tolist()) for row in masked}) == 10
+    # Near-binary masks (t = 0.1): about p = 0.1 of the entries dropped, the rest scaled 1/(1-p).
+    assert 0.03 < float((masked < 0.5).float().mean()) < 0.2
+    assert float(masked.max()) <= 1 / 0.9 + 1e-5
+
+
+def test_spatial_masks_are_per_channel_and_per_sample():
+    torch.manual_seed(0)
+    cd = ConcreteDropout(nn.Conv2d(16, 4, 3, padding=1))
+    assert math.isclose(cd.temperature, 2 / 3)
+    masked = layer_input(cd, torch.ones(10, 16, 5, 7))
+    per_channel = masked[:, :, :1, :1]
+    assert torch.equal(masked, per_channel.expand_as(masked))  # Constant over H and W.
+    assert len({tuple(row.flatten().tolist()) for row in per_channel}) == 10
+
+
+def test_regularizer_matches_hand_computation():
+    layer = nn.Linear(3, 2)
+    with torch.no_grad():
+        layer.weight.copy_(torch.tensor([[1.0, -2.0, 0.5], [0.0, 1.0, 3.0]]))
+        layer.bias.copy_(torch.tensor([0.5, -1.0]))
+    cd = ConcreteDropout(layer, init_p=0.2)
+    squares = 1 + 4 + 0.25 + 0 + 1 + 9 + 0.25 + 1
+    p = 0.2
+    expected = 0.01 * squares / (1 - p) + 0.5 * 3 * (p * math.log(p) + (1 - p) * math.log(1 - p))
+    assert math.isclose(float(cd.regularizer(0.01, 0.5)), expected, rel_tol=1e-5)
+    # The loss uses w_r = l^2 / (2N), d_r = 1 / N (0.5-NLL form).
+    model = nn.Sequential(cd)
+    n, length = 1000, 0.1
+    reg = dropout_regularizer(model, n, length)
+    assert math.isclose(float(reg), float(cd.regularizer(length ** 2 / (2 * n), 1 / n)))
+
+
+def test_heteroscedastic_loss_value_and_gradient_signs():
+    mean = torch.tensor([[0.0, 1.0]], requires_grad=True)
+    log_var = torch.tensor([[0.0, math.log(4.0)]], requires_grad=True)
+    target = torch.tensor([[0.5, 1.0]])
+    loss = heteroscedastic_nll(mean, log_var, target)
+    assert math.isclose(float(loss), 0.5 * (0.25 + 0.0) + 0.5 * (0.0 + math.log(4.0)),
+                        rel_tol=1e-6)
+    loss.backward()
+    assert mean.grad[0, 0] < 0 and mean.grad[0, 1] == 0  # Descent moves the mean to the target.
+    # Error^2 < exp(s): descent lowers s; a large error raises it.
+    assert log_var.grad[0, 0] > 0 and log_var.grad[0, 1] > 0
+    s = torch.zeros(1, 2, requires_grad=True)
+    heteroscedastic_nll(torch.zeros(1, 2), s, torch.full((1, 2), 3.0)).backward()
+    assert (s.grad < 0).all()
+
+
+def test_imitation_loss_adds_the_regularizer():
+    model = GpsNet((8,))
+    mean, log_var = model(torch.zeros(4, 7))
+    terms = imitation_loss(model, mean, log_var, torch.zeros(4, 2), dataset_size=100)
+    assert math.isclose(float(terms.total), float(terms.nll + terms.regularizer), rel_tol=1e-6)
+    assert len(concrete_layers(model)) == 2  # Hidden layer and heads.
+
+
+def test_gps_net_shapes_normalization_and_size():
+    model = build_model(model_spec("gps", "cpu"))
+    assert 0.6e6 < parameter_count(model) < 0.8e6
+    gps = np.random.default_rng(0).normal(size=(100, 7)).astype(np.float32) * 5 + 3
+    model.set_normalization(gps)
+    assert torch.allclose(model.feature_mean[:2], torch.tensor(gps[:, :2].mean(0), dtype=torch.float32),
+                          atol=1e-4)
+    mean, log_var = model(torch.from_numpy(gps))
+    assert mean.shape == log_var.shape == (100, 2)
+
+
+def test_camera_net_layer_structure_and_paper_size():
+    tiny = build_model(model_spec("left", "tiny"))
+    convs = [m for m in tiny.modules() if isinstance(m, nn.Conv2d)]
+    assert len(convs) == 13
+    assert all(isinstance(m, ConcreteDropout) and m.spatial
+               for m in concrete_layers(tiny)[:13])
+    mean, log_var = tiny(torch.zeros(3, 64, 128, 3, dtype=torch.uint8))
+    assert mean.shape == log_var.shape == (3, 2)
+    paper = CameraNet(width=1.0, fc=4096)
+    assert abs(parameter_count(paper) - 30e6) < 0.25 * 30e6
+    conv = sum(p.numel() for m in paper.modules() if isinstance(m, nn.Conv2d)
+               for p in m.parameters())
+    assert conv == pytest.approx(14.7e6, rel=0.01)
+    assert conv_linear_flops(paper, (64, 128, 3)) == pytest.approx(5.1e9, rel=0.02)

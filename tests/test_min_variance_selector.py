@@ -1,0 +1,96 @@
+import numpy as np
+import pytest
+
+from ebnn_drake.config import TICK_S
+from ebnn_drake.systems.min_variance_selector import (FAIL_SAFE, MinVarianceSelector,
+                                                      SelectorConfig)
+
+NAMES = ("gps", "left", "right")
+U = {"gps": [0.1, 0.3], "left": [0.2, 0.4], "right": [-0.3, 0.5]}
+
+
+def make(variances, u=U, **config):
+    selector = MinVarianceSelector(NAMES, SelectorConfig(**config))
+    context = selector.CreateDefaultContext()
+    set_inputs(selector, context, variances, u)
+    return selector, context
+
+
+def set_inputs(selector, context, variances, u=U):
+    for name in NAMES:
+        selector.GetInputPort(f"{name}_u").FixValue(context, u[name])
+        selector.GetInputPort(f"{name}_variance").FixValue(context, variances[name])
+
+
+def outputs(selector, context):
+    return (selector.GetOutputPort("control").Eval(context).tolist(),
+            int(selector.GetOutputPort("selected").Eval(context)[0]))
+
+
+def test_min_variance_drives_with_the_least_steering_variance():
+    selector, context = make({"gps": [0.5, 0.0], "left": [0.1, 9.0], "right": [0.2, 0.0]})
+    assert outputs(selector, context) == (U["left"], 1)
+    selector, context = make({"gps": [0.5, 0.0], "left": [0.1, 9.0], "right": [0.2, 0.0]},
+                             rank_by="sum")
+    assert outputs(selector, context) == (U["right"], 2)
+
+
+@pytest.mark.parametrize("bad", [np.nan, np.inf])
+def test_non_finite_learner_is_never_selected(bad):
+    selector, context = make({"gps": [bad, 0.0], "left": [0.3, 0.1], "right": [0.2, 0.1]})
+    assert outputs(selector, context)[1] == 2
+    u = {**U, "right": [bad, 0.5]}
+    selector, context = make({"gps": [0.5, 0.0], "left": [0.3, 0.1], "right": [0.2, 0.1]}, u)
+    assert outputs(selector, context)[1] == 1  # A NaN mean with a small variance: skipped.
+
+
+def test_ties_go_to_the_lower_index():
+    selector, context = make({"gps": [0.2, 0.0], "left": [0.1, 0.0], "right": [0.1, 0.0]})
+    assert outputs(selector, context)[1] == 1
+
+
+def test_inverse_variance_is_the_weighted_mean():
+    var = {"gps": [1.0, 1.0], "left": [1.0, 2.0], "right": [2.0, 4.0]}
+    selector, context = make(var, strategy="inverse_variance")
+    control, selected = outputs(selector, context)
+    w = 1.0 / np.array([var[n] for n in NAMES])
+    expected = (w * np.array([U[n] for n in NAMES])).sum(0) / w.sum(0)
+    np.testing.assert_allclose(control, expected)
+    assert selected == 0
+
+
+def test_fail_safe_stops_when_every_learner_is_unsure():
+    selector, context = make({"gps": [5.0, 0], "left": [np.nan, 0], "right": [3.0, 0]},
+                             fail_safe_variance=1.0)
+    assert outputs(selector, context) == ([0.0, -0.5], FAIL_SAFE)
+
+
+def tick(selector, context, variances):
+    set_inputs(selector, context, variances)
+    selected = outputs(selector, context)[1]
+    context.SetDiscreteState(selector.EvalUniquePeriodicDiscreteUpdate(context).value())
+    context.SetTime(context.get_time() + TICK_S)
+    return selected
+
+
+def test_hysteresis_needs_a_margin_or_a_dwell_time():
+    selector = MinVarianceSelector(NAMES, SelectorConfig(strategy="hysteresis", margin=0.3,
+                                                         dwell_s=0.2))
+    context = selector.CreateDefaultContext()
+    gps_best = {"gps": [0.10, 0], "left": [0.5, 0], "right": [0.5, 0]}
+    left_slightly = {"gps": [0.10, 0], "left": [0.09, 0], "right": [0.5, 0]}
+    left_much = {"gps": [0.10, 0], "left": [0.05, 0], "right": [0.5, 0]}
+    assert tick(selector, context, gps_best) == 0
+    # 10% better: stays with GPS until left has been better for the 0.2 s dwell (4 ticks).
+    assert [tick(selector, context, left_slightly) for _ in range(5)] == [0, 0, 0, 1, 1]
+    assert tick(selector, context, gps_best) == 0  # GPS beats left by > 30%: switch back.
+    assert tick(selector, context, left_much) == 1   # 50% better: switch at once.
+    # Plain min_variance switches on the first tick.
+    plain = MinVarianceSelector(NAMES)
+    plain_context = plain.CreateDefaultContext()
+    assert [tick(plain, plain_context, v) for v in (gps_best, left_slightly)] == [0, 1]
+
+
+def test_unknown_strategy():
+    with pytest.raises(ValueError, match="unknown selector"):
+        MinVarianceSelector(NAMES, SelectorConfig(strategy="vote"))
