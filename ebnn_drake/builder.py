@@ -17,11 +17,13 @@ from pydrake.systems.primitives import LogVectorOutput
 
 from ebnn_drake.config import TICK_S
 from ebnn_drake.faults import SENSORS, load_scenario
+from ebnn_drake.systems.bnn_policy import BnnPolicy
 from ebnn_drake.systems.camera_sensor import CameraSensor
 from ebnn_drake.systems.fault_schedule import FaultSchedule
 from ebnn_drake.systems.gps_sensor import GpsSensor
 from ebnn_drake.systems.image_log_sink import ImageLogSink
 from ebnn_drake.systems.lap_monitor import LapMonitor
+from ebnn_drake.systems.min_variance_selector import MinVarianceSelector
 from ebnn_drake.systems.mpc_ddp_expert import MpcDdpExpert
 from ebnn_drake.systems.vehicle_geometry import VehicleGeometry
 from ebnn_drake.systems.vehicle_plant import VehiclePlant
@@ -153,3 +155,30 @@ def add_logs(builder, world, controls, keep_images=False, on_images=None):
     for side, camera in world.cameras.items():
         builder.Connect(camera.GetOutputPort("image"), images.GetInputPort(side))
     return Logs(vectors, tuple(controls), images)
+
+
+def observation_port(world, learner):
+    """The sensor output a learner reads: GPS vector or a camera image."""
+    return world.gps.GetOutputPort("gps") if learner == "gps" else \
+        world.cameras[learner].GetOutputPort("image")
+
+
+def add_policy(builder, world, learner, model, n_mc=10):
+    """A BnnPolicy named after its learner, reading its sensor."""
+    policy = builder.AddNamedSystem(f"{learner}_policy", BnnPolicy(model, n_mc))
+    builder.Connect(observation_port(world, learner), policy.GetInputPort("observation"))
+    return policy
+
+
+def add_ensemble(builder, world, models, selector_config=None, n_mc=10):
+    """One BnnPolicy per learner in `models` (dict learner -> model) feeding a
+    MinVarianceSelector; returns (policies dict, selector)."""
+    policies = {learner: add_policy(builder, world, learner, model, n_mc)
+                for learner, model in models.items()}
+    selector = builder.AddNamedSystem(
+        "selector", MinVarianceSelector(list(policies), selector_config))
+    for learner, policy in policies.items():
+        builder.Connect(policy.GetOutputPort("u"), selector.GetInputPort(f"{learner}_u"))
+        builder.Connect(policy.GetOutputPort("variance"),
+                        selector.GetInputPort(f"{learner}_variance"))
+    return policies, selector

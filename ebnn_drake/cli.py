@@ -6,18 +6,23 @@ import sys
 
 from ebnn_drake.config import ConfigError, load_config
 from ebnn_drake.faults import ScenarioError
+from ebnn_drake.learning.checkpoint import CheckpointError
 from ebnn_drake.learning.dataset import DatasetError
 from ebnn_drake.run import DriveError
 
 
 def _drive(args):
-    from ebnn_drake.run import CONTROLLERS, drive
+    from ebnn_drake.run import drive
+    from ebnn_drake.systems.min_variance_selector import SelectorConfig
 
-    if args.controller not in CONTROLLERS:
-        raise ConfigError(f"unknown controller {args.controller!r}; choose from {CONTROLLERS}")
     config = load_config(args.config)
+    try:
+        selector = SelectorConfig(strategy=args.selector).validate()
+    except ValueError as e:
+        raise ConfigError(str(e)) from None
     summary = drive(config, args.controller, args.laps, args.scenario, args.out,
-                    live=args.meshcat, replay=not args.no_replay)
+                    models_dir=args.models, selector_config=selector, live=args.meshcat,
+                    replay=not args.no_replay)
     keys = ("laps_completed", "crashed", "mean_speed_mps", "rms_lateral_error_m",
             "realtime_factor")
     print(json.dumps({k: summary[k] for k in keys}))
@@ -58,7 +63,11 @@ def make_parser():
     commands = parser.add_subparsers(dest="command", required=True)
 
     drive = commands.add_parser("drive", help="drive laps with a controller and write results")
-    drive.add_argument("--controller", default="expert")
+    drive.add_argument("--controller", default="expert",
+                       help="expert, gps, left, right or ensemble")
+    drive.add_argument("--models", help="trained learners (ebnn-drake train --out DIR)")
+    drive.add_argument("--selector", default="min_variance",
+                       help="ensemble rule: min_variance, inverse_variance or hysteresis")
     drive.add_argument("--laps", type=_positive_int, default=10)
     drive.add_argument("--scenario", default="clean",
                        help="a built-in scenario name (clean, paper, gps_after_4, ...) or a YAML")
@@ -93,7 +102,7 @@ def main(argv=None):
     args = make_parser().parse_args(argv)
     try:
         return args.run(args)
-    except (ConfigError, ScenarioError, DatasetError) as e:
+    except (ConfigError, ScenarioError, DatasetError, CheckpointError) as e:
         print(f"ebnn-drake: error: {e}", file=sys.stderr)
         return 2
     except DriveError as e:

@@ -17,12 +17,14 @@ from pydrake.systems.framework import DiagramBuilder
 from tqdm import tqdm
 
 from ebnn_drake import builder as b
-from ebnn_drake.config import TICK_S
+from ebnn_drake.config import TICK_S, ConfigError
+from ebnn_drake.systems.bnn_policy import OUTPUTS
 from ebnn_drake.plots import plot_trajectory
 from ebnn_drake.systems.vehicle_plant import NonFiniteControlError
 from ebnn_drake.track import unwrap_progress
 
-CONTROLLERS = ("expert",)
+LEARNERS = ("gps", "left", "right")
+CONTROLLERS = ("expert", *LEARNERS, "ensemble")
 
 
 class DriveError(RuntimeError):
@@ -162,19 +164,51 @@ def finish(out_dir, logs, run, world, controller, laps, meshcat=None, **extra):
     return summary
 
 
+def load_models(models_dir, learners):
+    """{learner: model} from ``models_dir/<learner>/checkpoint.pt`` (see ebnn-drake train)."""
+    from ebnn_drake.learning.checkpoint import load_policy
+    if models_dir is None:
+        raise ConfigError("a learner controller needs --models DIR (the output of "
+                          "`ebnn-drake train --learner all --out DIR`)")
+    return {learner: load_policy(Path(models_dir) / learner / "checkpoint.pt")
+            for learner in learners}
+
+
+def add_controller(builder, world, controller, models_dir=None, selector_config=None, n_mc=10):
+    """Adds the named controller and connects it to the plant. Returns (the held outputs to
+    log, dict name -> port, with "control" the one driving the plant; the main system)."""
+    if controller not in CONTROLLERS:
+        raise ConfigError(f"unknown controller {controller!r}; choose from {CONTROLLERS}")
+    if controller == "expert":
+        system = b.add_expert(builder, world)
+        logged = {"control": system.GetOutputPort("control")}
+    elif controller == "ensemble":
+        policies, system = b.add_ensemble(builder, world, load_models(models_dir, LEARNERS),
+                                          selector_config, n_mc)
+        logged = {"control": system.GetOutputPort("control"),
+                  "selected": system.GetOutputPort("selected")}
+        for learner, policy in policies.items():
+            logged.update({f"{learner}_{name}": policy.GetOutputPort(name) for name in OUTPUTS})
+    else:
+        model = load_models(models_dir, [controller])[controller]
+        system = b.add_policy(builder, world, controller, model, n_mc)
+        logged = {"control": system.GetOutputPort("u"),
+                  **{f"{controller}_{name}": system.GetOutputPort(name) for name in OUTPUTS}}
+    b.connect_controller(builder, world, logged["control"])
+    return logged, system
+
+
 def drive(config, controller="expert", laps=10, scenario="clean", out_dir="runs/drive",
-          live=False, progress=True, replay=True, return_solve_times=False):
+          models_dir=None, selector_config=None, live=False, progress=True, replay=True,
+          return_solve_times=False):
     """Builds the world plus a controller, drives `laps`, writes the results; returns summary.
 
     `live` paces the simulation in real time for watching in Meshcat (URL printed).
     """
-    if controller not in CONTROLLERS:
-        raise ValueError(f"unknown controller {controller!r}; choose from {CONTROLLERS}")
     builder = DiagramBuilder()
     world = b.add_world(builder, config, scenario)
-    expert = b.add_expert(builder, world)
-    b.connect_controller(builder, world, expert.GetOutputPort("control"))
-    logs = b.add_logs(builder, world, {"control": expert.GetOutputPort("control")})
+    logged, system = add_controller(builder, world, controller, models_dir, selector_config)
+    logs = b.add_logs(builder, world, logged)
     meshcat = StartMeshcat() if (replay or live) else None
     if meshcat is not None:
         b.add_meshcat(builder, world, meshcat)
@@ -183,6 +217,8 @@ def drive(config, controller="expert", laps=10, scenario="clean", out_dir="runs/
     diagram = builder.Build()
     run = simulate(diagram, world, laps, meshcat=meshcat, realtime_rate=1.0 if live else 0.0,
                    progress=progress)
+    solve_ms = list(getattr(system, "solve_times_ms", []))
+    extra = {"expert_solve_ms_p50": float(np.median(solve_ms))} if solve_ms else {}
     summary = finish(out_dir, logs, run, world, controller, laps, meshcat if replay else None,
-                     expert_solve_ms_p50=float(np.median(expert.solve_times_ms)))
-    return (summary, list(expert.solve_times_ms)) if return_solve_times else summary
+                     **extra)
+    return (summary, solve_ms) if return_solve_times else summary

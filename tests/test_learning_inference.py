@@ -2,7 +2,7 @@ import numpy as np
 import torch
 
 from ebnn_drake.learning.concrete_dropout import concrete_layers
-from ebnn_drake.learning.inference import CameraPair, mc_predict, mc_predict_batch
+from ebnn_drake.learning.inference import mc_predict, mc_predict_batch
 from ebnn_drake.learning.models import build_model, model_spec
 
 
@@ -52,22 +52,3 @@ def test_batched_prediction_shapes_and_chunks():
     prediction = mc_predict_batch(model, x, n_mc=4, chunk=10)
     assert prediction.mean.shape == prediction.variance.shape == (25, 2)
     assert prediction[3].mean.shape == (2,)
-
-
-def test_camera_pair_matches_the_separate_networks():
-    torch.manual_seed(0)
-    left, right = (build_model(model_spec(side, "tiny")) for side in ("left", "right"))
-    rng = np.random.default_rng(0)
-    images = rng.integers(0, 256, size=(2, 64, 128, 3), dtype=np.uint8)
-    for model in (left, right):
-        set_p(model, -30.0)
-    pair = CameraPair(left, right)
-    got = pair.predict(images[0], images[1], n_mc=5)
-    for prediction, model, image in zip(got, (left, right), images):
-        expected = mc_predict(model, image, n_mc=5)
-        assert np.allclose(prediction.mean, expected.mean, atol=1e-5)
-        assert np.allclose(prediction.aleatoric, expected.aleatoric, rtol=1e-4)
-    for model in (left, right):
-        set_p(model, -2.0)
-    noisy = CameraPair(left, right).predict(images[0], images[1], n_mc=5)
-    assert all(np.all(p.epistemic > 0) for p in noisy)  # Masks differ per copy under vmap.

@@ -8,14 +8,22 @@ from torch import nn
 from ebnn_drake.learning.concrete_dropout import ConcreteDropout, concrete_layers
 from ebnn_drake.learning.loss import dropout_regularizer, heteroscedastic_nll, imitation_loss
 from ebnn_drake.learning.models import (
-    CameraNet, GpsNet, build_model, conv_linear_flops, model_spec, parameter_count)
+    CameraNet,
+    GpsNet,
+    build_model,
+    conv_linear_flops,
+    model_spec,
+    parameter_count,
+)
+from ebnn_drake.track import OvalTrack
 
 
 def layer_input(module, x):
     """What ``module``'s wrapped layer receives (the masked input)."""
     seen = []
     handle = module.layer.register_forward_pre_hook(lambda m, args: seen.append(args[0]))
-    module(x)
+    with torch.no_grad():
+        module(x)
     handle.remove()
     return seen[0]
 
@@ -49,12 +57,12 @@ def test_regularizer_matches_hand_computation():
     squares = 1 + 4 + 0.25 + 0 + 1 + 9 + 0.25 + 1
     p = 0.2
     expected = 0.01 * squares / (1 - p) + 0.5 * 3 * (p * math.log(p) + (1 - p) * math.log(1 - p))
-    assert math.isclose(float(cd.regularizer(0.01, 0.5)), expected, rel_tol=1e-5)
+    assert math.isclose(cd.regularizer(0.01, 0.5).item(), expected, rel_tol=1e-5)
     # The loss uses w_r = l^2 / (2N), d_r = 1 / N (0.5-NLL form).
     model = nn.Sequential(cd)
     n, length = 1000, 0.1
     reg = dropout_regularizer(model, n, length)
-    assert math.isclose(float(reg), float(cd.regularizer(length ** 2 / (2 * n), 1 / n)))
+    assert math.isclose(reg.item(), cd.regularizer(length ** 2 / (2 * n), 1 / n).item())
 
 
 def test_heteroscedastic_loss_value_and_gradient_signs():
@@ -62,7 +70,7 @@ def test_heteroscedastic_loss_value_and_gradient_signs():
     log_var = torch.tensor([[0.0, math.log(4.0)]], requires_grad=True)
     target = torch.tensor([[0.5, 1.0]])
     loss = heteroscedastic_nll(mean, log_var, target)
-    assert math.isclose(float(loss), 0.5 * (0.25 + 0.0) + 0.5 * (0.0 + math.log(4.0)),
+    assert math.isclose(loss.item(), 0.5 * (0.25 + 0.0) + 0.5 * (0.0 + math.log(4.0)),
                         rel_tol=1e-6)
     loss.backward()
     assert mean.grad[0, 0] < 0 and mean.grad[0, 1] == 0  # Descent moves the mean to the target.
@@ -77,7 +85,7 @@ def test_imitation_loss_adds_the_regularizer():
     model = GpsNet((8,))
     mean, log_var = model(torch.zeros(4, 7))
     terms = imitation_loss(model, mean, log_var, torch.zeros(4, 2), dataset_size=100)
-    assert math.isclose(float(terms.total), float(terms.nll + terms.regularizer), rel_tol=1e-6)
+    assert math.isclose(terms.total.item(), (terms.nll + terms.regularizer).item(), rel_tol=1e-6)
     assert len(concrete_layers(model)) == 2  # Hidden layer and heads.
 
 
@@ -90,6 +98,20 @@ def test_gps_net_shapes_normalization_and_size():
                           atol=1e-4)
     mean, log_var = model(torch.from_numpy(gps))
     assert mean.shape == log_var.shape == (100, 2)
+
+
+def test_gps_track_features_match_the_track_projection():
+    track = OvalTrack()
+    model = GpsNet((8,), {"straight_length_m": 15.0, "radius_m": 6.0})
+    rng = np.random.default_rng(0)
+    gps = np.zeros((50, 7))
+    gps[:, :2] = rng.uniform(-15, 15, (50, 2))
+    gps[:, 2] = rng.uniform(-7, 7, 50)
+    _, lateral, heading_error = track.frenet(gps)
+    f = model.features(torch.from_numpy(gps)).numpy()
+    assert f.shape == (50, 11)
+    assert np.allclose(f[:, 8], lateral)
+    assert np.allclose(np.arctan2(f[:, 9], f[:, 10]), heading_error)
 
 
 def test_camera_net_layer_structure_and_paper_size():

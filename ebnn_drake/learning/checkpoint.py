@@ -9,6 +9,7 @@ leaves either the previous or the new checkpoint, never a torn one.
 """
 
 import os
+import pickle
 from pathlib import Path
 
 import torch
@@ -48,7 +49,7 @@ def load_checkpoint(path, expected_spec=None):
                               "(ebnn_drake.learning.train.train) or pass the right path")
     try:
         state = torch.load(path, map_location="cpu", weights_only=True)
-    except Exception as e:  # torch raises several types for a truncated or foreign file.
+    except (RuntimeError, EOFError, OSError, ValueError, pickle.UnpicklingError) as e:
         raise CheckpointError(f"checkpoint {path} is corrupt or truncated ({type(e).__name__}: "
                               f"{e}); delete it to retrain, or restore a good copy") from None
     missing = [key for key in REQUIRED if not isinstance(state, dict) or key not in state]

@@ -22,9 +22,14 @@ class ConcreteDropout(nn.Module):
     ``nn.Conv2d``: spatial dropout, one mask value per input channel per sample (temperature
     2/3). Every sample in the batch draws its own mask, so the copies of an input repeated
     n_MC times in one batch are independent MC samples.
+
+    ``min_p`` > 0 constrains p = min_p + (1 - min_p) * sigmoid(p_logit) (0: plain Concrete
+    Dropout). With tens of thousands of near-deterministic expert labels the learned p of
+    the hidden layers keeps falling towards 0 (the dropout regulariser scales with 1/N), and
+    with it the epistemic variance on inputs unlike the training data.
     """
 
-    def __init__(self, layer, init_p=0.1, temperature=None):
+    def __init__(self, layer, init_p=0.1, temperature=None, min_p=0.0):
         super().__init__()
         if not isinstance(layer, (nn.Linear, nn.Conv2d)):
             raise TypeError(f"ConcreteDropout wraps nn.Linear or nn.Conv2d, got {type(layer)}")
@@ -33,12 +38,16 @@ class ConcreteDropout(nn.Module):
         self.input_features = layer.in_channels if self.spatial else layer.in_features
         self.temperature = temperature or (
             SPATIAL_TEMPERATURE if self.spatial else ELEMENTWISE_TEMPERATURE)
-        self.p_logit = nn.Parameter(torch.tensor(math.log(init_p) - math.log(1.0 - init_p)))
+        if not 0.0 <= min_p < init_p < 1.0:
+            raise ValueError(f"need 0 <= min_p < init_p < 1, got {min_p}, {init_p}")
+        self.min_p = float(min_p)
+        q = (init_p - min_p) / (1.0 - min_p)
+        self.p_logit = nn.Parameter(torch.tensor(math.log(q) - math.log(1.0 - q)))
 
     @property
     def p(self):
         """The current dropout probability (a 0-d tensor)."""
-        return torch.sigmoid(self.p_logit)
+        return self.min_p + (1.0 - self.min_p) * torch.sigmoid(self.p_logit)
 
     def forward(self, x):
         p = self.p
@@ -64,4 +73,4 @@ def concrete_layers(model):
 
 def dropout_probabilities(model):
     """The learned p of every ConcreteDropout layer of ``model`` (a list of floats)."""
-    return [float(m.p) for m in concrete_layers(model)]
+    return [m.p.item() for m in concrete_layers(model)]

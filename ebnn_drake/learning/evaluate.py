@@ -60,7 +60,7 @@ def variance_ratio(model, learner, inputs, run_config, rng, n_mc=10, clean=None)
     clean = clean or mc_predict_batch(model, inputs, n_mc)
     faulted = mc_predict_batch(model, corrupt(learner, inputs, run_config, rng), n_mc)
     fault = "gps_jump" if learner == "gps" else "gray_bars"
-    result = {"fault": fault, "frames": int(len(inputs))}
+    result = {"fault": fault, "frames": len(inputs)}
     for name in ("variance", "epistemic", "aleatoric"):
         c = float(np.median(getattr(clean, name)[:, 0]))
         f = float(np.median(getattr(faulted, name)[:, 0]))

@@ -4,15 +4,16 @@ outputs into a control and its predictive variance.
 The input is repeated n_MC times in ONE batch and passed through the network once; every copy
 draws its own dropout masks. u = mean of the sampled means (eq. 4); epistemic = their variance
 (1/K form, eq. 3); aleatoric = mean of exp(s); variance = epistemic + aleatoric.
+
+The two camera networks are called one after the other: one vmapped call over stacked
+parameters (torch.func) was measured slower on 2 CPU cores (benchmarks/learning.py compares).
 """
 
-import copy
 import os
 from dataclasses import dataclass
 
 import numpy as np
 import torch
-from torch.func import functional_call, stack_module_state, vmap
 
 DEFAULT_N_MC = 10
 
@@ -69,26 +70,3 @@ def mc_predict_batch(model, x, n_mc=DEFAULT_N_MC, chunk=256):
 def mc_predict(model, x, n_mc=DEFAULT_N_MC):
     """Prediction (arrays (2,)) for ONE observation ``x`` (e.g. (7,) GPS or (64, 128, 3) image)."""
     return mc_predict_batch(model, _as_batch(x)[None], n_mc)[0]
-
-
-class CameraPair:
-    """The left and right camera networks evaluated as one vmapped call (same architecture,
-    stacked parameters, independent dropout masks per network and per MC copy)."""
-
-    def __init__(self, left, right):
-        self.params, self.buffers = stack_module_state([left, right])
-        base = copy.deepcopy(left).to("meta")
-
-        def one(params, buffers, x):
-            return functional_call(base, (params, buffers), (x,))
-
-        self._forward = vmap(one, randomness="different")
-
-    def predict(self, left_image, right_image, n_mc=DEFAULT_N_MC):
-        """(left Prediction, right Prediction) for one image per camera, shapes (2,)."""
-        x = torch.stack([_as_batch(left_image), _as_batch(right_image)])
-        with torch.inference_mode():
-            mean, log_var = self._forward(self.params, self.buffers,
-                                          x[:, None].expand(2, n_mc, *x.shape[1:]))
-        both = moments(mean, log_var)  # The network axis plays the batch axis here.
-        return both[0], both[1]

@@ -6,6 +6,8 @@ set from the training data, so a checkpoint is self-contained.
 An architecture is a plain dict (a "spec", see :func:`model_spec`), stored in checkpoints.
 """
 
+import itertools
+import math
 
 import numpy as np
 import torch
@@ -15,6 +17,7 @@ from ebnn_drake.learning.concrete_dropout import ConcreteDropout
 
 LEARNERS = ("gps", "left", "right")
 GPS_FEATURES = 8  # [p_x, p_y, sin yaw, cos yaw, roll, V_x, V_y, yaw_rate]
+TRACK_FEATURES = 3  # [lateral error, sin heading error, cos heading error]
 OUTPUTS = 2       # [steer, throttle]
 VGG16_BLOCKS = (2, 2, 3, 3, 3)
 VGG16_WIDTHS = (64, 128, 256, 512, 512)
@@ -29,25 +32,30 @@ PROFILES = {
 }
 
 
-def model_spec(learner, profile="cpu", image_shape=IMAGE_SHAPE):
-    """The architecture dict of a learner ("gps", "left" or "right") in a named profile."""
+def model_spec(learner, profile="cpu", image_shape=IMAGE_SHAPE, track=None, min_p=0.0):
+    """The architecture dict of a learner ("gps", "left" or "right") in a named profile.
+    ``track`` (a TrackConfig as a dict) adds the GPS network's track-relative features;
+    ``min_p`` is the dropout probability floor of every layer (see ConcreteDropout)."""
     if learner not in LEARNERS:
         raise ValueError(f"learner must be one of {LEARNERS}, got {learner!r}")
     if profile not in PROFILES:
         raise ValueError(f"profile must be one of {sorted(PROFILES)}, got {profile!r}")
     p = PROFILES[profile]
     if learner == "gps":
-        return {"kind": "gps", "profile": profile, "hidden": list(p["gps_hidden"])}
+        oval = {k: float(track[k]) for k in ("straight_length_m", "radius_m")} if track else None
+        return {"kind": "gps", "profile": profile, "hidden": list(p["gps_hidden"]), "track": oval,
+                "min_p": min_p}
     return {"kind": "camera", "profile": profile, "width": p["camera_width"],
-            "fc": p["camera_fc"], "image_shape": list(image_shape)}
+            "fc": p["camera_fc"], "image_shape": list(image_shape), "min_p": min_p}
 
 
 def build_model(spec):
     """A freshly initialised model for an architecture dict."""
     if spec["kind"] == "gps":
-        return GpsNet(spec["hidden"])
+        return GpsNet(spec["hidden"], spec.get("track"), spec.get("min_p", 0.0))
     if spec["kind"] == "camera":
-        return CameraNet(spec["width"], spec["fc"], tuple(spec["image_shape"]))
+        return CameraNet(spec["width"], spec["fc"], tuple(spec["image_shape"]),
+                         spec.get("min_p", 0.0))
     raise ValueError(f"unknown model kind {spec['kind']!r}")
 
 
@@ -56,20 +64,20 @@ def parameter_count(model):
     return sum(p.numel() for p in model.parameters() if p.requires_grad)
 
 
-def _fc_stack(sizes):
+def _fc_stack(sizes, min_p):
     """Concrete-dropout Linear + ReLU layers through ``sizes``."""
     layers = []
-    for n_in, n_out in zip(sizes[:-1], sizes[1:]):
-        layers += [ConcreteDropout(nn.Linear(n_in, n_out)), nn.ReLU()]
+    for n_in, n_out in itertools.pairwise(sizes):
+        layers += [ConcreteDropout(nn.Linear(n_in, n_out), min_p=min_p), nn.ReLU()]
     return layers
 
 
 class _Heads(nn.Module):
     """One Concrete-dropout Linear to [mean (2), log-variance s (2)]."""
 
-    def __init__(self, n_in):
+    def __init__(self, n_in, min_p):
         super().__init__()
-        self.out = ConcreteDropout(nn.Linear(n_in, 2 * OUTPUTS))
+        self.out = ConcreteDropout(nn.Linear(n_in, 2 * OUTPUTS), min_p=min_p)
 
     def forward(self, h):
         y = self.out(h)
@@ -77,27 +85,43 @@ class _Heads(nn.Module):
 
 
 class GpsNet(nn.Module):
-    """FC policy on the measured GPS 7-vector; ``forward(gps (N, 7))`` → (mean, s), each (N, 2)."""
+    """FC policy on the measured GPS 7-vector; ``forward(gps (N, 7))`` → (mean, s), each (N, 2).
 
-    def __init__(self, hidden=(1024, 512, 256, 128)):
+    Features: [p_x, p_y, sin yaw, cos yaw, roll, V_x, V_y, yaw_rate], and with ``track`` (the
+    oval's ``{"straight_length_m", "radius_m"}``) also the track-relative [lateral error,
+    sin, cos of heading error]. Each is standardised with the training mean/std. The track
+    features matter for the uncertainty: normalised by the global spread of positions (~9 m
+    and 5 m) a GPS jump 1-6 m off the track is well inside the input range, but its lateral
+    error is 10+ standard deviations out, where the dropout sub-networks disagree.
+    """
+
+    def __init__(self, hidden=(1024, 512, 256, 128), track=None, min_p=0.0):
         super().__init__()
-        self.register_buffer("feature_mean", torch.zeros(GPS_FEATURES))
-        self.register_buffer("feature_std", torch.ones(GPS_FEATURES))
-        self.body = nn.Sequential(*_fc_stack([GPS_FEATURES, *hidden]))
-        self.heads = _Heads(hidden[-1])
+        self.track = dict(track) if track else None
+        n_features = GPS_FEATURES + (TRACK_FEATURES if track else 0)
+        self.register_buffer("feature_mean", torch.zeros(n_features))
+        self.register_buffer("feature_std", torch.ones(n_features))
+        self.body = nn.Sequential(*_fc_stack([n_features, *hidden], min_p))
+        self.heads = _Heads(hidden[-1], min_p)
 
-    @staticmethod
-    def features(gps):
-        """(N, 7) GPS → (N, 8) with yaw as sin/cos (works on torch tensors and numpy)."""
-        lib = torch if isinstance(gps, torch.Tensor) else np
+    def features(self, gps):
+        """(N, 7) GPS tensor → (N, 8 or 11) unnormalised features."""
         yaw = gps[:, 2:3]
-        return lib.concatenate([gps[:, :2], lib.sin(yaw), lib.cos(yaw), gps[:, 3:]], 1)
+        parts = [gps[:, :2], torch.sin(yaw), torch.cos(yaw), gps[:, 3:]]
+        if self.track:
+            # OvalTrack.project in torch: offset from the oval's core segment.
+            half = 0.5 * self.track["straight_length_m"]
+            dx, dy = gps[:, 0:1] - gps[:, 0:1].clamp(-half, half), gps[:, 1:2]
+            lateral = self.track["radius_m"] - torch.hypot(dx, dy)
+            heading_error = yaw - torch.atan2(dy, dx) - 0.5 * math.pi
+            parts += [lateral, torch.sin(heading_error), torch.cos(heading_error)]
+        return torch.cat(parts, 1)
 
     def set_normalization(self, gps):
         """Sets the feature mean/std from training GPS samples (N, 7)."""
-        f = self.features(np.asarray(gps, dtype=np.float64))
-        self.feature_mean.copy_(torch.as_tensor(f.mean(0)))
-        self.feature_std.copy_(torch.as_tensor(np.maximum(f.std(0), 1e-3)))
+        f = self.features(torch.as_tensor(np.asarray(gps), dtype=torch.float64))
+        self.feature_mean.copy_(f.mean(0))
+        self.feature_std.copy_(f.std(0).clamp(min=1e-3))
 
     def forward(self, gps):
         x = (self.features(gps.float()) - self.feature_mean) / self.feature_std
@@ -112,7 +136,7 @@ class CameraNet(nn.Module):
     (4096 in the paper profile).
     """
 
-    def __init__(self, width=1.0, fc=4096, image_shape=IMAGE_SHAPE):
+    def __init__(self, width=1.0, fc=4096, image_shape=IMAGE_SHAPE, min_p=0.0):
         super().__init__()
         height, img_width, channels = image_shape
         self.register_buffer("pixel_mean", torch.full((1, channels, 1, 1), 127.5))
@@ -121,14 +145,15 @@ class CameraNet(nn.Module):
         for repeats, base in zip(VGG16_BLOCKS, VGG16_WIDTHS):
             c_out = max(1, round(base * width))
             for _ in range(repeats):
-                layers += [ConcreteDropout(nn.Conv2d(c_in, c_out, 3, padding=1)), nn.ReLU()]
+                conv = nn.Conv2d(c_in, c_out, 3, padding=1)
+                layers += [ConcreteDropout(conv, min_p=min_p), nn.ReLU()]
                 c_in = c_out
             layers.append(nn.MaxPool2d(2))
         self.features = nn.Sequential(*layers)
         pooled = 2 ** len(VGG16_BLOCKS)
         flat = c_in * (height // pooled) * (img_width // pooled)
-        self.classifier = nn.Sequential(nn.Flatten(), *_fc_stack([flat, fc]))
-        self.heads = _Heads(fc)
+        self.classifier = nn.Sequential(nn.Flatten(), *_fc_stack([flat, fc], min_p))
+        self.heads = _Heads(fc, min_p)
 
     def set_normalization(self, images):
         """Sets the per-channel pixel mean/std from training images (N, H, W, 3) uint8."""

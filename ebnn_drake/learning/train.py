@@ -7,7 +7,7 @@ epoch is redone from its start. Each epoch's shuffling and dropout masks come fr
 derived from (seed, epoch), so a resumed run gives the same weights as an uninterrupted one
 (on the same machine and thread count).
 
-Validation holds out whole laps: every k-th lap by global lap index, k = round(1/val_fraction).
+Validation holds out whole laps (a fixed random choice, the same for every learner).
 """
 
 import dataclasses
@@ -22,7 +22,11 @@ import torch
 from tqdm import tqdm
 
 from ebnn_drake.learning.checkpoint import (
-    CheckpointError, load_checkpoint, model_from_checkpoint, save_checkpoint)
+    CheckpointError,
+    load_checkpoint,
+    model_from_checkpoint,
+    save_checkpoint,
+)
 from ebnn_drake.learning.concrete_dropout import dropout_probabilities
 from ebnn_drake.learning.dataset import open_dataset
 from ebnn_drake.learning.evaluate import prediction_metrics, variance_ratio
@@ -31,6 +35,7 @@ from ebnn_drake.learning.loss import DEFAULT_LENGTH_SCALE, heteroscedastic_nll, 
 from ebnn_drake.learning.models import LEARNERS, build_model, model_spec, parameter_count
 
 CHECKPOINT = "checkpoint.pt"
+VAL_SPLIT_SEED = 0
 
 
 @dataclass
@@ -48,17 +53,25 @@ class TrainConfig:
     n_mc: int = 10
     # Held-out frames used for the uncertainty check (a random subset; all if fewer).
     check_frames: int = 2000
+    # GpsNet also gets track-relative features (lateral and heading error; see GpsNet).
+    gps_track_features: bool = True
+    # Floor of every layer's learned dropout probability (see ConcreteDropout).
+    min_p: float = 0.0
 
 
 def split_by_lap(laps, val_fraction):
-    """(train mask, val mask, held-out laps, rule): every k-th distinct lap is held out."""
+    """(train mask, val mask, held-out laps, rule): round(val_fraction * laps) whole laps held
+    out, drawn at random with a fixed generator, so that every learner and seed validates on
+    the same laps and a periodic dataset structure (e.g. recovery noise on every other
+    episode) cannot bias the choice."""
     unique = np.unique(laps)
     if len(unique) < 2:
         raise ValueError(f"a lap-wise validation split needs at least 2 laps, got {len(unique)}")
-    k = max(2, round(1.0 / val_fraction))
-    val_laps = unique[k - 1::k] if len(unique) >= k else unique[-1:]
+    count = min(len(unique) - 1, max(1, round(val_fraction * len(unique))))
+    val_laps = np.sort(np.random.default_rng(VAL_SPLIT_SEED).choice(unique, count, replace=False))
     val = np.isin(laps, val_laps)
-    rule = f"every {k}th distinct lap (sorted global lap index), i.e. laps {val_laps.tolist()}"
+    rule = (f"{count} of {len(unique)} laps drawn by default_rng({VAL_SPLIT_SEED}).choice "
+            "(whole laps, by global lap index)")
     return ~val, val, val_laps.tolist(), rule
 
 
@@ -145,7 +158,10 @@ def train(dataset_dir, learner="gps", profile="cpu", out_dir="runs/learner", epo
     x_train, y_train = inputs[train_mask], labels[train_mask]
     x_val, y_val = inputs[val_mask], labels[val_mask]
     n_train = len(x_train)
-    spec = model_spec(learner, profile, image_shape=list(inputs.shape[1:]))  # gps ignores it
+    run_config = _run_config(dataset)
+    track = run_config.get("track", {}) if cfg.gps_track_features else None
+    spec = model_spec(learner, profile, image_shape=list(inputs.shape[1:]), track=track,
+                      min_p=cfg.min_p)
 
     path = out / CHECKPOINT
     if path.exists():
@@ -176,10 +192,10 @@ def train(dataset_dir, learner="gps", profile="cpu", out_dir="runs/learner", epo
             index = np.sort(order[start:start + batch_size])  # Sorted: faster uint8 gathers.
             terms = train_step(model, optimizer, _batch(x_train, index), _batch(y_train, index),
                                n_train, cfg.length_scale)
-            sums += len(index) * np.array([float(terms.total), float(terms.nll),
-                                           float(terms.regularizer)])
+            values = [terms.total.item(), terms.nll.item(), terms.regularizer.item()]
+            sums += len(index) * np.array(values)
             if progress:
-                epoch_bar.set_postfix(loss=f"{float(terms.total):.3f}")
+                epoch_bar.set_postfix(loss=f"{values[0]:.3f}")
         train_seconds += time.perf_counter() - tick
         mean_terms = (sums / n_train).tolist()  # Python floats: checkpoints load weights_only.
         history.append({"epoch": epoch + 1, "train_loss": mean_terms[0],
@@ -194,10 +210,10 @@ def train(dataset_dir, learner="gps", profile="cpu", out_dir="runs/learner", epo
         epoch_bar.set_postfix(val_nll=f"{history[-1]['val_nll']:.3f}")
     epoch_bar.close()
 
-    metrics = _final_metrics(model, dataset, cfg, x_val, y_val, spec)
+    metrics = _final_metrics(model, run_config, cfg, x_val, y_val, spec)
     samples = n_train * len(history)
     metrics.update({
-        "train_frames": n_train, "val_frames": int(len(x_val)), "dropped_frames": dropped,
+        "train_frames": n_train, "val_frames": len(x_val), "dropped_frames": dropped,
         "val_laps": val_laps, "val_split": rule, "epochs": len(history),
         "train_seconds": train_seconds, "samples_per_s": samples / max(train_seconds, 1e-9),
         "wall_time_s": time.perf_counter() - started,  # This call only (load, train, evaluate).
@@ -218,13 +234,17 @@ def _check_resumable(path, saved, cfg):
             "the same settings to resume it")
 
 
-def _final_metrics(model, dataset, cfg, x_val, y_val, spec):
+def _run_config(dataset):
+    """The run Config (dict) the dataset was collected with; {} if it does not say."""
+    return getattr(dataset, "config", None) or dataset.manifest.get("config", {})
+
+
+def _final_metrics(model, run_config, cfg, x_val, y_val, spec):
     """Held-out metrics and the fault/clean steering-variance ratio (seeded)."""
     torch.manual_seed(_epoch_seed(cfg.seed, 10_000))
     rng = np.random.default_rng([cfg.seed, 7])
     prediction = mc_predict_batch(model, x_val, cfg.n_mc)
     check = rng.permutation(len(x_val))[:cfg.check_frames]
-    run_config = getattr(dataset, "config", None) or dataset.manifest.get("config", {})
     ratio = variance_ratio(model, cfg.learner, x_val[check], run_config, rng, cfg.n_mc,
                            clean=prediction[check])
     return {"learner": cfg.learner, "profile": cfg.profile, "spec": spec,

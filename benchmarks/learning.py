@@ -1,0 +1,130 @@
+"""Benchmark of the learners (JSON on stdout): ``python benchmarks/learning.py [--quick]``.
+
+Per profile: training samples/s per learner (a few batches of random data), MC-dropout
+inference latency (n_MC = 10, one observation) per learner and for all three per tick, and
+the achieved GFLOP/s of the camera networks, next to this machine's float32 matmul GFLOP/s
+measured in the same run. Compare ratios, not absolute numbers, across machines.
+"""
+
+import copy
+import json
+import os
+import platform
+import sys
+import time
+
+import numpy as np
+import torch
+from torch.func import functional_call, stack_module_state, vmap
+
+from ebnn_drake.learning.inference import mc_predict, moments, set_threads
+from ebnn_drake.learning.models import (
+    IMAGE_SHAPE,
+    LEARNERS,
+    PROFILES,
+    build_model,
+    conv_linear_flops,
+    model_spec,
+)
+from ebnn_drake.learning.train import train_step
+
+N_MC = 10
+
+
+def timings_ms(fn, repeats, warmup=3):
+    for _ in range(warmup):
+        fn()
+    times = []
+    for _ in range(repeats):
+        start = time.perf_counter()
+        fn()
+        times.append(1e3 * (time.perf_counter() - start))
+    return times
+
+
+def summary(times):
+    return {"p50_ms": float(np.percentile(times, 50)), "p99_ms": float(np.percentile(times, 99)),
+            "n": len(times)}
+
+
+def matmul_gflops(n=1024, repeats=20):
+    a, b = torch.randn(n, n), torch.randn(n, n)
+    best = min(timings_ms(lambda: a @ b, repeats))
+    return 2 * n ** 3 / (best * 1e-3) / 1e9
+
+
+def vmapped_pair(left, right):
+    """The rejected alternative to two mc_predict calls: both camera networks in one vmapped
+    call (stacked parameters, independent masks); returns predict(left_image, right_image)."""
+    params, buffers = stack_module_state([left, right])
+    base = copy.deepcopy(left).to("meta")
+    forward = vmap(lambda p, b, x: functional_call(base, (p, b), (x,)), randomness="different")
+
+    def predict(left_image, right_image):
+        x = torch.stack([left_image, right_image])[:, None].expand(2, N_MC, *left_image.shape)
+        with torch.inference_mode():
+            return moments(*forward(params, buffers, x))
+
+    return predict
+
+
+def random_input(learner, batch, rng):
+    if learner == "gps":
+        return torch.from_numpy(rng.normal(size=(batch, 7)).astype(np.float32))
+    return torch.from_numpy(rng.integers(0, 256, (batch, *IMAGE_SHAPE), dtype=np.uint8))
+
+
+def training_samples_per_s(model, learner, batch, batches, rng):
+    optimizer = torch.optim.Adam(model.parameters(), lr=1e-4)
+    x, y = random_input(learner, batch, rng), torch.zeros(batch, 2)
+    times = timings_ms(lambda: train_step(model, optimizer, x, y, 27_500), batches, warmup=1)
+    return batch / (np.median(times) * 1e-3)
+
+
+def bench_profile(profile, quick, rng):
+    repeats = {"paper": 8 if quick else 20}.get(profile, 30 if quick else 200)
+    batch, batches = (16, 2) if profile == "paper" else (64, 5 if quick else 20)
+    models = {learner: build_model(model_spec(learner, profile)) for learner in LEARNERS}
+    obs = {learner: random_input(learner, 1, rng)[0] for learner in LEARNERS}
+    result = {"camera_width": PROFILES[profile]["camera_width"],
+              "camera_fc": PROFILES[profile]["camera_fc"], "learners": {}}
+    for learner, model in models.items():
+        latency = timings_ms(lambda m=model, x=obs[learner]: mc_predict(m, x, N_MC), repeats)
+        flops = conv_linear_flops(model, obs[learner].shape) * N_MC
+        result["learners"][learner] = {
+            "parameters": sum(p.numel() for p in model.parameters()),
+            "train_samples_per_s": training_samples_per_s(model, learner, batch, batches, rng),
+            "mc_latency": summary(latency),
+            "gflop_per_tick": flops / 1e9,
+            "achieved_gflops": flops / (np.percentile(latency, 50) * 1e-3) / 1e9}
+    pair = vmapped_pair(models["left"], models["right"])
+
+    def sequential():
+        for learner in LEARNERS:
+            mc_predict(models[learner], obs[learner], N_MC)
+
+    def vmapped():
+        mc_predict(models["gps"], obs["gps"], N_MC)
+        pair(obs["left"], obs["right"])
+
+    result["all_three_sequential"] = summary(timings_ms(sequential, repeats))
+    result["all_three_camera_pair_vmap"] = summary(timings_ms(vmapped, repeats))
+    return result
+
+
+def main(quick=False):
+    set_threads()
+    rng = np.random.default_rng(0)
+    return {
+        "machine": f"{platform.node()} ({platform.processor() or platform.machine()}, "
+                   f"{os.cpu_count()} cpus, torch {torch.__version__}, "
+                   f"{torch.get_num_threads()} threads)",
+        "load_average_1min": os.getloadavg()[0],  # Other processes distort the timings.
+        "n_mc": N_MC,
+        "matmul_1024_gflops": matmul_gflops(),
+        "profiles": {profile: bench_profile(profile, quick, rng) for profile in ("cpu", "paper")},
+    }
+
+
+if __name__ == "__main__":
+    print(json.dumps(main(quick="--quick" in sys.argv), indent=2))

@@ -1,0 +1,71 @@
+"""BnnPolicy: one Bayesian learner driving from one sensor, with MC-dropout uncertainty."""
+
+import numpy as np
+from pydrake.common.value import AbstractValue
+from pydrake.systems.framework import LeafSystem
+
+from ebnn_drake.config import TICK_S
+from ebnn_drake.dynamics import NUM_CONTROLS, NUM_STATES
+from ebnn_drake.learning.inference import DEFAULT_N_MC, mc_predict
+from ebnn_drake.learning.models import IMAGE_SHAPE, GpsNet
+
+OUTPUTS = ("u", "variance", "epistemic", "aleatoric")
+
+
+class BnnPolicy(LeafSystem):
+    """Runs a trained learner (GpsNet or CameraNet) on its observation every 20 Hz tick.
+
+    .. pydrake_system::
+
+        name: BnnPolicy
+        input_ports:
+        - observation
+        output_ports:
+        - u
+        - variance
+        - epistemic
+        - aleatoric
+
+    ``observation`` is the GPS 7-vector (GpsNet) or the camera's (64, 128, 3) uint8 image
+    (CameraNet). Each tick the observation is repeated ``n_mc`` times in one batch and passed
+    once through the network with fresh dropout masks per copy (ebnn_drake.learning.inference.
+    mc_predict): ``u`` is the mean control (paper eq. 4), ``variance`` = ``epistemic`` +
+    ``aleatoric`` per output (eq. 3). The outputs are held as discrete state (zero-order hold),
+    computed from the observation read at t_k, like the expert's.
+
+    A non-finite observation (e.g. GPS dropout) gives u = NaN and variance = inf: the
+    selector never picks it. A wrong image shape raises ValueError naming the shapes.
+    """
+
+    def __init__(self, model, n_mc=DEFAULT_N_MC):
+        super().__init__()
+        self.model, self.n_mc = model, int(n_mc)
+        self.is_gps = isinstance(model, GpsNet)
+        if self.is_gps:
+            self._shape = (NUM_STATES,)
+            self._observation = self.DeclareVectorInputPort("observation", NUM_STATES)
+        else:
+            self._shape = tuple(getattr(model, "image_shape", IMAGE_SHAPE))
+            self._observation = self.DeclareAbstractInputPort(
+                "observation", AbstractValue.Make(np.zeros(self._shape, np.uint8)))
+        self._held = {name: self.DeclareDiscreteState(NUM_CONTROLS) for name in OUTPUTS}
+        for name, index in self._held.items():
+            self.DeclareStateOutputPort(name, index)
+        self.DeclarePeriodicDiscreteUpdateEvent(TICK_S, 0.0, self._update)
+
+    def predict(self, observation):
+        """{output name: (2,) array} for one observation."""
+        x = np.asarray(observation)
+        if x.shape != self._shape:
+            raise ValueError(f"{self.get_name()}: observation of shape {x.shape}, expected "
+                             f"{self._shape}")
+        if not np.all(np.isfinite(x)):
+            nan, inf = np.full(NUM_CONTROLS, np.nan), np.full(NUM_CONTROLS, np.inf)
+            return {"u": nan, "variance": inf, "epistemic": inf, "aleatoric": inf}
+        p = mc_predict(self.model, x.astype(np.float32) if self.is_gps else x, self.n_mc)
+        return {"u": p.mean, "variance": p.variance, "epistemic": p.epistemic,
+                "aleatoric": p.aleatoric}
+
+    def _update(self, context, discrete_state):
+        for name, value in self.predict(self._observation.Eval(context)).items():
+            discrete_state.set_value(self._held[name], value)

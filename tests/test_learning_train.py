@@ -1,0 +1,103 @@
+import dataclasses
+import json
+
+import numpy as np
+import pytest
+import torch
+
+from ebnn_drake.config import Config
+from ebnn_drake.learning.checkpoint import (
+    CheckpointError,
+    load_checkpoint,
+    load_policy,
+    save_checkpoint,
+)
+from ebnn_drake.learning.dataset import FRAME_KEYS, DatasetWriter, write_shard
+from ebnn_drake.learning.models import build_model, model_spec
+from ebnn_drake.learning.train import CHECKPOINT, split_by_lap, train
+from ebnn_drake.track import OvalTrack
+
+FRAMES_PER_LAP = 12
+
+
+def write_tiny_dataset(directory, episodes=2, laps=3):
+    """A dataset with the real on-disk format: frames spread along the track, the label a
+    smooth function of the state."""
+    writer = DatasetWriter(directory, {"config": dataclasses.asdict(Config())})
+    track = OvalTrack()
+    rng = np.random.default_rng(0)
+    n = laps * FRAMES_PER_LAP
+    for episode in range(episodes):
+        s = np.linspace(0, laps * track.lap_length, n, endpoint=False)
+        xy = track.point(s, rng.normal(0, 0.3, n))
+        state = np.zeros((n, 7), np.float32)
+        state[:, :2], state[:, 2], state[:, 4] = xy, track.tangent_angle(s), 5.0
+        label = np.stack([np.tanh(track.curvature(s) * 2), np.full(n, 0.3)], 1)
+        arrays = {key: np.zeros(n) for key in FRAME_KEYS}
+        arrays.update(
+            time=np.arange(n) * 0.05, lap=episode * laps + np.arange(n) // FRAMES_PER_LAP,
+            episode=np.full(n, episode), gps=state, state=state, label=label.astype(np.float32),
+            executed=label.astype(np.float32),
+            left=rng.integers(0, 256, (n, 64, 128, 3), dtype=np.uint8),
+            right=rng.integers(0, 256, (n, 64, 128, 3), dtype=np.uint8))
+        writer.record(write_shard(directory, episode, arrays, laps=laps))
+    return directory
+
+
+@pytest.fixture(scope="module")
+def dataset_dir(tmp_path_factory):
+    return write_tiny_dataset(tmp_path_factory.mktemp("data"))
+
+
+def run(dataset_dir, out, learner="gps", epochs=2):
+    return train(dataset_dir, learner, "tiny", out, epochs=epochs, batch_size=16, lr=1e-3,
+                 seed=3, val_fraction=0.34, progress=False, check_frames=20)
+
+
+def test_split_holds_out_whole_laps():
+    laps = np.repeat(np.arange(9), 5)
+    train_mask, val_mask, val_laps, _ = split_by_lap(laps, 1 / 3)
+    assert len(val_laps) == 3 and split_by_lap(laps, 1 / 3)[2] == val_laps
+    assert set(laps[val_mask]) == set(val_laps) and not set(laps[train_mask]) & set(val_laps)
+
+
+def test_resumed_training_matches_an_uninterrupted_run(dataset_dir, tmp_path):
+    straight = run(dataset_dir, tmp_path / "straight")
+    run(dataset_dir, tmp_path / "resumed", epochs=1)  # "Killed" after one epoch...
+    resumed = run(dataset_dir, tmp_path / "resumed")  # ...and run again for two.
+    assert resumed["epochs"] == straight["epochs"] == 2
+    a = load_checkpoint(tmp_path / "straight" / CHECKPOINT)
+    b = load_checkpoint(tmp_path / "resumed" / CHECKPOINT)
+    assert all(torch.equal(a["model"][k], b["model"][k]) for k in a["model"])
+    metrics = json.loads((tmp_path / "resumed" / "metrics.json").read_text())
+    for key in ("val_rmse", "val_nll", "within_1sigma", "within_2sigma", "dropout_p",
+                "parameter_count", "samples_per_s", "wall_time_s", "variance_ratio", "val_laps"):
+        assert key in metrics
+    assert metrics["variance_ratio"]["fault"] == "gps_jump"
+    assert (tmp_path / "resumed" / "loss.png").stat().st_size > 0
+    with pytest.raises(CheckpointError, match="other settings"):
+        train(dataset_dir, "gps", "tiny", tmp_path / "resumed", epochs=3, batch_size=8,
+              seed=3, val_fraction=0.34, progress=False)
+
+
+def test_camera_learner_trains_and_reports_the_bar_check(dataset_dir, tmp_path):
+    metrics = run(dataset_dir, tmp_path / "left", learner="left", epochs=1)
+    assert metrics["variance_ratio"]["fault"] == "gray_bars"
+    assert np.isfinite(metrics["variance_ratio"]["ratio"])
+    assert metrics["val_frames"] > 0 and metrics["train_frames"] > metrics["val_frames"]
+
+
+def test_checkpoint_round_trip_and_errors(tmp_path):
+    spec = model_spec("gps", "tiny")
+    model = build_model(spec)
+    path = tmp_path / "model.pt"
+    save_checkpoint(path, model, spec, epoch=1)
+    loaded = load_policy(path)
+    assert all(torch.equal(v, loaded.state_dict()[k]) for k, v in model.state_dict().items())
+    with pytest.raises(CheckpointError, match="architecture"):
+        load_checkpoint(path, model_spec("left", "tiny"))
+    path.write_bytes(path.read_bytes()[:200])
+    with pytest.raises(CheckpointError, match="model.pt.*corrupt"):
+        load_policy(path)
+    with pytest.raises(CheckpointError, match="no checkpoint"):
+        load_policy(tmp_path / "missing.pt")
