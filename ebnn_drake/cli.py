@@ -45,6 +45,23 @@ def _collect(args):
     return 0
 
 
+def _train(args):
+    from pathlib import Path
+
+    from ebnn_drake.learning.train import train
+    learners = ("gps", "left", "right") if args.learner == "all" else (args.learner,)
+    options = {"epochs": args.epochs} if args.epochs else {}
+    for learner in learners:
+        out = Path(args.out) / learner if args.learner == "all" else Path(args.out)
+        metrics = train(args.data, learner, args.profile, out, seed=args.seed, **options)
+        ratio = metrics["variance_ratio"]["ratio"]
+        print(json.dumps({"learner": learner, "val_rmse": metrics["val_rmse"],
+                          "variance_ratio": ratio, "epochs": metrics["epochs"],
+                          "wall_time_s": round(metrics["wall_time_s"], 1)}))
+        print(f"wrote {out}/checkpoint.pt, metrics.json, loss.png")
+    return 0
+
+
 def _bench(args):
     from ebnn_drake.bench import run_benchmark
     print(json.dumps(run_benchmark(load_config(args.config), quick=args.quick), indent=2))
@@ -90,6 +107,16 @@ def make_parser():
     collect.add_argument("--workers", type=_positive_int,
                          help="parallel collection processes (default: cores, at most 2)")
     collect.set_defaults(run=_collect)
+
+    train = commands.add_parser("train", help="train learners on a dataset (resumable)")
+    train.add_argument("--data", required=True, help="a dataset from `ebnn-drake collect`")
+    train.add_argument("--learner", choices=("gps", "left", "right", "all"), default="all")
+    train.add_argument("--profile", choices=("cpu", "paper"), default="cpu")
+    train.add_argument("--out", default="runs/models",
+                       help="output directory (with --learner all: one subdirectory each)")
+    train.add_argument("--epochs", type=_positive_int, help="default: the learner's own")
+    train.add_argument("--seed", type=int, default=0)
+    train.set_defaults(run=_train)
 
     bench = commands.add_parser("bench", help="print timing benchmarks as JSON")
     bench.add_argument("--config")

@@ -48,6 +48,14 @@ def test_spatial_masks_are_per_channel_and_per_sample():
     assert len({tuple(row.flatten().tolist()) for row in per_channel}) == 10
 
 
+def test_dropout_probability_starts_at_0_1_and_respects_the_floor():
+    cd = ConcreteDropout(nn.Linear(4, 2), min_p=0.05)
+    assert math.isclose(cd.p.item(), 0.1, rel_tol=1e-6)
+    with torch.no_grad():
+        cd.p_logit.fill_(-30.0)
+    assert math.isclose(cd.p.item(), 0.05, rel_tol=1e-6)
+
+
 def test_regularizer_matches_hand_computation():
     layer = nn.Linear(3, 2)
     with torch.no_grad():

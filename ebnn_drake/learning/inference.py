@@ -54,7 +54,7 @@ def moments(means, log_vars):
                                             aleatoric)))
 
 
-def mc_predict_batch(model, x, n_mc=DEFAULT_N_MC, chunk=256):
+def mc_predict_batch(model, x, n_mc=DEFAULT_N_MC, chunk=32):
     """Prediction (arrays (B, 2)) for a batch of observations ``x`` (B, ...): one forward pass
     per ``chunk`` observations, each repeated ``n_mc`` times."""
     x = _as_batch(x)

@@ -64,6 +64,18 @@ def parameter_count(model):
     return sum(p.numel() for p in model.parameters() if p.requires_grad)
 
 
+def he_init(model):
+    """He (Kaiming-normal, fan-in) weights and zero biases for every conv/linear layer. The
+    PyTorch default shrinks the signal by ~2x per ReLU layer: through the 13 convolutions of
+    an unnormalised VGG the output no longer depends on the image and training stalls at a
+    constant prediction."""
+    for m in model.modules():
+        if isinstance(m, (nn.Conv2d, nn.Linear)):
+            nn.init.kaiming_normal_(m.weight, nonlinearity="relu")
+            nn.init.zeros_(m.bias)
+    return model
+
+
 def _fc_stack(sizes, min_p):
     """Concrete-dropout Linear + ReLU layers through ``sizes``."""
     layers = []
@@ -78,6 +90,9 @@ class _Heads(nn.Module):
     def __init__(self, n_in, min_p):
         super().__init__()
         self.out = ConcreteDropout(nn.Linear(n_in, 2 * OUTPUTS), min_p=min_p)
+        # Start near mean 0 and s = 0 (unit variance), whatever the width of the input.
+        nn.init.normal_(self.out.layer.weight, std=0.01 / n_in ** 0.5)
+        nn.init.zeros_(self.out.layer.bias)
 
     def forward(self, h):
         y = self.out(h)
@@ -103,6 +118,7 @@ class GpsNet(nn.Module):
         self.register_buffer("feature_std", torch.ones(n_features))
         self.body = nn.Sequential(*_fc_stack([n_features, *hidden], min_p))
         self.heads = _Heads(hidden[-1], min_p)
+        he_init(self.body)
 
     def features(self, gps):
         """(N, 7) GPS tensor → (N, 8 or 11) unnormalised features."""
@@ -154,6 +170,7 @@ class CameraNet(nn.Module):
         flat = c_in * (height // pooled) * (img_width // pooled)
         self.classifier = nn.Sequential(nn.Flatten(), *_fc_stack([flat, fc], min_p))
         self.heads = _Heads(fc, min_p)
+        he_init(self.features), he_init(self.classifier)
 
     def set_normalization(self, images):
         """Sets the per-channel pixel mean/std from training images (N, H, W, 3) uint8."""

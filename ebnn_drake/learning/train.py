@@ -93,7 +93,7 @@ def train_step(model, optimizer, x, y, dataset_size, length_scale=DEFAULT_LENGTH
     return terms
 
 
-def _val_nll(model, x, y, chunk=512):
+def _val_nll(model, x, y, chunk=256):
     """Heteroscedastic NLL of one stochastic pass over the held-out frames."""
     total = 0.0
     with torch.inference_mode():
@@ -157,63 +157,34 @@ def train(dataset_dir, learner="gps", profile="cpu", out_dir="runs/learner", epo
     train_mask, val_mask, val_laps, rule = split_by_lap(laps, val_fraction)
     x_train, y_train = inputs[train_mask], labels[train_mask]
     x_val, y_val = inputs[val_mask], labels[val_mask]
-    n_train = len(x_train)
     run_config = _run_config(dataset)
     track = run_config.get("track", {}) if cfg.gps_track_features else None
     spec = model_spec(learner, profile, image_shape=list(inputs.shape[1:]), track=track,
                       min_p=cfg.min_p)
 
-    path = out / CHECKPOINT
-    if path.exists():
-        state = load_checkpoint(path, spec)
-        _check_resumable(path, state["train_config"], cfg)
-        model = model_from_checkpoint(state, path)
-        optimizer = torch.optim.Adam(model.parameters(), lr=lr)
-        optimizer.load_state_dict(state["optimizer"])
-        torch.set_rng_state(state["rng"])
-        start_epoch, history = state["epoch"], state["history"]
-        train_seconds = state["train_seconds"]
-    else:
-        torch.manual_seed(seed)
-        model = build_model(spec)
-        model.set_normalization(x_train)
-        optimizer = torch.optim.Adam(model.parameters(), lr=lr)
-        start_epoch, history, train_seconds = 0, [], 0.0
-
-    epoch_bar = tqdm(total=epochs, initial=start_epoch, desc=f"{learner} epochs",
+    model, optimizer, history, train_seconds = _start_or_resume(out / CHECKPOINT, spec, cfg,
+                                                                x_train)
+    epoch_bar = tqdm(total=epochs, initial=len(history), desc=f"{learner} epochs",
                      disable=not progress)
-    for epoch in range(start_epoch, epochs):
-        torch.manual_seed(_epoch_seed(seed, epoch))
-        order = torch.randperm(n_train).numpy()
-        sums = np.zeros(3)
+    for epoch in range(len(history), epochs):
         tick = time.perf_counter()
-        batches = range(0, n_train, batch_size)
-        for start in tqdm(batches, desc=f"epoch {epoch + 1}", leave=False, disable=not progress):
-            index = np.sort(order[start:start + batch_size])  # Sorted: faster uint8 gathers.
-            terms = train_step(model, optimizer, _batch(x_train, index), _batch(y_train, index),
-                               n_train, cfg.length_scale)
-            values = [terms.total.item(), terms.nll.item(), terms.regularizer.item()]
-            sums += len(index) * np.array(values)
-            if progress:
-                epoch_bar.set_postfix(loss=f"{values[0]:.3f}")
+        terms = _train_epoch(model, optimizer, x_train, y_train, cfg, epoch, epoch_bar)
         train_seconds += time.perf_counter() - tick
-        mean_terms = (sums / n_train).tolist()  # Python floats: checkpoints load weights_only.
-        history.append({"epoch": epoch + 1, "train_loss": mean_terms[0],
-                        "train_nll": mean_terms[1], "regularizer": mean_terms[2],
-                        "val_nll": _val_nll(model, x_val, y_val),
+        history.append({"epoch": epoch + 1, **terms, "val_nll": _val_nll(model, x_val, y_val),
                         "dropout_p": dropout_probabilities(model),
                         "train_seconds": train_seconds})
-        save_checkpoint(path, model, spec, optimizer=optimizer.state_dict(), epoch=epoch + 1,
-                        rng=torch.get_rng_state(), train_config=dataclasses.asdict(cfg),
-                        history=history, train_seconds=train_seconds)
+        save_checkpoint(out / CHECKPOINT, model, spec, optimizer=optimizer.state_dict(),
+                        epoch=epoch + 1, rng=torch.get_rng_state(),
+                        train_config=dataclasses.asdict(cfg), history=history,
+                        train_seconds=train_seconds)
         epoch_bar.update(1)
         epoch_bar.set_postfix(val_nll=f"{history[-1]['val_nll']:.3f}")
     epoch_bar.close()
 
     metrics = _final_metrics(model, run_config, cfg, x_val, y_val, spec)
-    samples = n_train * len(history)
+    samples = len(x_train) * len(history)
     metrics.update({
-        "train_frames": n_train, "val_frames": len(x_val), "dropped_frames": dropped,
+        "train_frames": len(x_train), "val_frames": len(x_val), "dropped_frames": dropped,
         "val_laps": val_laps, "val_split": rule, "epochs": len(history),
         "train_seconds": train_seconds, "samples_per_s": samples / max(train_seconds, 1e-9),
         "wall_time_s": time.perf_counter() - started,  # This call only (load, train, evaluate).
@@ -223,6 +194,41 @@ def train(dataset_dir, learner="gps", profile="cpu", out_dir="runs/learner", epo
     _write_json(out / "metrics.json", metrics)
     _plot_losses(history, out / "loss.png")
     return metrics
+
+
+def _start_or_resume(path, spec, cfg, x_train):
+    """(model, optimizer, history, train seconds) from the checkpoint at ``path`` if there is
+    one (it must match ``spec`` and ``cfg``), else a new model normalised on ``x_train``."""
+    if not path.exists():
+        torch.manual_seed(cfg.seed)
+        model = build_model(spec)
+        model.set_normalization(x_train)
+        return model, torch.optim.Adam(model.parameters(), lr=cfg.lr), [], 0.0
+    state = load_checkpoint(path, spec)
+    _check_resumable(path, state["train_config"], cfg)
+    model = model_from_checkpoint(state, path)
+    optimizer = torch.optim.Adam(model.parameters(), lr=cfg.lr)
+    optimizer.load_state_dict(state["optimizer"])
+    torch.set_rng_state(state["rng"])
+    return model, optimizer, state["history"], state["train_seconds"]
+
+
+def _train_epoch(model, optimizer, x, y, cfg, epoch, bar):
+    """One pass over the training frames in an order seeded by (seed, epoch); returns the
+    sample-weighted mean loss terms."""
+    torch.manual_seed(_epoch_seed(cfg.seed, epoch))
+    order = torch.randperm(len(x)).numpy()
+    sums = np.zeros(3)
+    batches = range(0, len(x), cfg.batch_size)
+    for start in tqdm(batches, desc=f"epoch {epoch + 1}", leave=False, disable=bar.disable):
+        index = np.sort(order[start:start + cfg.batch_size])  # Sorted: faster uint8 gathers.
+        terms = train_step(model, optimizer, _batch(x, index), _batch(y, index), len(x),
+                           cfg.length_scale)
+        values = [terms.total.item(), terms.nll.item(), terms.regularizer.item()]
+        sums += len(index) * np.array(values)
+        bar.set_postfix(loss=f"{values[0]:.3f}")
+    mean = (sums / len(x)).tolist()  # Python floats: checkpoints load with weights_only.
+    return {"train_loss": mean[0], "train_nll": mean[1], "regularizer": mean[2]}
 
 
 def _check_resumable(path, saved, cfg):

@@ -1,0 +1,54 @@
+import numpy as np
+import pytest
+import torch
+
+from ebnn_drake.learning.models import build_model, model_spec
+from ebnn_drake.systems.bnn_policy import BnnPolicy
+
+GPS = np.array([1.0, -6.0, 0.1, 0.0, 5.0, 0.0, 0.1])
+
+
+def make(learner, n_mc=10):
+    torch.manual_seed(0)
+    policy = BnnPolicy(build_model(model_spec(learner, "tiny")), n_mc)
+    return policy, policy.CreateDefaultContext()
+
+
+def update(policy, context, observation):
+    policy.GetInputPort("observation").FixValue(context, observation)
+    context.get_mutable_discrete_state().SetFrom(policy.EvalUniquePeriodicDiscreteUpdate(context))
+    return {name: policy.GetOutputPort(name).Eval(context).copy()
+            for name in ("u", "variance", "epistemic", "aleatoric")}
+
+
+@pytest.mark.parametrize("learner, observation", [
+    ("gps", GPS), ("left", np.full((64, 128, 3), 90, np.uint8))])
+def test_outputs_and_variance_parts(learner, observation):
+    policy, context = make(learner)
+    assert np.all(policy.GetOutputPort("u").Eval(context) == 0)  # Held until the first tick.
+    out = update(policy, context, observation)
+    for value in out.values():
+        assert value.shape == (2,) and np.isfinite(value).all()
+    np.testing.assert_allclose(out["variance"], out["epistemic"] + out["aleatoric"], rtol=1e-6)
+    assert np.all(out["epistemic"] > 0)  # Each MC copy drew its own dropout masks.
+
+
+def test_mc_batch_is_one_forward_call():
+    policy, context = make("left", n_mc=7)
+    batches = []
+    policy.model.register_forward_hook(lambda module, args, output: batches.append(
+        args[0].shape[0]))
+    update(policy, context, np.zeros((64, 128, 3), np.uint8))
+    assert batches == [7]
+
+
+def test_non_finite_gps_is_never_trusted():
+    policy, context = make("gps")
+    out = update(policy, context, np.full(7, np.nan))
+    assert np.isnan(out["u"]).all() and np.isinf(out["variance"]).all()
+
+
+def test_wrong_image_shape_is_a_clear_error():
+    policy, context = make("right")
+    with pytest.raises(ValueError, match=r"\(32, 32, 3\).*\(64, 128, 3\)"):
+        update(policy, context, np.zeros((32, 32, 3), np.uint8))
