@@ -31,3 +31,47 @@ def plot_trajectory(path, track, xy, speed, title, crash=None):
     fig.tight_layout()
     fig.savefig(path)
     plt.close(fig)
+
+
+# The paper's Fig. 6 colours.
+LEARNER_COLORS = {"gps": "tab:green", "left": "tab:orange", "right": "tab:red",
+                  "fail_safe": "k"}
+
+
+def plot_trajectory_by_learner(path, track, xy, selected, names, title, crash=None):
+    """Saves the path coloured by the learner that was driving (index into names, -1 = stop)."""
+    fig, ax = plt.subplots(figsize=(9, 5.5), dpi=120)
+    draw_track(ax, track)
+    for index, name in [*enumerate(names), (-1, "fail_safe")]:
+        mask = selected == index
+        if mask.any():
+            ax.scatter(xy[mask, 0], xy[mask, 1], s=3, color=LEARNER_COLORS.get(name, "b"),
+                       label=f"{name} ({100 * mask.mean():.1f}%)")
+    if crash is not None:
+        ax.plot(crash[0], crash[1], "kX", ms=12, label="crash")
+    ax.legend(loc="upper right", fontsize=8, markerscale=3)
+    ax.set_title(title)
+    fig.tight_layout()
+    fig.savefig(path)
+    plt.close(fig)
+
+
+def plot_variances(path, time, variances, faults, title):
+    """Each learner's steering variance over time (log scale), its fault ticks shaded.
+
+    variances: {learner: (ticks,)}; faults: {learner: (ticks,) bool, fault present}."""
+    fig, ax = plt.subplots(figsize=(10, 4), dpi=120)
+    for name, variance in variances.items():
+        color = LEARNER_COLORS.get(name, "b")
+        ax.semilogy(time, variance, color=color, lw=0.8, label=f"{name} variance")
+        present = faults.get(name)
+        if present is not None and present.any():
+            ax.fill_between(time, 0, 1, where=present, color=color, alpha=0.12,
+                            transform=ax.get_xaxis_transform(), label=f"{name} fault")
+    ax.set_xlabel("time (s)")
+    ax.set_ylabel("predictive variance of steer")
+    ax.legend(loc="upper right", fontsize=8, ncol=2)
+    ax.set_title(title)
+    fig.tight_layout()
+    fig.savefig(path)
+    plt.close(fig)

@@ -18,8 +18,9 @@ from tqdm import tqdm
 
 from ebnn_drake import builder as b
 from ebnn_drake.config import TICK_S, ConfigError
+from ebnn_drake.plots import plot_trajectory, plot_trajectory_by_learner, plot_variances
 from ebnn_drake.systems.bnn_policy import OUTPUTS
-from ebnn_drake.plots import plot_trajectory
+from ebnn_drake.systems.min_variance_selector import FAIL_SAFE
 from ebnn_drake.systems.vehicle_plant import NonFiniteControlError
 from ebnn_drake.track import unwrap_progress
 
@@ -138,6 +139,25 @@ def summarize(arrays, world, outcome, controller, wall_s, timed_s):
     }
 
 
+def learner_usage(arrays, world, names):
+    """Percent of ticks each learner drove (overall and per lap block of the scenario) and
+    the number of switches, from an ensemble run's ``selected`` log."""
+    selected = arrays["selected"][:-1, 0]  # The last row was never decided.
+    lap = np.floor(unwrap_progress(arrays["frenet"][:-1, 0], world.track.lap_length)
+                   / world.track.lap_length) + 1  # 1-based, as the paper counts laps.
+
+    def shares(mask):
+        picked = selected[mask]
+        return {name: round(100 * float(np.mean(picked == i)), 2) if picked.size else None
+                for i, name in [*enumerate(names), (FAIL_SAFE, "fail_safe")]}
+
+    blocks = [{"laps": [first, last], "faulted": sorted(sensors),
+               "usage": shares((lap >= first) & (lap <= last))}
+              for first, last, sensors in world.scenario.lap_blocks()]
+    return {"usage": {"overall": shares(np.ones_like(selected, bool)), "blocks": blocks},
+            "switches": int(np.count_nonzero(np.diff(selected)))}
+
+
 def write_results(out_dir, arrays, summary, world, meshcat=None):
     """Writes summary.json, log.npz, trajectory.png and (with meshcat) replay.html."""
     out = Path(out_dir)
@@ -146,8 +166,18 @@ def write_results(out_dir, arrays, summary, world, meshcat=None):
     np.savez_compressed(out / "log.npz", **arrays)
     title = (f"{summary['controller']} on {summary['scenario']}: {summary['laps_completed']} laps"
              + (f", crashed at t={summary['crash_time_s']:.1f} s" if summary["crashed"] else ""))
-    plot_trajectory(out / "trajectory.png", world.track, arrays["state"][:, :2],
-                    arrays["state"][:, 4], title, summary["crash_position_m"])
+    if "selected" in arrays:
+        names = [n for n in LEARNERS if f"{n}_variance" in arrays]
+        plot_trajectory_by_learner(out / "trajectory.png", world.track, arrays["state"][:, :2],
+                                   arrays["selected"][:, 0], names, title,
+                                   summary["crash_position_m"])
+    else:
+        plot_trajectory(out / "trajectory.png", world.track, arrays["state"][:, :2],
+                        arrays["state"][:, 4], title, summary["crash_position_m"])
+    variances = {n: arrays[f"{n}_variance"][:, 0] for n in LEARNERS if f"{n}_variance" in arrays}
+    if variances:
+        plot_variances(out / "variance.png", arrays["time"], variances,
+                       {n: arrays[f"{n}_fault_present"][:, 0] > 0 for n in variances}, title)
     if meshcat is not None:
         (out / "replay.html").write_text(meshcat.StaticHtml())
     return out
@@ -160,6 +190,9 @@ def finish(out_dir, logs, run, world, controller, laps, meshcat=None, **extra):
     arrays = tick_logs(logs, simulator.get_context())
     summary = summarize(arrays, world, outcome, controller, wall_s, timed_s)
     summary.update(laps_target=laps, **extra)
+    if "selected" in arrays:
+        summary.update(learner_usage(arrays, world, [n for n in LEARNERS
+                                                     if f"{n}_variance" in arrays]))
     write_results(out_dir, arrays, summary, world, meshcat)
     return summary
 

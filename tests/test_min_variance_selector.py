@@ -2,8 +2,7 @@ import numpy as np
 import pytest
 
 from ebnn_drake.config import TICK_S
-from ebnn_drake.systems.min_variance_selector import (FAIL_SAFE, MinVarianceSelector,
-                                                      SelectorConfig)
+from ebnn_drake.systems.min_variance_selector import FAIL_SAFE, MinVarianceSelector, SelectorConfig
 
 NAMES = ("gps", "left", "right")
 U = {"gps": [0.1, 0.3], "left": [0.2, 0.4], "right": [-0.3, 0.5]}

@@ -104,7 +104,7 @@ def _read_manifest(path):
             raise ValueError(f"format version {manifest.get('version')!r}")
         if not isinstance(manifest.get("settings"), dict) or not isinstance(
                 manifest.get("shards"), list):
-            raise ValueError("no settings or shards")
+            raise TypeError("no settings or shards")
         return manifest
     except (OSError, ValueError, KeyError, TypeError) as e:
         raise DatasetError(f"cannot read the dataset manifest {path}: {e}; collect again into a "
