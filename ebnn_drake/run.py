@@ -18,6 +18,7 @@ from tqdm import tqdm
 
 from ebnn_drake import builder as b
 from ebnn_drake.config import TICK_S, ConfigError
+from ebnn_drake.learning.inference import set_threads
 from ebnn_drake.plots import plot_trajectory, plot_trajectory_by_learner, plot_variances
 from ebnn_drake.systems.bnn_policy import OUTPUTS
 from ebnn_drake.systems.min_variance_selector import FAIL_SAFE
@@ -25,6 +26,9 @@ from ebnn_drake.systems.vehicle_plant import NonFiniteControlError
 from ebnn_drake.track import unwrap_progress
 
 LEARNERS = ("gps", "left", "right")
+# Torch threads for in-the-loop inference: per-tick batches are small, and a second thread
+# contending with the simulator (or anything else) on 2 cores slows every op down badly.
+INFERENCE_THREADS = 1
 CONTROLLERS = ("expert", *LEARNERS, "ensemble")
 
 
@@ -207,11 +211,14 @@ def load_models(models_dir, learners):
             for learner in learners}
 
 
-def add_controller(builder, world, controller, models_dir=None, selector_config=None, n_mc=10):
+def add_controller(builder, world, controller, models_dir=None, selector_config=None, n_mc=10,
+                   inference_threads=INFERENCE_THREADS):
     """Adds the named controller and connects it to the plant. Returns (the held outputs to
     log, dict name -> port, with "control" the one driving the plant; the main system)."""
     if controller not in CONTROLLERS:
         raise ConfigError(f"unknown controller {controller!r}; choose from {CONTROLLERS}")
+    if controller != "expert":
+        set_threads(inference_threads)
     if controller == "expert":
         system = b.add_expert(builder, world)
         logged = {"control": system.GetOutputPort("control")}
@@ -233,8 +240,9 @@ def add_controller(builder, world, controller, models_dir=None, selector_config=
 
 def drive(config, controller="expert", laps=10, scenario="clean", out_dir="runs/drive",
           models_dir=None, selector_config=None, live=False, progress=True, replay=True,
-          return_solve_times=False):
-    """Builds the world plus a controller, drives `laps`, writes the results; returns summary.
+          return_solve_times=False, max_time_s=None):
+    """Builds the world plus a controller, drives `laps` (or until a crash or `max_time_s`),
+    writes the results; returns the summary.
 
     `live` paces the simulation in real time for watching in Meshcat (URL printed).
     """
@@ -248,8 +256,7 @@ def drive(config, controller="expert", laps=10, scenario="clean", out_dir="runs/
         if live:
             print(f"Meshcat: {meshcat.web_url()}", flush=True)
     diagram = builder.Build()
-    run = simulate(diagram, world, laps, meshcat=meshcat, realtime_rate=1.0 if live else 0.0,
-                   progress=progress)
+    run = simulate(diagram, world, laps, max_time_s, meshcat, 1.0 if live else 0.0, progress)
     solve_ms = list(getattr(system, "solve_times_ms", []))
     extra = {"expert_solve_ms_p50": float(np.median(solve_ms))} if solve_ms else {}
     summary = finish(out_dir, logs, run, world, controller, laps, meshcat if replay else None,

@@ -68,5 +68,6 @@ def mc_predict_batch(model, x, n_mc=DEFAULT_N_MC, chunk=32):
 
 
 def mc_predict(model, x, n_mc=DEFAULT_N_MC):
-    """Prediction (arrays (2,)) for ONE observation ``x`` (e.g. (7,) GPS or (64, 128, 3) image)."""
+    """Prediction (arrays (2,)) for ONE observation ``x`` (e.g. (7,) GPS or (64, 128, 3) image).
+    A NaN input (GPS dropout) gives NaN mean and variance: the selector never picks it."""
     return mc_predict_batch(model, _as_batch(x)[None], n_mc)[0]
