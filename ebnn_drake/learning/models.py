@@ -32,10 +32,12 @@ PROFILES = {
 }
 
 
-def model_spec(learner, profile="cpu", image_shape=IMAGE_SHAPE, track=None, min_p=0.0):
+def model_spec(learner, profile="cpu", image_shape=IMAGE_SHAPE, track=None, min_p=0.0,
+               input_min_p=0.0):
     """The architecture dict of a learner ("gps", "left" or "right") in a named profile.
     ``track`` (a TrackConfig as a dict) adds the GPS network's track-relative features;
-    ``min_p`` is the dropout probability floor of every layer (see ConcreteDropout)."""
+    ``min_p`` is the dropout-probability floor of every layer but the first, which has
+    ``input_min_p`` (see ConcreteDropout)."""
     if learner not in LEARNERS:
         raise ValueError(f"learner must be one of {LEARNERS}, got {learner!r}")
     if profile not in PROFILES:
@@ -44,18 +46,19 @@ def model_spec(learner, profile="cpu", image_shape=IMAGE_SHAPE, track=None, min_
     if learner == "gps":
         oval = {k: float(track[k]) for k in ("straight_length_m", "radius_m")} if track else None
         return {"kind": "gps", "profile": profile, "hidden": list(p["gps_hidden"]), "track": oval,
-                "min_p": min_p}
+                "min_p": min_p, "input_min_p": input_min_p}
     return {"kind": "camera", "profile": profile, "width": p["camera_width"],
-            "fc": p["camera_fc"], "image_shape": list(image_shape), "min_p": min_p}
+            "fc": p["camera_fc"], "image_shape": list(image_shape), "min_p": min_p,
+            "input_min_p": input_min_p}
 
 
 def build_model(spec):
     """A freshly initialised model for an architecture dict."""
     if spec["kind"] == "gps":
-        return GpsNet(spec["hidden"], spec.get("track"), spec.get("min_p", 0.0))
+        return GpsNet(spec["hidden"], spec["track"], spec["min_p"], spec["input_min_p"])
     if spec["kind"] == "camera":
-        return CameraNet(spec["width"], spec["fc"], tuple(spec["image_shape"]),
-                         spec.get("min_p", 0.0))
+        return CameraNet(spec["width"], spec["fc"], tuple(spec["image_shape"]), spec["min_p"],
+                         spec["input_min_p"])
     raise ValueError(f"unknown model kind {spec['kind']!r}")
 
 
@@ -65,10 +68,10 @@ def parameter_count(model):
 
 
 def he_init(model):
-    """He (Kaiming-normal, fan-in) weights and zero biases for every conv/linear layer. The
-    PyTorch default shrinks the signal by ~2x per ReLU layer: through the 13 convolutions of
-    an unnormalised VGG the output no longer depends on the image and training stalls at a
-    constant prediction."""
+    """He (Kaiming-normal, fan-in) weights and zero biases for every conv/linear layer. With
+    the PyTorch default the image-dependent part of the activations shrinks at every layer
+    (~50x through the 13 convolutions of this unnormalised VGG, measured) and training stalls
+    at a constant prediction."""
     for m in model.modules():
         if isinstance(m, (nn.Conv2d, nn.Linear)):
             nn.init.kaiming_normal_(m.weight, nonlinearity="relu")
@@ -76,11 +79,13 @@ def he_init(model):
     return model
 
 
-def _fc_stack(sizes, min_p):
-    """Concrete-dropout Linear + ReLU layers through ``sizes``."""
+def _fc_stack(sizes, min_p, first_min_p=None):
+    """Concrete-dropout Linear + ReLU layers through ``sizes`` (the first layer's p floor is
+    ``first_min_p``, default ``min_p``)."""
     layers = []
     for n_in, n_out in itertools.pairwise(sizes):
-        layers += [ConcreteDropout(nn.Linear(n_in, n_out), min_p=min_p), nn.ReLU()]
+        floor = min_p if layers or first_min_p is None else first_min_p
+        layers += [ConcreteDropout(nn.Linear(n_in, n_out), min_p=floor), nn.ReLU()]
     return layers
 
 
@@ -110,13 +115,13 @@ class GpsNet(nn.Module):
     error is 10+ standard deviations out, where the dropout sub-networks disagree.
     """
 
-    def __init__(self, hidden=(1024, 512, 256, 128), track=None, min_p=0.0):
+    def __init__(self, hidden=(1024, 512, 256, 128), track=None, min_p=0.0, input_min_p=0.0):
         super().__init__()
         self.track = dict(track) if track else None
         n_features = GPS_FEATURES + (TRACK_FEATURES if track else 0)
         self.register_buffer("feature_mean", torch.zeros(n_features))
         self.register_buffer("feature_std", torch.ones(n_features))
-        self.body = nn.Sequential(*_fc_stack([n_features, *hidden], min_p))
+        self.body = nn.Sequential(*_fc_stack([n_features, *hidden], min_p, input_min_p))
         self.heads = _Heads(hidden[-1], min_p)
         he_init(self.body)
 
@@ -152,7 +157,7 @@ class CameraNet(nn.Module):
     (4096 in the paper profile).
     """
 
-    def __init__(self, width=1.0, fc=4096, image_shape=IMAGE_SHAPE, min_p=0.0):
+    def __init__(self, width=1.0, fc=4096, image_shape=IMAGE_SHAPE, min_p=0.0, input_min_p=0.0):
         super().__init__()
         height, img_width, channels = image_shape
         self.register_buffer("pixel_mean", torch.full((1, channels, 1, 1), 127.5))
@@ -162,7 +167,8 @@ class CameraNet(nn.Module):
             c_out = max(1, round(base * width))
             for _ in range(repeats):
                 conv = nn.Conv2d(c_in, c_out, 3, padding=1)
-                layers += [ConcreteDropout(conv, min_p=min_p), nn.ReLU()]
+                floor = min_p if layers else input_min_p
+                layers += [ConcreteDropout(conv, min_p=floor), nn.ReLU()]
                 c_in = c_out
             layers.append(nn.MaxPool2d(2))
         self.features = nn.Sequential(*layers)
@@ -170,7 +176,8 @@ class CameraNet(nn.Module):
         flat = c_in * (height // pooled) * (img_width // pooled)
         self.classifier = nn.Sequential(nn.Flatten(), *_fc_stack([flat, fc], min_p))
         self.heads = _Heads(fc, min_p)
-        he_init(self.features), he_init(self.classifier)
+        he_init(self.features)
+        he_init(self.classifier)
 
     def set_normalization(self, images):
         """Sets the per-channel pixel mean/std from training images (N, H, W, 3) uint8."""

@@ -55,8 +55,15 @@ class TrainConfig:
     check_frames: int = 2000
     # GpsNet also gets track-relative features (lateral and heading error; see GpsNet).
     gps_track_features: bool = True
-    # Floor of every layer's learned dropout probability (see ConcreteDropout).
-    min_p: float = 0.0
+    # Floor of the learned dropout probability of every layer but the first (ConcreteDropout).
+    # Measured on 100 expert laps: without it the hidden layers' p falls below 1e-3 and the
+    # GPS-jump variance ratio from > 100 to ~5 as training goes on; 0.01 left the gray-bar
+    # ratio at ~2.0, 0.05 gives ~3 at the same accuracy.
+    min_p: float = 0.05
+    # The first layer sees the observation itself; its p does not collapse, and a 0.05 floor
+    # there (one of the 11 GPS features dropped in ~40% of samples) raised the GpsNet's clean
+    # steering variance 1.7x (0.0040 -> 0.0067).
+    input_min_p: float = 0.0
 
 
 def split_by_lap(laps, val_fraction):
@@ -160,7 +167,7 @@ def train(dataset_dir, learner="gps", profile="cpu", out_dir="runs/learner", epo
     run_config = _run_config(dataset)
     track = run_config.get("track", {}) if cfg.gps_track_features else None
     spec = model_spec(learner, profile, image_shape=list(inputs.shape[1:]), track=track,
-                      min_p=cfg.min_p)
+                      min_p=cfg.min_p, input_min_p=cfg.input_min_p)
 
     model, optimizer, history, train_seconds = _start_or_resume(out / CHECKPOINT, spec, cfg,
                                                                 x_train)
