@@ -6,6 +6,7 @@
 
 import json
 import math
+import os
 import time
 from dataclasses import asdict
 from pathlib import Path
@@ -26,9 +27,10 @@ from ebnn_drake.systems.vehicle_plant import NonFiniteControlError
 from ebnn_drake.track import unwrap_progress
 
 LEARNERS = ("gps", "left", "right")
-# Torch threads for in-the-loop inference: per-tick batches are small, and a second thread
-# contending with the simulator (or anything else) on 2 cores slows every op down badly.
-INFERENCE_THREADS = 1
+# Torch threads for in-the-loop inference. Measured on 2 cores with the cpu-profile learners:
+# all three at n_MC = 10 take 17 ms per tick with 2 threads, 24 ms with 1. But while another
+# process keeps a core busy, 2 threads slow every small op down by 10x or more: pass 1 then.
+INFERENCE_THREADS = min(2, os.cpu_count() or 1)
 CONTROLLERS = ("expert", *LEARNERS, "ensemble")
 
 
