@@ -109,8 +109,8 @@ def make_parser():
     collect.add_argument("--recovery-std", type=float, default=0.0,
                          help="steering noise on the executed action in odd episodes "
                               "(DART-style recovery data; labels stay the expert's)")
-    collect.add_argument("--workers", type=_positive_int,
-                         help="parallel collection processes (default: cores, at most 2)")
+    collect.add_argument("--workers", type=_positive_int, default=1,
+                         help="parallel collection processes (measured slower on 2 cores)")
     collect.set_defaults(run=_collect)
 
     train = commands.add_parser("train", help="train learners on a dataset (resumable)")

@@ -9,7 +9,6 @@ re-collects any whose shard went missing or corrupt).
 import dataclasses
 import math
 import multiprocessing
-import os
 from concurrent.futures import ProcessPoolExecutor, as_completed
 
 import numpy as np
@@ -71,13 +70,14 @@ def _collect_shard(config, episode, laps, scenario, recovery_std, out_dir):
 
 
 def collect(config, laps, out_dir, laps_per_shard=5, scenario="clean", recovery_std=0.0,
-            workers=None, progress=True):
+            workers=1, progress=True):
     """Collects `laps` laps of expert data into `out_dir` (resuming); returns the manifest.
 
     ``recovery_std`` is the steering noise (std of the OU process) on the executed action,
     applied on odd episodes only, so half the data is the expert's own line. Episodes are
-    independent, so ``workers`` processes (default: one per core, at most 2) collect them in
-    parallel; with 1 worker everything runs in this process.
+    independent, so ``workers`` > 1 processes may collect them in parallel; measured on 2
+    cores that is slower (10 laps: 34 s with 2 workers, 23 s with 1), so the default is 1
+    and everything runs in this process.
     """
     episodes = math.ceil(laps / laps_per_shard)
     settings = {"config": dataclasses.asdict(config), "laps": laps,
@@ -89,7 +89,7 @@ def collect(config, laps, out_dir, laps_per_shard=5, scenario="clean", recovery_
         writer = DatasetWriter(out_dir, settings)
     todo = [e for e in range(episodes) if e not in writer.done_episodes()]
     frames = sum(s["frames"] for s in writer.manifest["shards"])
-    workers = min(workers or min(2, os.cpu_count() or 1), max(len(todo), 1))
+    workers = min(workers, max(len(todo), 1))
     jobs = [(config, e, laps_per_shard, scenario, recovery_std, out_dir) for e in todo]
     with tqdm(total=episodes * laps_per_shard, initial=(episodes - len(todo)) * laps_per_shard,
               unit="lap", desc="collecting", disable=not progress) as bar:
