@@ -48,7 +48,7 @@ def plot_trajectory_by_learner(path, track, xy, selected, names, title, crash=No
             ax.scatter(xy[mask, 0], xy[mask, 1], s=3, color=LEARNER_COLORS.get(name, "b"),
                        label=f"{name} ({100 * mask.mean():.1f}%)")
     if crash is not None:
-        ax.plot(crash[0], crash[1], "kX", ms=12, label="crash")
+        ax.scatter([crash[0]], [crash[1]], s=12, marker="X", color="k", label="crash")
     ax.legend(loc="upper right", fontsize=8, markerscale=3)
     ax.set_title(title)
     fig.tight_layout()
