@@ -150,7 +150,8 @@ def train(dataset_dir, learner="gps", profile="cpu", out_dir="runs/learner", epo
           batch_size=64, lr=1e-3, seed=0, val_fraction=0.1, progress=True, **options):
     """Trains (or resumes training) one learner; returns the metrics dict also written to
     ``out_dir/metrics.json``. ``dataset_dir`` may also be an opened Dataset. ``options`` are
-    the other TrainConfig fields (length_scale, n_mc, check_frames)."""
+    the other TrainConfig fields (length_scale, n_mc, check_frames, gps_track_features,
+    min_p, input_min_p)."""
     if learner not in LEARNERS:
         raise ValueError(f"learner must be one of {LEARNERS}, got {learner!r}")
     cfg = TrainConfig(learner, profile, epochs, batch_size, lr, seed, val_fraction, **options)
