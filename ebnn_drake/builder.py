@@ -7,7 +7,7 @@ DESIGN.md §1 lives here once::
     world = add_world(builder, config, scenario)          # plant, sensors, faults, monitor
     expert = add_expert(builder, world)                   # or a learner / the ensemble
     connect_controller(builder, world, expert.GetOutputPort("control"))
-    logs = add_logs(builder, world)
+    logs = add_logs(builder, world, {"control": expert.GetOutputPort("control")})
 """
 
 from dataclasses import dataclass

@@ -12,7 +12,7 @@ from dataclasses import asdict
 from pathlib import Path
 
 import numpy as np
-from pydrake.geometry import StartMeshcat
+from pydrake.geometry import MeshcatVisualizer, StartMeshcat
 from pydrake.systems.analysis import Simulator, SimulatorStatus
 from pydrake.systems.framework import DiagramBuilder
 from tqdm import tqdm
@@ -90,7 +90,6 @@ def simulate(diagram, world, laps, max_time_s=None, meshcat=None, realtime_rate=
 
 
 def _find_meshcat_visualizer(diagram):
-    from pydrake.geometry import MeshcatVisualizer
     return next((s for s in diagram.GetSystems() if isinstance(s, MeshcatVisualizer)), None)
 
 
