@@ -45,15 +45,10 @@ def _collect(args):
     return 0
 
 
-# Measured on 100 expert laps: the GPS net's validation NLL settles by ~40 epochs, the camera
-# nets' by ~15 (each camera epoch is ~35 s on 2 cores).
-DEFAULT_EPOCHS = {"gps": 40, "left": 15, "right": 15}
-
-
 def _train(args):
     from pathlib import Path
 
-    from ebnn_drake.learning.train import train
+    from ebnn_drake.learning.train import DEFAULT_EPOCHS, train
     learners = ("gps", "left", "right") if args.learner == "all" else (args.learner,)
     for learner in learners:
         options = {"epochs": args.epochs or DEFAULT_EPOCHS[learner]}
@@ -65,6 +60,30 @@ def _train(args):
                           "wall_time_s": round(metrics["wall_time_s"], 1)}))
         print(f"wrote {out}/checkpoint.pt, metrics.json, loss.png")
     return 0
+
+
+def _reproduce(args):
+    from ebnn_drake.reproduce import load_study_config, reproduce
+    study = load_study_config(args.study)
+    study.profile = args.profile
+    if args.experiments:
+        study.experiments = args.experiments
+    _study(args.out, reproduce(args.out, study, load_config(args.config), args.models))
+    return 0
+
+
+def _demo(args):
+    from ebnn_drake.reproduce import StudyConfig, reproduce
+    from ebnn_drake.weights import shipped_models
+    study = StudyConfig(experiments=[4], ensemble_trials=1)
+    _study(args.out, reproduce(args.out, study, load_config(args.config), shipped_models()))
+    return 0
+
+
+def _study(out, results):
+    print(json.dumps({name: e["pass"] for name, e in results["experiments"].items()}))
+    print(f"wrote {out}/report.md, results.json and the runs under {out}/runs "
+          f"(replay: {out}/runs/ensemble_paper_0/replay.html)")
 
 
 def _bench(args):
@@ -120,9 +139,25 @@ def make_parser():
     train.add_argument("--out", default="runs/models",
                        help="output directory (with --learner all: one subdirectory each)")
     train.add_argument("--epochs", type=_positive_int,
-                       help=f"default per learner: {DEFAULT_EPOCHS}")
+                       help="default per learner: gps 40, left 15, right 15")
     train.add_argument("--seed", type=int, default=0)
     train.set_defaults(run=_train)
+
+    reproduce = commands.add_parser(
+        "reproduce", help="the paper's study from nothing: collect, train, 4 experiments, report")
+    reproduce.add_argument("--profile", choices=("cpu", "paper"), default="cpu")
+    reproduce.add_argument("--out", default="runs/reproduce")
+    reproduce.add_argument("--config", help="run YAML config (track, vehicle, ...)")
+    reproduce.add_argument("--study", help="YAML overrides of reproduce.StudyConfig")
+    reproduce.add_argument("--models", help="drive these learners; skip collect and train")
+    reproduce.add_argument("--experiments", type=int, nargs="+", choices=(1, 2, 3, 4))
+    reproduce.set_defaults(run=_reproduce)
+
+    demo = commands.add_parser(
+        "demo", help="the shipped learners drive the paper's 17-lap schedule; writes a report")
+    demo.add_argument("--out", default="runs/demo")
+    demo.add_argument("--config", help="run YAML config")
+    demo.set_defaults(run=_demo)
 
     bench = commands.add_parser("bench", help="print timing benchmarks as JSON")
     bench.add_argument("--config")

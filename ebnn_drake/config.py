@@ -62,12 +62,19 @@ class VehicleConfig:
 
 @dataclass
 class GpsConfig:
-    """GPS noise (std per state component, seeded) and the off-track jump geometry."""
+    """GPS noise (std per state component, seeded) and the off-track jump geometry.
 
-    position_noise_m: float = 0.02
-    yaw_noise_rad: float = 0.005
-    velocity_noise_mps: float = 0.02
-    yaw_rate_noise_radps: float = 0.01
+    The paper's "GPS" is a fused GPS/INS state estimate, so the default noise is small. It
+    matters more than it looks: the expert's feedback gain is about 2.3 steer per metre of
+    lateral offset and 5.9 per radian of heading, so per-tick noise of 2 cm and 5 mrad alone
+    left the GPS net a steering error of ~0.057 it cannot learn away (aleatoric variance
+    ~4e-3, as large as a corrupted camera's), and the ensemble preferred corrupted cameras.
+    """
+
+    position_noise_m: float = 0.005
+    yaw_noise_rad: float = 0.001
+    velocity_noise_mps: float = 0.01
+    yaw_rate_noise_radps: float = 0.005
     # A jump lands uniformly this far beyond the track edge (metres, min..max).
     jump_min_offset_m: float = 1.0
     jump_max_offset_m: float = 6.0

@@ -75,3 +75,33 @@ def plot_variances(path, time, variances, faults, title):
     fig.tight_layout()
     fig.savefig(path)
     plt.close(fig)
+
+
+def plot_usage(path, ours, paper, block_names, names):
+    """Grouped bars of learner usage per lap block: ours (solid) beside the paper's (hatched).
+
+    ours: {block name: {learner: %}}; paper: {block key: (% per learner)}; block_names maps
+    the keys of ``paper`` to the names in ``ours``."""
+    blocks = [(key, name) for key, name in block_names.items() if name in ours]
+    fig, ax = plt.subplots(figsize=(9, 4), dpi=120)
+    width = 0.8 / (2 * len(names))
+    for i, learner in enumerate(names):
+        x = np.arange(len(blocks)) + (2 * i - len(names) + 0.5) * width
+        color = LEARNER_COLORS.get(learner, "b")
+        ax.bar(x, [ours[name][learner] for _, name in blocks], width, color=color,
+               label=f"{learner} (ours)")
+        ax.bar(x + width, [paper[key][i] for key, _ in blocks], width, color=color, alpha=0.35,
+               hatch="//", label=f"{learner} (paper)")
+    ax.set_xticks(np.arange(len(blocks)), [name for _, name in blocks])
+    ax.set_ylabel("usage (% of ticks)")
+    ax.set_ylim(0, 100)
+    ax.legend(fontsize=7, ncol=3)
+    ax.set_title("Table I: which learner drives, per lap block")
+    fig.tight_layout()
+    fig.savefig(path)
+    plt.close(fig)
+
+
+def rgba_of(name):
+    """(r, g, b) in [0, 1] of a learner's plot colour (blue for anything else)."""
+    return matplotlib.colors.to_rgb(LEARNER_COLORS.get(name, "tab:blue"))

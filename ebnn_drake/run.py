@@ -12,7 +12,8 @@ from dataclasses import asdict
 from pathlib import Path
 
 import numpy as np
-from pydrake.geometry import MeshcatVisualizer, StartMeshcat
+import torch
+from pydrake.geometry import MeshcatVisualizer, Rgba, StartMeshcat
 from pydrake.systems.analysis import Simulator, SimulatorStatus
 from pydrake.systems.framework import DiagramBuilder
 from tqdm import tqdm
@@ -20,7 +21,7 @@ from tqdm import tqdm
 from ebnn_drake import builder as b
 from ebnn_drake.config import TICK_S, ConfigError
 from ebnn_drake.learning.inference import set_threads
-from ebnn_drake.plots import plot_trajectory, plot_trajectory_by_learner, plot_variances
+from ebnn_drake.plots import plot_trajectory, plot_trajectory_by_learner, plot_variances, rgba_of
 from ebnn_drake.systems.bnn_policy import OUTPUTS
 from ebnn_drake.systems.min_variance_selector import FAIL_SAFE
 from ebnn_drake.systems.vehicle_plant import NonFiniteControlError
@@ -157,17 +158,18 @@ def learner_usage(arrays, world, names):
                 for i, name in [*enumerate(names), (FAIL_SAFE, "fail_safe")]}
 
     blocks = [{"laps": [first, last], "faulted": sorted(sensors),
-               "usage": shares((lap >= first) & (lap <= last))}
-              for first, last, sensors in world.scenario.lap_blocks()]
+               "ticks": int(np.count_nonzero(in_block)), "usage": shares(in_block)}
+              for first, last, sensors in world.scenario.lap_blocks()
+              for in_block in [(lap >= first) & (lap <= last)]]
     return {"usage": {"overall": shares(np.ones_like(selected, bool)), "blocks": blocks},
             "switches": int(np.count_nonzero(np.diff(selected)))}
 
 
 def write_results(out_dir, arrays, summary, world, meshcat=None):
-    """Writes summary.json, log.npz, trajectory.png and (with meshcat) replay.html."""
+    """Writes log.npz, trajectory.png, (with meshcat) replay.html and, last, summary.json: a
+    directory with a summary.json is a finished run (ebnn-drake reproduce resumes on that)."""
     out = Path(out_dir)
     out.mkdir(parents=True, exist_ok=True)
-    (out / "summary.json").write_text(json.dumps(summary, indent=2) + "\n")
     np.savez_compressed(out / "log.npz", **arrays)
     title = (f"{summary['controller']} on {summary['scenario']}: {summary['laps_completed']} laps"
              + (f", crashed at t={summary['crash_time_s']:.1f} s" if summary["crashed"] else ""))
@@ -184,8 +186,26 @@ def write_results(out_dir, arrays, summary, world, meshcat=None):
         plot_variances(out / "variance.png", arrays["time"], variances,
                        {n: arrays[f"{n}_fault_present"][:, 0] > 0 for n in variances}, title)
     if meshcat is not None:
+        add_trail(meshcat, arrays, summary["controller"])
         (out / "replay.html").write_text(meshcat.StaticHtml())
+    (out / "summary.tmp").write_text(json.dumps(summary, indent=2) + "\n")
+    (out / "summary.tmp").replace(out / "summary.json")
     return out
+
+
+def add_trail(meshcat, arrays, controller):
+    """Draws the driven path in Meshcat under /trail/<learner>, 5 cm above the ground, coloured
+    by the learner driving each tick (one colour for a single controller)."""
+    xy = arrays["state"][:, :2]
+    names = [n for n in LEARNERS if f"{n}_variance" in arrays]
+    driver = (arrays["selected"][:-1, 0] if "selected" in arrays
+              else np.zeros(len(xy) - 1))
+    labels = names if "selected" in arrays else [controller]
+    for index, name in [*enumerate(labels), (FAIL_SAFE, "fail_safe")]:
+        segments = np.flatnonzero(driver == index)
+        if segments.size:
+            ends = [np.vstack([xy[segments + k].T, np.full(segments.size, 0.05)]) for k in (0, 1)]
+            meshcat.SetLineSegments(f"/trail/{name}", *ends, 3.0, Rgba(*rgba_of(name), 1.0))
 
 
 def finish(out_dir, logs, run, world, controller, laps, meshcat=None, **extra):
@@ -220,6 +240,7 @@ def add_controller(builder, world, controller, models_dir=None, selector_config=
         raise ConfigError(f"unknown controller {controller!r}; choose from {CONTROLLERS}")
     if controller != "expert":
         set_threads(inference_threads)
+        torch.manual_seed(world.config.seed)  # The dropout masks: a seeded run repeats.
     if controller == "expert":
         system = b.add_expert(builder, world)
         logged = {"control": system.GetOutputPort("control")}

@@ -12,6 +12,7 @@ Validation holds out whole laps (a fixed random choice, the same for every learn
 
 import dataclasses
 import json
+import math
 import os
 import time
 from dataclasses import dataclass
@@ -35,6 +36,9 @@ from ebnn_drake.learning.loss import DEFAULT_LENGTH_SCALE, heteroscedastic_nll, 
 from ebnn_drake.learning.models import LEARNERS, build_model, model_spec, parameter_count
 
 CHECKPOINT = "checkpoint.pt"
+# Measured on 100 expert laps: the GPS net's validation NLL settles by ~40 epochs, the camera
+# nets' by ~15 (each camera epoch is ~35 s on 2 cores).
+DEFAULT_EPOCHS = {"gps": 40, "left": 15, "right": 15}
 VAL_SPLIT_SEED = 0
 
 
@@ -64,6 +68,15 @@ class TrainConfig:
     # there (one of the 11 GPS features dropped in ~40% of samples) raised the GpsNet's clean
     # steering variance 1.7x (0.0040 -> 0.0067).
     input_min_p: float = 0.0
+    # The learning rate follows a cosine from lr (first epoch) to lr * lr_final_fraction (last
+    # epoch of ``epochs``; resuming with more epochs stretches the rest of the curve).
+    lr_final_fraction: float = 0.05
+
+
+def epoch_lr(cfg, epoch):
+    """The learning rate of (0-based) ``epoch`` under TrainConfig's cosine schedule."""
+    f = cfg.lr_final_fraction
+    return cfg.lr * (f + (1.0 - f) * 0.5 * (1.0 + math.cos(math.pi * epoch / max(cfg.epochs - 1, 1))))
 
 
 def split_by_lap(laps, val_fraction):
@@ -151,7 +164,7 @@ def train(dataset_dir, learner="gps", profile="cpu", out_dir="runs/learner", epo
     """Trains (or resumes training) one learner; returns the metrics dict also written to
     ``out_dir/metrics.json``. ``dataset_dir`` may also be an opened Dataset. ``options`` are
     the other TrainConfig fields (length_scale, n_mc, check_frames, gps_track_features,
-    min_p, input_min_p)."""
+    min_p, input_min_p, lr_final_fraction)."""
     if learner not in LEARNERS:
         raise ValueError(f"learner must be one of {LEARNERS}, got {learner!r}")
     cfg = TrainConfig(learner, profile, epochs, batch_size, lr, seed, val_fraction, **options)
@@ -225,6 +238,8 @@ def _train_epoch(model, optimizer, x, y, cfg, epoch, bar):
     """One pass over the training frames in an order seeded by (seed, epoch); returns the
     sample-weighted mean loss terms."""
     torch.manual_seed(_epoch_seed(cfg.seed, epoch))
+    for group in optimizer.param_groups:
+        group["lr"] = epoch_lr(cfg, epoch)
     order = torch.randperm(len(x)).numpy()
     sums = np.zeros(3)
     batches = range(0, len(x), cfg.batch_size)
