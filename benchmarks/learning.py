@@ -11,12 +11,12 @@ import json
 import os
 import platform
 import sys
-import time
 
 import numpy as np
 import torch
 from torch.func import functional_call, stack_module_state, vmap
 
+from ebnn_drake.bench import matmul_gflops, timings_ms
 from ebnn_drake.learning.inference import mc_predict, moments, set_threads
 from ebnn_drake.learning.models import (
     IMAGE_SHAPE,
@@ -31,26 +31,9 @@ from ebnn_drake.learning.train import train_step
 N_MC = 10
 
 
-def timings_ms(fn, repeats, warmup=3):
-    for _ in range(warmup):
-        fn()
-    times = []
-    for _ in range(repeats):
-        start = time.perf_counter()
-        fn()
-        times.append(1e3 * (time.perf_counter() - start))
-    return times
-
-
 def summary(times):
     return {"p50_ms": float(np.percentile(times, 50)), "p99_ms": float(np.percentile(times, 99)),
             "n": len(times)}
-
-
-def matmul_gflops(n=1024, repeats=20):
-    a, b = torch.randn(n, n), torch.randn(n, n)
-    best = min(timings_ms(lambda: a @ b, repeats))
-    return 2 * n ** 3 / (best * 1e-3) / 1e9
 
 
 def vmapped_pair(left, right):

@@ -9,12 +9,11 @@ expert`` builds the same one) and writes summary.json, trajectory.png, log.npz, 
 import argparse
 import json
 
-from pydrake.geometry import StartMeshcat
 from pydrake.systems.framework import DiagramBuilder
 
 from ebnn_drake import builder as b
 from ebnn_drake.config import load_config
-from ebnn_drake.run import finish, simulate
+from ebnn_drake.run import run_and_write
 
 
 def main():
@@ -29,15 +28,10 @@ def main():
     builder = DiagramBuilder()
     world = b.add_world(builder, config, args.scenario)   # plant, geometry, sensors, faults
     expert = b.add_expert(builder, world)                 # reads the clean state
-    control = expert.GetOutputPort("control")
-    b.connect_controller(builder, world, control)
-    logs = b.add_logs(builder, world, {"control": control})  # 20 Hz; cameras render each tick
-    meshcat = StartMeshcat()
-    b.add_meshcat(builder, world, meshcat)
-    diagram = builder.Build()
-
-    run = simulate(diagram, world, args.laps, meshcat=meshcat)
-    summary = finish(args.out, logs, run, world, "expert", args.laps, meshcat)
+    logged = {"control": expert.GetOutputPort("control")}
+    b.connect_controller(builder, world, logged["control"])
+    # Logs at 20 Hz (cameras render every tick), Meshcat, build, simulate, write results.
+    summary = run_and_write(builder, world, logged, "expert", args.laps, args.out)
     print(json.dumps({k: summary[k] for k in ("laps_completed", "crashed", "realtime_factor")}))
 
 

@@ -7,11 +7,37 @@ not absolute numbers, across machines.
 import os
 import platform
 import tempfile
+import time
 
 import numpy as np
 
-from ebnn_drake.camera_scene import measure_render_ms
-from ebnn_drake.run import drive
+from ebnn_drake.camera_scene import build_camera_scene, measure_render_ms, render
+from ebnn_drake.run import LEARNERS, drive, load_models
+from ebnn_drake.track import OvalTrack
+
+
+def machine():
+    return (f"{platform.node()} ({platform.processor() or platform.machine()}, "
+            f"{os.cpu_count()} cpus, load {os.getloadavg()[0]:.2f})")
+
+
+def timings_ms(fn, repeats, warmup=3):
+    for _ in range(warmup):
+        fn()
+    times = []
+    for _ in range(repeats):
+        start = time.perf_counter()
+        fn()
+        times.append(1e3 * (time.perf_counter() - start))
+    return times
+
+
+def matmul_gflops(n=1024, repeats=20):
+    """This machine's float32 matmul GFLOP/s (best of ``repeats``), torch's current threads."""
+    import torch
+    a, b = torch.randn(n, n), torch.randn(n, n)
+    best = min(timings_ms(lambda: a @ b, repeats))
+    return 2 * n ** 3 / (best * 1e-3) / 1e9
 
 
 def _percentiles(name, values):
@@ -29,12 +55,58 @@ def run_benchmark(config, quick=False):
                                   replay=False, return_solve_times=True)
     render_ms = measure_render_ms(50 if quick else 300, config)
     return {
-        "machine": f"{platform.node()} ({platform.processor() or platform.machine()}, "
-                   f"{os.cpu_count()} cpus)",
+        "machine": machine(),
         **_percentiles("ddp_solve_ms", solve_ms),
         **_percentiles("render_ms", render_ms),
         "expert_realtime_factor": summary["realtime_factor"],
         "expert_laps": laps,
         "expert_mean_speed_mps": summary["mean_speed_mps"],
         "expert_rms_lateral_error_m": summary["rms_lateral_error_m"],
+    }
+
+
+def run_ensemble_benchmark(config, models_dir, quick=False, n_mc=10):
+    """The ensemble's tick: latency of the three BnnPolicy updates plus the selection, on
+    rendered camera frames and GPS along the lap; its FLOPs against this machine's matmul
+    GFLOP/s; and the closed-loop realtime factor of an ensemble drive (cameras rendering)."""
+    from ebnn_drake.learning.inference import set_threads
+    from ebnn_drake.learning.models import conv_linear_flops
+    from ebnn_drake.run import INFERENCE_THREADS
+    from ebnn_drake.systems.bnn_policy import BnnPolicy
+    from ebnn_drake.systems.min_variance_selector import SelectorConfig, select
+
+    set_threads(INFERENCE_THREADS)
+    policies = {n: BnnPolicy(m, n_mc) for n, m in load_models(models_dir, LEARNERS).items()}
+    track, diagram = OvalTrack(config.track), build_camera_scene(config)
+    context = diagram.CreateDefaultContext()
+    observations = []
+    for s in np.linspace(0.0, track.lap_length, 20, endpoint=False):
+        x, y = track.point(s)
+        state = np.array([x, y, float(track.tangent_angle(s)), 0.0, 5.0, 0.0, 0.0])
+        observations.append({"gps": state, **{k: v.copy() for k, v in
+                                              render(diagram, context, state).items()}})
+    selector, memory, tick = SelectorConfig(), np.array([0.0, -1.0, 0.0]), [0]
+
+    def one_tick():
+        obs = observations[tick[0] % len(observations)]
+        tick[0] += 1
+        out = [policies[n].predict(obs[n]) for n in LEARNERS]
+        select(np.array([o["u"] for o in out]), np.array([o["variance"] for o in out]), memory,
+               selector)
+
+    latency = timings_ms(one_tick, 50 if quick else 300)
+    flops = sum(conv_linear_flops(policies[n].model, np.shape(observations[0][n])) * n_mc
+                for n in LEARNERS)
+    peak = matmul_gflops()
+    achieved = flops / (np.percentile(latency, 50) * 1e-3) / 1e9
+    with tempfile.TemporaryDirectory() as out:
+        summary = drive(config, "ensemble", 1 if quick else 2, out_dir=out, models_dir=models_dir,
+                        progress=False, replay=False)
+    return {
+        "machine": machine(), "n_mc": n_mc, "torch_threads": INFERENCE_THREADS,
+        **_percentiles("ensemble_tick_ms", latency),
+        "gflop_per_tick": flops / 1e9, "achieved_gflops": achieved,
+        "matmul_1024_gflops": peak, "fraction_of_matmul": achieved / peak,
+        "ensemble_realtime_factor": summary["realtime_factor"],
+        "ensemble_laps": summary["laps_completed"], "ensemble_crashed": summary["crashed"],
     }

@@ -48,10 +48,12 @@ def _collect(args):
 def _train(args):
     from pathlib import Path
 
-    from ebnn_drake.learning.train import DEFAULT_EPOCHS, train
+    from ebnn_drake.learning.train import LEARNER_DEFAULTS, train
     learners = ("gps", "left", "right") if args.learner == "all" else (args.learner,)
     for learner in learners:
-        options = {"epochs": args.epochs or DEFAULT_EPOCHS[learner]}
+        options = dict(LEARNER_DEFAULTS[learner])
+        if args.epochs:
+            options["epochs"] = args.epochs
         out = Path(args.out) / learner if args.learner == "all" else Path(args.out)
         metrics = train(args.data, learner, args.profile, out, seed=args.seed, **options)
         ratio = metrics["variance_ratio"]["ratio"]
@@ -87,8 +89,14 @@ def _study(out, results):
 
 
 def _bench(args):
-    from ebnn_drake.bench import run_benchmark
-    print(json.dumps(run_benchmark(load_config(args.config), quick=args.quick), indent=2))
+    from ebnn_drake.bench import run_benchmark, run_ensemble_benchmark
+    config = load_config(args.config)
+    if args.ensemble:
+        from ebnn_drake.weights import shipped_models
+        result = run_ensemble_benchmark(config, args.models or shipped_models(), args.quick)
+    else:
+        result = run_benchmark(config, quick=args.quick)
+    print(json.dumps(result, indent=2))
     return 0
 
 
@@ -139,7 +147,7 @@ def make_parser():
     train.add_argument("--out", default="runs/models",
                        help="output directory (with --learner all: one subdirectory each)")
     train.add_argument("--epochs", type=_positive_int,
-                       help="default per learner: gps 40, left 15, right 15")
+                       help="default per learner: gps 150, left 15, right 15")
     train.add_argument("--seed", type=int, default=0)
     train.set_defaults(run=_train)
 
@@ -162,6 +170,9 @@ def make_parser():
     bench = commands.add_parser("bench", help="print timing benchmarks as JSON")
     bench.add_argument("--config")
     bench.add_argument("--quick", action="store_true", help="fewer samples")
+    bench.add_argument("--ensemble", action="store_true",
+                       help="the ensemble's tick latency, GFLOP/s and closed-loop realtime factor")
+    bench.add_argument("--models", help="with --ensemble: learners (default: the shipped ones)")
     bench.set_defaults(run=_bench)
     return parser
 

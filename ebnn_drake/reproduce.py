@@ -28,7 +28,7 @@ from tqdm import tqdm
 
 from ebnn_drake.config import YAML_ERRORS, Config, ConfigError
 from ebnn_drake.faults import load_scenario
-from ebnn_drake.learning.train import DEFAULT_EPOCHS
+from ebnn_drake.learning.train import LEARNER_DEFAULTS
 from ebnn_drake.plots import plot_usage
 from ebnn_drake.run import LEARNERS
 
@@ -48,7 +48,9 @@ class StudyConfig:
     profile: str = "cpu"
     collect_laps: int = 100
     recovery_std: float = 0.15
-    epochs: dict[str, int] = field(default_factory=lambda: dict(DEFAULT_EPOCHS))
+    # Per learner; batch size and learning rate are learning.train.LEARNER_DEFAULTS'.
+    epochs: dict[str, int] = field(default_factory=lambda: {
+        n: d["epochs"] for n, d in LEARNER_DEFAULTS.items()})
     train_seed: int = 0
     laps: int = 17                 # Experiments 1 and 3.
     corrupted_trials: int = 10     # Experiment 2, per learner.
@@ -122,8 +124,9 @@ def reproduce(out_dir, study=None, config=None, models_dir=None, progress=True):
             metrics_path = models_dir / learner / "metrics.json"
             done = (_read_json(metrics_path) or {}).get("epochs") == study.epochs[learner]
             if not done:
+                options = LEARNER_DEFAULTS[learner] | {"epochs": study.epochs[learner]}
                 train(out / "data", learner, study.profile, models_dir / learner,
-                      epochs=study.epochs[learner], seed=study.train_seed, progress=progress)
+                      seed=study.train_seed, progress=progress, **options)
                 timings[f"train_{learner}_s"] = time.perf_counter() - started
             _write_json(out / "timings.json", timings)
     runs = planned_runs(study)
@@ -134,7 +137,7 @@ def reproduce(out_dir, study=None, config=None, models_dir=None, progress=True):
         started = time.perf_counter()
         drive(dataclasses.replace(config, seed=config.seed + run.seed), run.controller,
               run.laps, run.scenario, run_dir, models_dir=models_dir, selector_config=selector,
-              progress=False, replay=run.replay)
+              progress=progress, replay=run.replay)
         timings[f"run_{run.name}_s"] = time.perf_counter() - started
         _write_json(out / "timings.json", timings)
     results = evaluate(out, runs, models_dir, study)

@@ -271,6 +271,23 @@ def drive(config, controller="expert", laps=10, scenario="clean", out_dir="runs/
     builder = DiagramBuilder()
     world = b.add_world(builder, config, scenario)
     logged, system = add_controller(builder, world, controller, models_dir, selector_config)
+
+    def solve_p50():
+        solve_ms = getattr(system, "solve_times_ms", [])
+        return {"expert_solve_ms_p50": float(np.median(solve_ms))} if len(solve_ms) else {}
+
+    summary = run_and_write(builder, world, logged, controller, laps, out_dir, live, progress,
+                            replay, max_time_s, extra=solve_p50)
+    return (summary, list(getattr(system, "solve_times_ms", []))) if return_solve_times \
+        else summary
+
+
+def run_and_write(builder, world, logged, controller, laps, out_dir, live=False, progress=True,
+                  replay=True, max_time_s=None, extra=dict):
+    """The second half of a drive, for a builder holding a world and a connected controller:
+    adds the logs (``logged``: name -> held output port, "control" the one driving) and
+    Meshcat, builds, simulates and writes the results; returns the summary. ``extra()`` is
+    called after the run for more summary entries."""
     logs = b.add_logs(builder, world, logged)
     meshcat = StartMeshcat() if (replay or live) else None
     if meshcat is not None:
@@ -279,8 +296,5 @@ def drive(config, controller="expert", laps=10, scenario="clean", out_dir="runs/
             print(f"Meshcat: {meshcat.web_url()}", flush=True)
     diagram = builder.Build()
     run = simulate(diagram, world, laps, max_time_s, meshcat, 1.0 if live else 0.0, progress)
-    solve_ms = list(getattr(system, "solve_times_ms", []))
-    extra = {"expert_solve_ms_p50": float(np.median(solve_ms))} if solve_ms else {}
-    summary = finish(out_dir, logs, run, world, controller, laps, meshcat if replay else None,
-                     **extra)
-    return (summary, solve_ms) if return_solve_times else summary
+    return finish(out_dir, logs, run, world, controller, laps, meshcat if replay else None,
+                  **extra())

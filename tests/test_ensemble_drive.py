@@ -55,3 +55,19 @@ def test_missing_or_corrupt_checkpoint_is_exit_2(models_dir, tmp_path, capsys):
     assert main(["drive", "--controller", "gps", "--models", str(tmp_path), "--out",
                  str(tmp_path / "o")]) == 2
     assert "corrupt" in capsys.readouterr().err
+
+
+def test_replay_trail_is_coloured_by_the_learner_driving():
+    from pydrake.geometry import StartMeshcat
+
+    from ebnn_drake.run import add_trail
+    meshcat = StartMeshcat()
+    ticks = 7
+    arrays = {"state": np.column_stack([np.arange(ticks), np.zeros((ticks, 6))]),
+              "selected": np.array([[0], [0], [2], [2], [-1], [0], [np.nan]]),
+              **{f"{n}_variance": np.ones((ticks, 2)) for n in ("gps", "left", "right")}}
+    add_trail(meshcat, arrays, "ensemble")
+    assert meshcat.HasPath("/trail/gps") and meshcat.HasPath("/trail/right")
+    assert meshcat.HasPath("/trail/fail_safe") and not meshcat.HasPath("/trail/left")
+    add_trail(meshcat, {"state": arrays["state"]}, "expert")
+    assert meshcat.HasPath("/trail/expert")

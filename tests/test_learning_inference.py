@@ -52,3 +52,14 @@ def test_batched_prediction_shapes_and_chunks():
     prediction = mc_predict_batch(model, x, n_mc=4, chunk=10)
     assert prediction.mean.shape == prediction.variance.shape == (25, 2)
     assert prediction[3].mean.shape == (2,)
+
+
+def test_thread_override_from_the_environment(monkeypatch):
+    from ebnn_drake.learning.inference import set_threads
+    before = torch.get_num_threads()
+    monkeypatch.setenv("EBNN_DRAKE_THREADS", "1")
+    set_threads(2)
+    assert torch.get_num_threads() == 1
+    monkeypatch.delenv("EBNN_DRAKE_THREADS")
+    set_threads(before)
+    assert torch.get_num_threads() == before

@@ -101,3 +101,11 @@ def test_checkpoint_round_trip_and_errors(tmp_path):
         load_policy(path)
     with pytest.raises(CheckpointError, match="no checkpoint"):
         load_policy(tmp_path / "missing.pt")
+
+
+def test_cosine_learning_rate_runs_from_lr_to_the_final_fraction():
+    from ebnn_drake.learning.train import TrainConfig, epoch_lr
+    cfg = TrainConfig(epochs=11, lr=1e-3, lr_final_fraction=0.1)
+    rates = [epoch_lr(cfg, e) for e in range(cfg.epochs)]
+    assert rates[0] == pytest.approx(1e-3) and rates[-1] == pytest.approx(1e-4)
+    assert rates[5] == pytest.approx(0.55e-3) and all(np.diff(rates) < 0)

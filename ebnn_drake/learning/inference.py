@@ -33,8 +33,11 @@ class Prediction:
 
 
 def set_threads(n=None):
-    """Uses ``n`` intra-op threads (default: all cores) and one inter-op thread."""
-    torch.set_num_threads(n or os.cpu_count() or 1)
+    """Uses ``n`` intra-op threads (default: all cores) and one inter-op thread. The
+    environment variable EBNN_DRAKE_THREADS overrides ``n``: set it to 1 while another job
+    keeps a core busy (two jobs with 2 threads each on 2 cores run 10x slower)."""
+    override = int(os.environ.get("EBNN_DRAKE_THREADS", "0") or 0)
+    torch.set_num_threads(override or n or os.cpu_count() or 1)
     try:
         torch.set_num_interop_threads(1)
     except RuntimeError:  # Only settable before the first parallel op; harmless afterwards.

@@ -36,9 +36,13 @@ from ebnn_drake.learning.loss import DEFAULT_LENGTH_SCALE, heteroscedastic_nll, 
 from ebnn_drake.learning.models import LEARNERS, build_model, model_spec, parameter_count
 
 CHECKPOINT = "checkpoint.pt"
-# Measured on 100 expert laps: the GPS net's validation NLL settles by ~40 epochs, the camera
-# nets' by ~15 (each camera epoch is ~35 s on 2 cores).
-DEFAULT_EPOCHS = {"gps": 40, "left": 15, "right": 15}
+# Per-learner training defaults (ebnn-drake train and reproduce), measured on 100 expert laps
+# on 2 cores. The GPS net is cheap per sample but slow to fit the expert off its line: 150
+# epochs at batch 256 (5.4 min) reached val RMSE 0.039 and clean variance 1.1e-3, against
+# 0.050 and 2.3e-3 after 40 epochs at batch 64. Each camera epoch is ~35 s; their validation
+# NLL settles by ~15.
+LEARNER_DEFAULTS = {"gps": {"epochs": 150, "batch_size": 256, "lr": 2e-3},
+                    "left": {"epochs": 15}, "right": {"epochs": 15}}
 VAL_SPLIT_SEED = 0
 
 
