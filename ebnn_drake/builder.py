@@ -49,9 +49,10 @@ class World:
 
 
 def add_vehicle(builder, config, track):
-    """The car, starting at rest (or at ``initial_speed_mps``) at the track's start line."""
-    plant = builder.AddNamedSystem(
-        "vehicle", VehiclePlant(config.vehicle, track.start_state(config.initial_speed_mps)))
+    """The car, starting at rest (or at ``initial_speed_mps``) at ``start_progress_m`` along
+    the track (0: the start line)."""
+    start = track.start_state(config.initial_speed_mps, config.start_progress_m)
+    plant = builder.AddNamedSystem("vehicle", VehiclePlant(config.vehicle, start))
     return plant
 
 

@@ -37,7 +37,8 @@ def _collect(args):
     from ebnn_drake.collect import collect
     start = time.perf_counter()
     manifest = collect(load_config(args.config), args.laps, args.out, args.laps_per_shard,
-                       args.scenario, args.recovery_std, args.workers)
+                       args.scenario, args.recovery_std, args.workers,
+                       random_start=args.random_start)
     frames = sum(s["frames"] for s in manifest["shards"])
     print(json.dumps({"episodes": len(manifest["shards"]), "frames": frames,
                       "wall_time_s": round(time.perf_counter() - start, 1)}))
@@ -136,6 +137,9 @@ def make_parser():
     collect.add_argument("--recovery-std", type=float, default=0.0,
                          help="steering noise on the executed action in odd episodes "
                               "(DART-style recovery data; labels stay the expert's)")
+    collect.add_argument("--random-start", action="store_true",
+                         help="start each episode at a seeded random place on the lap "
+                              "(not the start line; what reproduce does)")
     collect.add_argument("--workers", type=_positive_int, default=1,
                          help="parallel collection processes (measured slower on 2 cores)")
     collect.set_defaults(run=_collect)

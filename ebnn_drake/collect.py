@@ -19,6 +19,7 @@ from ebnn_drake import builder as b
 from ebnn_drake.learning.dataset import DatasetWriter, forget_missing_shards, write_shard
 from ebnn_drake.run import simulate, tick_logs
 from ebnn_drake.systems.action_perturbation import ActionPerturbation
+from ebnn_drake.track import OvalTrack
 
 
 def _episode_arrays(logs, simulator, episode, first_lap):
@@ -58,19 +59,29 @@ def collect_episode(config, episode, laps, scenario="clean", recovery_std=(0.0, 
     return _episode_arrays(logs, simulator, episode, episode * laps), outcome
 
 
-def _collect_shard(config, episode, laps, scenario, recovery_std, out_dir):
+def episode_start(config, episode, random_start):
+    """The start arc length of an episode: 0, or (random_start) uniform over the lap, seeded."""
+    if not random_start:
+        return config.start_progress_m
+    lap = OvalTrack(config.track).lap_length
+    return float(np.random.default_rng([config.seed, episode, 1]).uniform(0.0, lap))
+
+
+def _collect_shard(config, episode, laps, scenario, recovery_std, out_dir, random_start):
     """Worker: simulates one episode and writes its shard; returns the manifest entry."""
     std = recovery_std if episode % 2 else 0.0
+    start = episode_start(config, episode, random_start)
+    config = dataclasses.replace(config, start_progress_m=start)
     arrays, outcome = collect_episode(config, episode, laps, scenario, (std, 0.0))
     if outcome.crashed:
         raise RuntimeError(f"the expert crashed in episode {episode} at "
                            f"t={outcome.crash_time_s:.1f} s; lower --recovery-std")
     return write_shard(out_dir, episode, arrays, laps=laps, recovery_steer_std=std,
-                       seed=config.seed + episode)
+                       seed=config.seed + episode, start_progress_m=start)
 
 
 def collect(config, laps, out_dir, laps_per_shard=5, scenario="clean", recovery_std=0.0,
-            workers=1, progress=True):
+            workers=1, progress=True, random_start=False):
     """Collects `laps` laps of expert data into `out_dir` (resuming); returns the manifest.
 
     ``recovery_std`` is the steering noise (std of the OU process) on the executed action,
@@ -78,11 +89,18 @@ def collect(config, laps, out_dir, laps_per_shard=5, scenario="clean", recovery_
     independent, so ``workers`` > 1 processes may collect them in parallel; measured on 2
     cores that is slower (10 laps: 34 s with 2 workers, 23 s with 1), so the default is 1
     and everything runs in this process.
+
+    ``random_start`` starts each episode from rest at a seeded random place on the lap instead
+    of the start line. Measured: with every episode launching from the start line, the camera
+    nets learned "full throttle" from the start line's images (the launch is 1 lap in 5 there),
+    drove the car to 5.4 m/s into the first turn, and the GPS net, off its training states,
+    grew uncertain there, so the ensemble leaned on the cameras at that turn.
     """
     episodes = math.ceil(laps / laps_per_shard)
     settings = {"config": dataclasses.asdict(config), "laps": laps,
                 "laps_per_shard": laps_per_shard, "scenario": scenario,
-                "recovery_steer_std": recovery_std, "recovery_episodes": "odd"}
+                "recovery_steer_std": recovery_std, "recovery_episodes": "odd",
+                "random_start": random_start}
     writer = DatasetWriter(out_dir, settings)
     if writer.manifest["shards"]:
         forget_missing_shards(out_dir)
@@ -90,7 +108,8 @@ def collect(config, laps, out_dir, laps_per_shard=5, scenario="clean", recovery_
     todo = [e for e in range(episodes) if e not in writer.done_episodes()]
     frames = sum(s["frames"] for s in writer.manifest["shards"])
     workers = min(workers, max(len(todo), 1))
-    jobs = [(config, e, laps_per_shard, scenario, recovery_std, out_dir) for e in todo]
+    jobs = [(config, e, laps_per_shard, scenario, recovery_std, out_dir, random_start)
+            for e in todo]
     with tqdm(total=episodes * laps_per_shard, initial=(episodes - len(todo)) * laps_per_shard,
               unit="lap", desc="collecting", disable=not progress) as bar:
         bar.set_postfix(frames=frames)

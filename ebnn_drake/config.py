@@ -128,6 +128,9 @@ class Config:
     track: TrackConfig = field(default_factory=TrackConfig)
     target_speed_mps: float = 5.0
     initial_speed_mps: float = 0.0
+    # Arc length (m) along the centre line of the start pose; 0 is the start line. Laps and
+    # lap-indexed fault windows count from the start pose.
+    start_progress_m: float = 0.0
     seed: int = 0
     vehicle: VehicleConfig = field(default_factory=VehicleConfig)
     gps: GpsConfig = field(default_factory=GpsConfig)

@@ -48,6 +48,7 @@ class StudyConfig:
     profile: str = "cpu"
     collect_laps: int = 100
     recovery_std: float = 0.15
+    random_start: bool = True      # See collect.collect.
     # Per learner; batch size and learning rate are learning.train.LEARNER_DEFAULTS'.
     epochs: dict[str, int] = field(default_factory=lambda: {
         n: d["epochs"] for n, d in LEARNER_DEFAULTS.items()})
@@ -117,7 +118,7 @@ def reproduce(out_dir, study=None, config=None, models_dir=None, progress=True):
         models_dir = out / "models"
         started = time.perf_counter()
         collect(config, study.collect_laps, out / "data", recovery_std=study.recovery_std,
-                progress=progress)
+                progress=progress, random_start=study.random_start)
         timings.setdefault("collect_s", time.perf_counter() - started)
         for learner in LEARNERS:
             started = time.perf_counter()

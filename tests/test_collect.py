@@ -90,3 +90,16 @@ def test_other_settings_do_not_mix(collected):
 def test_missing_dataset_says_what_to_do(tmp_path):
     with pytest.raises(DatasetError, match="ebnn-drake collect"):
         open_dataset(tmp_path / "nothing")
+
+
+def test_random_start_spreads_the_episodes_over_the_lap(tmp_path):
+    from ebnn_drake.track import OvalTrack
+    manifest = collect_module.collect(SMALL, 2, tmp_path, laps_per_shard=1, progress=False,
+                                      random_start=True)
+    track = OvalTrack(SMALL.track)
+    starts = [s["start_progress_m"] for s in manifest["shards"]]
+    assert manifest["settings"]["random_start"] and len(set(starts)) == 2
+    for shard, start in zip(manifest["shards"], starts):
+        first = np.load(tmp_path / shard["file"])["state"][0]
+        assert track.frenet(first)[0] == pytest.approx(start, abs=1e-3)
+        assert first[4] == 0.0  # From rest, like every run.

@@ -68,6 +68,7 @@ def test_ship_keeps_weights_and_provenance_only(study_dir, tmp_path):
     assert len(provenance["dataset_manifest_sha256"]) == 64
     assert provenance["learners"]["gps"]["seed"] == 0
     assert "ebnn-drake reproduce" in provenance["command"]
+    assert "Table I" in (tmp_path / "study_report.md").read_text()
 
 
 def block(faulted, ticks, gps, left, right):

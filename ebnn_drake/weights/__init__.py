@@ -26,7 +26,7 @@ def ship(study_dir, dest=WEIGHTS_DIR):
     """Copies the learners of an ``ebnn-drake reproduce --out STUDY_DIR`` into ``dest``: the
     weights without optimizer state, the metrics, and provenance.json (the study's settings,
     training seeds and the SHA-256 of its dataset manifest). ``python -m ebnn_drake.weights
-    STUDY_DIR`` runs it."""
+    STUDY_DIR`` runs it. The study's report.md and results.json are copied beside them."""
     import hashlib
     import json
     import shutil
@@ -58,4 +58,7 @@ def ship(study_dir, dest=WEIGHTS_DIR):
         "dataset_frames": sum(s["frames"] for s in json.loads(manifest.read_text())["shards"]),
         "experiments_pass": {k: v["pass"] for k, v in results["experiments"].items()}}
     (dest / "provenance.json").write_text(json.dumps(provenance, indent=2) + "\n")
+    # The study's numbers travel with the weights (its figures stay in STUDY_DIR).
+    shutil.copy(study_dir / "results.json", dest / "study_results.json")
+    shutil.copy(study_dir / "report.md", dest / "study_report.md")
     return dest
