@@ -1,7 +1,7 @@
 import numpy as np
 import pytest
 
-from ebnn_drake.config import TICK_S
+from ebnn_drake.config import TICK_S, GpsConfig
 from ebnn_drake.faults import GpsFault
 from ebnn_drake.systems.gps_sensor import GpsSensor
 from ebnn_drake.track import OvalTrack
@@ -29,7 +29,9 @@ def readings(gps, context, ticks=400):
 def test_clean_gps_error_is_small_and_seeded():
     gps, context = make()
     error = readings(gps, context) - STATE
-    assert np.abs(error[:, :2]).max() < 0.1 and 0.01 < error[:, 0].std() < 0.03
+    sigma = GpsConfig().position_noise_m
+    assert np.abs(error[:, :2]).max() < 6 * sigma
+    assert 0.8 * sigma < error[:, 0].std() < 1.2 * sigma
     assert gps.GetOutputPort("fault_present").Eval(context)[0] == 0.0
     np.testing.assert_array_equal(readings(*make()), readings(gps, context))
     assert not np.array_equal(readings(*make(seed=2)), readings(gps, context))
