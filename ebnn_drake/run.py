@@ -187,6 +187,10 @@ def write_results(out_dir, arrays, summary, world, meshcat=None):
                        {n: arrays[f"{n}_fault_present"][:, 0] > 0 for n in variances}, title)
     if meshcat is not None:
         add_trail(meshcat, arrays, summary["controller"])
+        # The replay opens on the whole oval, seen from behind the start line and above.
+        extent = world.track.half_length + world.track.radius
+        meshcat.SetCameraPose([0.0, -1.2 * extent, 0.9 * extent], [0.0, 0.0, 0.0])
+        meshcat.SetProperty("/Grid", "visible", False)
         (out / "replay.html").write_text(meshcat.StaticHtml())
     (out / "summary.tmp").write_text(json.dumps(summary, indent=2) + "\n")
     (out / "summary.tmp").replace(out / "summary.json")
