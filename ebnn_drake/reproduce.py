@@ -26,6 +26,7 @@ import numpy as np
 from pydrake.common.yaml import yaml_load_typed
 from tqdm import tqdm
 
+from ebnn_drake.bench import machine
 from ebnn_drake.config import YAML_ERRORS, Config, ConfigError
 from ebnn_drake.faults import load_scenario
 from ebnn_drake.learning.train import LEARNER_DEFAULTS
@@ -259,8 +260,8 @@ def write_report(out, results):
     add = lines.append
     add("# ebnn_drake: reproduction of Lee et al. 2019\n")
     add(f"Profile `{results['study']['profile']}`, selector `{results['study']['selector']}`, "
-        f"learners from `{results['models_dir']}`. Machine: {platform.machine()}, "
-        f"{platform.processor() or 'cpu'}, Python {platform.python_version()}. "
+        f"learners from `{results['models_dir']}`. Machine: {machine()}, Python "
+        f"{platform.python_version()}. "
         "All numbers below are recomputed from the runs under `runs/` by `ebnn-drake "
         "reproduce` (`results.json` has them all).\n")
     if results["learners"]:
@@ -322,10 +323,24 @@ def write_report(out, results):
         add("Replay (Meshcat, open in a browser; the trail is coloured by the learner driving): "
             "[runs/ensemble_paper_0/replay.html](runs/ensemble_paper_0/replay.html)\n")
     if results.get("timings_s"):
-        add("## Wall time of each stage (s)\n")
-        add(", ".join(f"{k.removesuffix('_s')} {v:.0f}" for k, v in results["timings_s"].items())
-            + "\n")
+        add("## Wall time (s)\n")
+        stages = stage_times(results["timings_s"], StudyConfig(**results["study"]))
+        add(", ".join(f"{k} {v:.0f}" for k, v in stages.items()) + "\n")
     (out / "report.md").write_text("\n".join(lines))
+
+
+def stage_times(timings, study):
+    """{stage: seconds} from timings.json: collect, train per learner, and each experiment's
+    drives summed."""
+    experiment_of = {r.name: r.experiment for r in planned_runs(study)}
+    stages = {}
+    for key, seconds in timings.items():
+        name = key.removesuffix("_s")
+        if name.startswith("run_"):
+            run = name.removeprefix("run_")
+            name = f"experiment {experiment_of[run]}" if run in experiment_of else run
+        stages[name] = stages.get(name, 0.0) + seconds
+    return stages
 
 
 def _drive_table(add, rows):
