@@ -52,3 +52,20 @@ def test_wrong_image_shape_is_a_clear_error():
     policy, context = make("right")
     with pytest.raises(ValueError, match=r"\(32, 32, 3\).*\(64, 128, 3\)"):
         update(policy, context, np.zeros((32, 32, 3), np.uint8))
+
+
+def test_shipped_learners_know_when_the_gps_is_off_the_track():
+    """The shipped cpu-profile weights (ebnn-drake demo): on the line at speed the GPS net is
+    confident and steers straight; a fix 3 m outside the track raises its variance 20x+."""
+    from ebnn_drake.run import LEARNERS, load_models
+    from ebnn_drake.weights import shipped_models
+    models = load_models(shipped_models(), LEARNERS)
+    torch.manual_seed(0)
+    gps = BnnPolicy(models["gps"])
+    clean = gps.predict(np.array([1.0, -6.0, 0.0, 0.0, 5.0, 0.0, 0.0]))
+    jump = gps.predict(np.array([1.0, -10.5, 0.0, 0.0, 5.0, 0.0, 0.0]))
+    assert abs(clean["u"][0]) < 0.15 and clean["variance"][0] < 0.01
+    assert jump["variance"][0] > 20 * clean["variance"][0]
+    for side in ("left", "right"):
+        out = BnnPolicy(models[side]).predict(np.full((64, 128, 3), 90, np.uint8))
+        assert out["u"].shape == (2,) and np.all(np.isfinite(out["variance"]))
