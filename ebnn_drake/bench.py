@@ -73,7 +73,7 @@ def run_ensemble_benchmark(config, models_dir, quick=False, n_mc=10):
     from ebnn_drake.learning.models import conv_linear_flops
     from ebnn_drake.run import INFERENCE_THREADS
     from ebnn_drake.systems.bnn_policy import BnnPolicy
-    from ebnn_drake.systems.min_variance_selector import SelectorConfig, select
+    from ebnn_drake.systems.min_variance_selector import INITIAL_MEMORY, SelectorConfig, select
 
     set_threads(INFERENCE_THREADS)
     policies = {n: BnnPolicy(m, n_mc) for n, m in load_models(models_dir, LEARNERS).items()}
@@ -81,11 +81,10 @@ def run_ensemble_benchmark(config, models_dir, quick=False, n_mc=10):
     context = diagram.CreateDefaultContext()
     observations = []
     for s in np.linspace(0.0, track.lap_length, 20, endpoint=False):
-        x, y = track.point(s)
-        state = np.array([x, y, float(track.tangent_angle(s)), 0.0, 5.0, 0.0, 0.0])
+        state = track.start_state(config.target_speed_mps, s)
         observations.append({"gps": state, **{k: v.copy() for k, v in
                                               render(diagram, context, state).items()}})
-    selector, memory, tick = SelectorConfig(), np.array([0.0, -1.0, 0.0]), [0]
+    selector, memory, tick = SelectorConfig(), INITIAL_MEMORY, [0]
 
     def one_tick():
         obs = observations[tick[0] % len(observations)]

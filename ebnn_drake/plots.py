@@ -7,6 +7,12 @@ import matplotlib.pyplot as plt
 import numpy as np
 
 
+def _save(fig, path):
+    fig.tight_layout()
+    fig.savefig(path)
+    plt.close(fig)
+
+
 def draw_track(ax, track):
     s = np.linspace(0.0, track.lap_length, 721)
     for lateral, style in ((track.half_width, "k-"), (-track.half_width, "k-"), (0.0, "k:")):
@@ -28,9 +34,7 @@ def plot_trajectory(path, track, xy, speed, title, crash=None):
         ax.plot(crash[0], crash[1], "rX", ms=12, label="crash")
     ax.legend(loc="upper right", fontsize=8)
     ax.set_title(title)
-    fig.tight_layout()
-    fig.savefig(path)
-    plt.close(fig)
+    _save(fig, path)
 
 
 # The paper's Fig. 6 colours.
@@ -51,9 +55,7 @@ def plot_trajectory_by_learner(path, track, xy, selected, names, title, crash=No
         ax.scatter([crash[0]], [crash[1]], s=12, marker="X", color="k", label="crash")
     ax.legend(loc="upper right", fontsize=8, markerscale=3)
     ax.set_title(title)
-    fig.tight_layout()
-    fig.savefig(path)
-    plt.close(fig)
+    _save(fig, path)
 
 
 def plot_variances(path, time, variances, faults, title):
@@ -72,9 +74,7 @@ def plot_variances(path, time, variances, faults, title):
     ax.set_ylabel("predictive variance of steer")
     ax.legend(loc="upper right", fontsize=8, ncol=2)
     ax.set_title(title)
-    fig.tight_layout()
-    fig.savefig(path)
-    plt.close(fig)
+    _save(fig, path)
 
 
 def plot_usage(path, ours, paper, block_names, names):
@@ -97,9 +97,7 @@ def plot_usage(path, ours, paper, block_names, names):
     ax.set_ylim(0, 100)
     ax.legend(fontsize=7, ncol=3)
     ax.set_title("Table I: which learner drives, per lap block")
-    fig.tight_layout()
-    fig.savefig(path)
-    plt.close(fig)
+    _save(fig, path)
 
 
 def rgba_of(name):

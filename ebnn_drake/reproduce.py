@@ -16,7 +16,6 @@ The experiments (paper §V, DESIGN §7), each one ``drive()`` into ``out_dir/run
 """
 
 import dataclasses
-import json
 import platform
 import time
 from dataclasses import dataclass, field
@@ -29,6 +28,7 @@ from tqdm import tqdm
 from ebnn_drake.bench import machine
 from ebnn_drake.config import YAML_ERRORS, Config, ConfigError
 from ebnn_drake.faults import load_scenario
+from ebnn_drake.files import read_json, write_json
 from ebnn_drake.learning.train import LEARNER_DEFAULTS
 from ebnn_drake.plots import plot_usage
 from ebnn_drake.run import LEARNERS
@@ -114,7 +114,7 @@ def reproduce(out_dir, study=None, config=None, models_dir=None, progress=True):
     selector = SelectorConfig(strategy=study.selector).validate()
     out = Path(out_dir)
     out.mkdir(parents=True, exist_ok=True)
-    timings = _read_json(out / "timings.json") or {}
+    timings = read_json(out / "timings.json") or {}
     if models_dir is None:
         models_dir = out / "models"
         started = time.perf_counter()
@@ -124,13 +124,13 @@ def reproduce(out_dir, study=None, config=None, models_dir=None, progress=True):
         for learner in LEARNERS:
             started = time.perf_counter()
             metrics_path = models_dir / learner / "metrics.json"
-            done = (_read_json(metrics_path) or {}).get("epochs") == study.epochs[learner]
+            done = (read_json(metrics_path) or {}).get("epochs") == study.epochs[learner]
             if not done:
                 options = LEARNER_DEFAULTS[learner] | {"epochs": study.epochs[learner]}
                 train(out / "data", learner, study.profile, models_dir / learner,
                       seed=study.train_seed, progress=progress, **options)
                 timings[f"train_{learner}_s"] = time.perf_counter() - started
-            _write_json(out / "timings.json", timings)
+            write_json(out / "timings.json", timings)
     runs = planned_runs(study)
     for run in tqdm(runs, desc="experiments", unit="run", disable=not progress):
         run_dir = out / "runs" / run.name
@@ -141,17 +141,17 @@ def reproduce(out_dir, study=None, config=None, models_dir=None, progress=True):
               run.laps, run.scenario, run_dir, models_dir=models_dir, selector_config=selector,
               progress=progress, replay=run.replay)
         timings[f"run_{run.name}_s"] = time.perf_counter() - started
-        _write_json(out / "timings.json", timings)
+        write_json(out / "timings.json", timings)
     results = evaluate(out, runs, models_dir, study)
     results["timings_s"] = timings
-    _write_json(out / "results.json", results)
+    write_json(out / "results.json", results)
     write_report(out, results)
     return results
 
 
 def evaluate(out, runs, models_dir, study):
     """The numbers and pass/fail checks of each experiment from the runs' summaries."""
-    summaries = {r.name: _read_json(out / "runs" / r.name / "summary.json") for r in runs}
+    summaries = {r.name: read_json(out / "runs" / r.name / "summary.json") for r in runs}
     by_experiment = {e: [r for r in runs if r.experiment == e] for e in (1, 2, 3, 4)}
     results = {"study": dataclasses.asdict(study), "models_dir": str(models_dir),
                "learners": _learner_metrics(Path(models_dir)), "experiments": {}}
@@ -238,7 +238,7 @@ def _drive_row(summary):
 def _learner_metrics(models_dir):
     rows = {}
     for learner in LEARNERS:
-        m = _read_json(models_dir / learner / "metrics.json")
+        m = read_json(models_dir / learner / "metrics.json")
         if m:
             rows[learner] = {"val_rmse_steer": m["val_rmse"]["steer"],
                              "variance_ratio": m["variance_ratio"]["ratio"],
@@ -352,14 +352,3 @@ def _drive_table(add, rows):
             f"{_fmt(r['rms_lateral_error_m'], 3)} | {_fmt(r['mean_speed_mps'])} | "
             f"{_fmt(r['realtime_factor'])} |")
     add("")
-
-
-def _read_json(path):
-    path = Path(path)
-    return json.loads(path.read_text()) if path.exists() else None
-
-
-def _write_json(path, data):
-    tmp = Path(path).with_suffix(".tmp")
-    tmp.write_text(json.dumps(data, indent=2) + "\n")
-    tmp.replace(path)

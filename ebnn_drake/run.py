@@ -4,7 +4,6 @@
 ``write_results()`` are its two halves, for scripts that build their own diagram.
 """
 
-import json
 import math
 import os
 import time
@@ -20,6 +19,7 @@ from tqdm import tqdm
 
 from ebnn_drake import builder as b
 from ebnn_drake.config import TICK_S, ConfigError
+from ebnn_drake.files import write_json
 from ebnn_drake.learning.inference import set_threads
 from ebnn_drake.plots import plot_trajectory, plot_trajectory_by_learner, plot_variances, rgba_of
 from ebnn_drake.systems.bnn_policy import OUTPUTS
@@ -145,6 +145,11 @@ def summarize(arrays, world, outcome, controller, wall_s, timed_s):
     }
 
 
+def logged_learners(arrays):
+    """The learners whose outputs a run logged, in LEARNERS order."""
+    return [n for n in LEARNERS if f"{n}_variance" in arrays]
+
+
 def learner_usage(arrays, world, names):
     """Percent of ticks each learner drove (overall and per lap block of the scenario) and
     the number of switches, from an ensemble run's ``selected`` log."""
@@ -174,14 +179,13 @@ def write_results(out_dir, arrays, summary, world, meshcat=None):
     title = (f"{summary['controller']} on {summary['scenario']}: {summary['laps_completed']} laps"
              + (f", crashed at t={summary['crash_time_s']:.1f} s" if summary["crashed"] else ""))
     if "selected" in arrays:
-        names = [n for n in LEARNERS if f"{n}_variance" in arrays]
         plot_trajectory_by_learner(out / "trajectory.png", world.track, arrays["state"][:, :2],
-                                   arrays["selected"][:, 0], names, title,
+                                   arrays["selected"][:, 0], logged_learners(arrays), title,
                                    summary["crash_position_m"])
     else:
         plot_trajectory(out / "trajectory.png", world.track, arrays["state"][:, :2],
                         arrays["state"][:, 4], title, summary["crash_position_m"])
-    variances = {n: arrays[f"{n}_variance"][:, 0] for n in LEARNERS if f"{n}_variance" in arrays}
+    variances = {n: arrays[f"{n}_variance"][:, 0] for n in logged_learners(arrays)}
     if variances:
         plot_variances(out / "variance.png", arrays["time"], variances,
                        {n: arrays[f"{n}_fault_present"][:, 0] > 0 for n in variances}, title)
@@ -192,8 +196,7 @@ def write_results(out_dir, arrays, summary, world, meshcat=None):
         meshcat.SetCameraPose([0.0, -1.2 * extent, 0.9 * extent], [0.0, 0.0, 0.0])
         meshcat.SetProperty("/Grid", "visible", False)
         (out / "replay.html").write_text(meshcat.StaticHtml())
-    (out / "summary.tmp").write_text(json.dumps(summary, indent=2) + "\n")
-    (out / "summary.tmp").replace(out / "summary.json")
+    write_json(out / "summary.json", summary)
     return out
 
 
@@ -201,10 +204,9 @@ def add_trail(meshcat, arrays, controller):
     """Draws the driven path in Meshcat under /trail/<learner>, 5 cm above the ground, coloured
     by the learner driving each tick (one colour for a single controller)."""
     xy = arrays["state"][:, :2]
-    names = [n for n in LEARNERS if f"{n}_variance" in arrays]
     driver = (arrays["selected"][:-1, 0] if "selected" in arrays
               else np.zeros(len(xy) - 1))
-    labels = names if "selected" in arrays else [controller]
+    labels = logged_learners(arrays) if "selected" in arrays else [controller]
     for index, name in [*enumerate(labels), (FAIL_SAFE, "fail_safe")]:
         segments = np.flatnonzero(driver == index)
         if segments.size:
@@ -220,8 +222,7 @@ def finish(out_dir, logs, run, world, controller, laps, meshcat=None, **extra):
     summary = summarize(arrays, world, outcome, controller, wall_s, timed_s)
     summary.update(laps_target=laps, **extra)
     if "selected" in arrays:
-        summary.update(learner_usage(arrays, world, [n for n in LEARNERS
-                                                     if f"{n}_variance" in arrays]))
+        summary.update(learner_usage(arrays, world, logged_learners(arrays)))
     write_results(out_dir, arrays, summary, world, meshcat)
     return summary
 

@@ -19,6 +19,8 @@ from pathlib import Path
 
 import numpy as np
 
+from ebnn_drake.files import write_json
+
 MANIFEST = "manifest.json"
 FORMAT_VERSION = 1
 FRAME_KEYS = ("time", "lap", "episode", "gps", "left", "right", "label", "executed", "state",
@@ -35,12 +37,6 @@ def _sha256(path):
         for block in iter(lambda: f.read(1 << 20), b""):
             digest.update(block)
     return digest.hexdigest()
-
-
-def _write_json_atomic(path, data):
-    tmp = path.with_suffix(".json.tmp")
-    tmp.write_text(json.dumps(data, indent=2) + "\n")
-    os.replace(tmp, path)
 
 
 def shard_name(episode):
@@ -63,7 +59,7 @@ class DatasetWriter:
                     "settings to resume it")
         else:
             manifest = {"version": FORMAT_VERSION, "settings": settings, "shards": []}
-            _write_json_atomic(path, manifest)
+            write_json(path, manifest)
         self.manifest = manifest
 
     def done_episodes(self):
@@ -73,7 +69,7 @@ class DatasetWriter:
         """Adds a written shard (the dict write_shard returned) to the manifest, atomically."""
         others = [s for s in self.manifest["shards"] if s["episode"] != shard["episode"]]
         self.manifest["shards"] = sorted(others + [shard], key=lambda s: s["episode"])
-        _write_json_atomic(self.directory / MANIFEST, self.manifest)
+        write_json(self.directory / MANIFEST, self.manifest)
 
 
 def write_shard(directory, episode, arrays, **info):
@@ -172,5 +168,5 @@ def forget_missing_shards(directory):
     bad = [s["episode"] for s in manifest["shards"] if not (directory / s["file"]).exists()
            or _sha256(directory / s["file"]) != s["sha256"]]
     manifest["shards"] = [s for s in manifest["shards"] if s["episode"] not in bad]
-    _write_json_atomic(directory / MANIFEST, manifest)
+    write_json(directory / MANIFEST, manifest)
     return bad

@@ -11,7 +11,6 @@ Validation holds out whole laps (a fixed random choice, the same for every learn
 """
 
 import dataclasses
-import json
 import math
 import os
 import time
@@ -22,6 +21,7 @@ import numpy as np
 import torch
 from tqdm import tqdm
 
+from ebnn_drake.files import write_json
 from ebnn_drake.learning.checkpoint import (
     CheckpointError,
     load_checkpoint,
@@ -138,12 +138,6 @@ def _load_data(dataset, learner):
             int((~keep).sum()))
 
 
-def _write_json(path, data):
-    tmp = path.with_name(path.name + ".tmp")
-    tmp.write_text(json.dumps(data, indent=2) + "\n")
-    os.replace(tmp, path)
-
-
 def _plot_losses(history, path):
     import matplotlib
     matplotlib.use("Agg")
@@ -216,7 +210,7 @@ def train(dataset_dir, learner="gps", profile="cpu", out_dir="runs/learner", epo
         "recovery_steer_std": sorted({s.get("recovery_steer_std") for s in
                                       dataset.manifest["shards"]} - {None}),
         "train_config": dataclasses.asdict(cfg), "history": history})
-    _write_json(out / "metrics.json", metrics)
+    write_json(out / "metrics.json", metrics)
     _plot_losses(history, out / "loss.png")
     return metrics
 

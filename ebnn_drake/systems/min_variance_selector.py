@@ -67,8 +67,7 @@ class MinVarianceSelector(LeafSystem):
         self._inputs = [(self.DeclareVectorInputPort(f"{n}_u", NUM_CONTROLS),
                          self.DeclareVectorInputPort(f"{n}_variance", NUM_CONTROLS))
                         for n in self.names]
-        # [previous selection, challenger index, seconds the challenger has been better]
-        self._memory = self.DeclareDiscreteState(np.array([0.0, -1.0, 0.0]))
+        self._memory = self.DeclareDiscreteState(INITIAL_MEMORY)
         self.DeclarePeriodicDiscreteUpdateEvent(TICK_S, 0.0, self._remember)
         self.DeclareVectorOutputPort("control", NUM_CONTROLS,
                                      lambda c, out: out.SetFromVector(self._decide(c)[0]))
@@ -87,6 +86,11 @@ class MinVarianceSelector(LeafSystem):
 
     def _remember(self, context, discrete_state):
         discrete_state.set_value(self._memory, self._decide(context)[2])
+
+
+# The selector's memory: [previous selection, challenger index, seconds the challenger has been
+# better]; at the start, learner 0 and no challenger.
+INITIAL_MEMORY = np.array([0.0, -1.0, 0.0])
 
 
 def select(u, variance, memory, config):

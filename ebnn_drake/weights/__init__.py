@@ -31,6 +31,7 @@ def ship(study_dir, dest=WEIGHTS_DIR):
     import json
     import shutil
 
+    from ebnn_drake.files import write_json
     from ebnn_drake.learning.checkpoint import (
         load_checkpoint,
         model_from_checkpoint,
@@ -57,7 +58,7 @@ def ship(study_dir, dest=WEIGHTS_DIR):
         "dataset_manifest_sha256": hashlib.sha256(manifest.read_bytes()).hexdigest(),
         "dataset_frames": sum(s["frames"] for s in json.loads(manifest.read_text())["shards"]),
         "experiments_pass": {k: v["pass"] for k, v in results["experiments"].items()}}
-    (dest / "provenance.json").write_text(json.dumps(provenance, indent=2) + "\n")
+    write_json(dest / "provenance.json", provenance)
     # The study's numbers travel with the weights (its figures stay in STUDY_DIR).
     shutil.copy(study_dir / "results.json", dest / "study_results.json")
     shutil.copy(study_dir / "report.md", dest / "study_report.md")
