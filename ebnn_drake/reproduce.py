@@ -111,7 +111,10 @@ def reproduce(out_dir, study=None, config=None, models_dir=None, progress=True):
 
     study = study or StudyConfig()
     config = config or Config()
-    selector = SelectorConfig(strategy=study.selector).validate()
+    try:
+        selector = SelectorConfig(strategy=study.selector).validate()
+    except ValueError as e:
+        raise ConfigError(f"study selector: {e}") from None
     out = Path(out_dir)
     out.mkdir(parents=True, exist_ok=True)
     timings = read_json(out / "timings.json") or {}

@@ -95,3 +95,11 @@ def test_bad_study_yaml_is_exit_2(tmp_path, capsys):
     bad.write_text("laps: 3\nno_such_key: 1\n")
     assert main(["reproduce", "--study", str(bad), "--out", str(tmp_path / "o")]) == 2
     assert "no_such_key" in capsys.readouterr().err
+
+
+def test_unknown_selector_in_the_study_is_exit_2(tmp_path, capsys):
+    study = tmp_path / "study.yaml"
+    study.write_text("selector: fastest\n")
+    assert main(["reproduce", "--study", str(study), "--models", str(tmp_path),
+                 "--out", str(tmp_path / "o")]) == 2
+    assert "fastest" in capsys.readouterr().err
