@@ -1,9 +1,11 @@
 import numpy as np
+import pytest
 import torch
 
 from ebnn_drake.learning.concrete_dropout import concrete_layers
 from ebnn_drake.learning.inference import mc_predict, mc_predict_batch
-from ebnn_drake.learning.models import build_model, model_spec
+from ebnn_drake.learning.models import build_model, conv_linear_flops, members_of, model_spec
+from ebnn_drake.systems.bnn_policy import BnnPolicy
 
 
 def set_p(model, logit):
@@ -63,3 +65,41 @@ def test_thread_override_from_the_environment(monkeypatch):
     monkeypatch.delenv("EBNN_DRAKE_THREADS")
     set_threads(before)
     assert torch.get_num_threads() == before
+
+
+def ensemble(members=3, learner="gps"):
+    torch.manual_seed(0)
+    return build_model(model_spec(learner, "tiny", ensemble_members=members))
+
+
+def test_deep_ensemble_mc_moments_are_the_moments_over_its_members():
+    model = ensemble(3)
+    x = np.random.default_rng(2).normal(size=(5, 7)).astype(np.float32)
+    with torch.no_grad():
+        outputs = [m(torch.from_numpy(x)) for m in members_of(model)]
+    means = np.stack([mean.double().numpy() for mean, _ in outputs])  # (M, B, 2)
+    variances = np.stack([np.exp(s.double().numpy()) for _, s in outputs])
+    assert np.all(means.var(0) > 0)  # The members disagree.
+    for n_mc, chunk in ((3, 32), (6, 2)):
+        prediction = mc_predict_batch(model, x, n_mc=n_mc, chunk=chunk)
+        assert np.allclose(prediction.mean, means.mean(0), atol=1e-7)
+        assert np.allclose(prediction.epistemic, means.var(0), rtol=1e-5, atol=1e-12)
+        assert np.allclose(prediction.aleatoric, variances.mean(0), rtol=1e-6)
+        assert np.allclose(prediction.variance, means.var(0) + variances.mean(0), rtol=1e-5)
+    single = mc_predict(model, x[1], n_mc=9)
+    assert np.allclose(single.epistemic, means[:, 1].var(0), rtol=1e-5, atol=1e-12)
+
+
+def test_deep_ensemble_needs_n_mc_a_multiple_of_its_members():
+    with pytest.raises(ValueError, match="n_mc = 10 is not a multiple .* 3 members"):
+        mc_predict(ensemble(3), np.ones(7, np.float32), n_mc=10)
+
+
+def test_a_camera_ensemble_predicts_and_a_gps_ensemble_drives_a_bnn_policy():
+    camera = ensemble(2, "left")
+    prediction = mc_predict(camera, np.full((64, 128, 3), 90, np.uint8), n_mc=4)
+    assert np.all(prediction.epistemic > 0)
+    one = conv_linear_flops(build_model(model_spec("left", "tiny")), (64, 128, 3))
+    assert conv_linear_flops(camera, (64, 128, 3)) == one  # One member per sample.
+    out = BnnPolicy(ensemble(2), n_mc=4).predict(np.array([1.0, -6.0, 0.1, 0.0, 5.0, 0.0, 0.1]))
+    assert out["u"].shape == (2,) and np.all(out["epistemic"] > 0)

@@ -9,12 +9,15 @@ from ebnn_drake.learning.concrete_dropout import ConcreteDropout, concrete_layer
 from ebnn_drake.learning.loss import dropout_regularizer, heteroscedastic_nll, imitation_loss
 from ebnn_drake.learning.models import (
     CameraNet,
+    DeepEnsemble,
     GpsNet,
     build_model,
     conv_linear_flops,
+    members_of,
     model_spec,
     parameter_count,
 )
+from ebnn_drake.learning.train import train_step
 from ebnn_drake.track import OvalTrack
 
 
@@ -136,3 +139,112 @@ def test_camera_net_layer_structure_and_paper_size():
                for p in m.parameters())
     assert conv == pytest.approx(14.7e6, rel=0.01)
     assert conv_linear_flops(paper, (64, 128, 3)) == pytest.approx(5.1e9, rel=0.02)
+
+
+def test_fixed_p_is_a_buffer_that_training_leaves_alone():
+    torch.manual_seed(0)
+    model = build_model(model_spec("gps", "tiny", fixed_p=0.2))
+    layers = concrete_layers(model)
+    assert all(not m.learned and m.p.item() == pytest.approx(0.2) for m in layers)
+    assert not any("p_logit" in name for name, _ in model.named_parameters())
+    assert sum(name.endswith("fixed_p") for name in model.state_dict()) == len(layers)
+    optimizer = torch.optim.Adam(model.parameters(), lr=1e-2)
+    trainable = {id(p) for group in optimizer.param_groups for p in group["params"]}
+    assert not trainable & {id(m.p) for m in layers}
+    before = [p.clone() for p in model.parameters()]
+    x, y = torch.randn(16, 7), torch.randn(16, 2)
+    for _ in range(3):
+        train_step(model, optimizer, x, y, dataset_size=100)
+    assert all(m.p.item() == pytest.approx(0.2) for m in layers)
+    assert all(not torch.equal(a, b) for a, b in zip(before, model.parameters()))
+    # The regulariser is the weight term alone (no dropout entropy).
+    squares = sum(p.pow(2).sum() for m in layers for p in m.layer.parameters())
+    reg = dropout_regularizer(model, 100, length_scale=0.1)
+    assert reg.item() == pytest.approx(0.01 / 200 * squares.item() / 0.8, rel=1e-5)
+
+
+def test_fixed_p_masks_are_bernoulli():
+    torch.manual_seed(0)
+    masked = layer_input(ConcreteDropout(nn.Linear(100, 3), fixed_p=0.3), torch.ones(200, 100))
+    assert torch.allclose(masked.unique(), torch.tensor([0.0, 1 / 0.7]))
+    assert float((masked == 0).float().mean()) == pytest.approx(0.3, abs=0.02)
+
+
+def test_fixed_p_zero_is_the_identity():
+    layer = nn.Linear(5, 3)
+    cd = ConcreteDropout(layer, fixed_p=0.0)
+    x = torch.randn(4, 5)
+    rng = torch.get_rng_state()
+    assert torch.equal(cd(x), layer(x))
+    assert torch.equal(torch.get_rng_state(), rng)  # No mask drawn.
+    for learner, shape, dtype in (("gps", (6, 7), torch.float32),
+                                  ("left", (2, 64, 128, 3), torch.uint8)):
+        model = build_model(model_spec(learner, "tiny", fixed_p=0))
+        x = torch.randint(0, 255, shape).to(dtype)
+        first, second = model(x), model(x)
+        assert all(torch.equal(a, b) for a, b in zip(first, second))
+
+
+@pytest.mark.parametrize("bounds, start", [([-6.0, 2.0], 0.0), ([1.0, 3.0], 2.0)])
+def test_bounded_log_variance_stays_inside_the_bounds(bounds, start):
+    torch.manual_seed(0)
+    model = build_model(model_spec("gps", "tiny", log_var_bounds=bounds))
+    _, s = model(torch.randn(100, 7))
+    assert torch.allclose(s, torch.full_like(s, start), atol=0.1)  # 0 if inside, else middle.
+    extreme = torch.randn(500, 7) * 1e6
+    _, s = model(extreme)
+    assert bounds[0] <= s.min() and s.max() <= bounds[1]
+    assert s.min() < bounds[0] + 0.1 and s.max() > bounds[1] - 0.1  # It does saturate.
+    torch.manual_seed(0)
+    _, unbounded = build_model(model_spec("gps", "tiny"))(extreme)
+    assert unbounded.min() < bounds[0] and unbounded.max() > bounds[1]
+    with pytest.raises(ValueError, match="log_var_bounds"):
+        build_model(model_spec("gps", "tiny", log_var_bounds=[2.0, 1.0]))
+
+
+def test_deep_ensemble_members_differ_and_are_dropout_free():
+    torch.manual_seed(0)
+    spec = model_spec("gps", "tiny", ensemble_members=3)
+    assert spec["ensemble_members"] == 3 and spec["fixed_p"] == 0.0
+    model = build_model(spec)
+    assert isinstance(model, DeepEnsemble) and isinstance(model, GpsNet)  # BnnPolicy's port.
+    members = members_of(model)
+    assert len(members) == 3 and all(not m.learned and m.identity
+                                     for m in concrete_layers(model))
+    weights = [m.body[0].layer.weight for m in members]
+    assert not torch.equal(weights[0], weights[1]) and not torch.equal(weights[1], weights[2])
+    gps = np.random.default_rng(0).normal(size=(50, 7)) * 4
+    model.set_normalization(gps)
+    assert all(torch.equal(m.feature_mean, members[0].feature_mean) for m in members)
+    assert model.features(torch.zeros(2, 7)).shape == (2, 11 if spec["track"] else 8)
+    x = torch.randn(7, 7)
+    mean, log_var = model(x)
+    for i in range(7):  # Row i through member i % 3.
+        expected = members[i % 3](x[i:i + 1])
+        assert torch.allclose(mean[i], expected[0][0]) and torch.allclose(log_var[i], expected[1][0])
+    with pytest.raises(ValueError, match="no dropout"):
+        model_spec("gps", "tiny", fixed_p=0.1, ensemble_members=3)
+
+
+def test_ensemble_training_loss_is_the_mean_over_members_on_the_whole_batch():
+    torch.manual_seed(0)
+    model = build_model(model_spec("gps", "tiny", ensemble_members=2))
+    x, y = torch.randn(9, 7), torch.randn(9, 2)
+    per_member = [imitation_loss(m, *m(x), y, dataset_size=100) for m in members_of(model)]
+    before = [p.clone() for p in model.parameters()]
+    terms = train_step(model, torch.optim.Adam(model.parameters()), x, y, dataset_size=100)
+    for name in ("total", "nll", "regularizer"):
+        expected = sum(getattr(t, name).item() for t in per_member) / 2
+        assert getattr(terms, name).item() == pytest.approx(expected, rel=1e-6)
+    assert all(not torch.equal(a, b) for a, b in zip(before, model.parameters()))  # Both.
+
+
+def test_a_spec_without_the_ablation_keys_builds_the_learned_dropout_net():
+    old = {"kind": "gps", "profile": "tiny", "hidden": [32, 16],
+           "track": {"straight_length_m": 15.0, "radius_m": 6.0}, "min_p": 0.05,
+           "input_min_p": 0.0}
+    assert model_spec("gps", "tiny", track=old["track"], min_p=0.05) == old  # Defaults add none.
+    model = build_model(old)
+    assert type(model) is GpsNet and model.heads.bounds is None
+    assert all(m.learned for m in concrete_layers(model))
+    assert [m.min_p for m in concrete_layers(model)] == [0.0, 0.05, 0.05]

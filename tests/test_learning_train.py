@@ -13,6 +13,7 @@ from ebnn_drake.learning.checkpoint import (
     save_checkpoint,
 )
 from ebnn_drake.learning.dataset import FRAME_KEYS, DatasetWriter, write_shard
+from ebnn_drake.learning.inference import mc_predict_batch
 from ebnn_drake.learning.models import build_model, model_spec
 from ebnn_drake.learning.train import CHECKPOINT, split_by_lap, train
 from ebnn_drake.track import OvalTrack
@@ -49,9 +50,9 @@ def dataset_dir(tmp_path_factory):
     return write_tiny_dataset(tmp_path_factory.mktemp("data"))
 
 
-def run(dataset_dir, out, learner="gps", epochs=2):
+def run(dataset_dir, out, learner="gps", epochs=2, **options):
     return train(dataset_dir, learner, "tiny", out, epochs=epochs, batch_size=16, lr=1e-3,
-                 seed=3, val_fraction=0.34, progress=False, check_frames=20)
+                 seed=3, val_fraction=0.34, progress=False, check_frames=20, **options)
 
 
 def test_split_holds_out_whole_laps():
@@ -109,3 +110,59 @@ def test_cosine_learning_rate_runs_from_lr_to_the_final_fraction():
     rates = [epoch_lr(cfg, e) for e in range(cfg.epochs)]
     assert rates[0] == pytest.approx(1e-3) and rates[-1] == pytest.approx(1e-4)
     assert rates[5] == pytest.approx(0.55e-3) and all(np.diff(rates) < 0)
+
+
+ABLATIONS = {"fixed_p": 0.2, "log_var_bounds": [-5.0, 1.0], "ensemble_members": 2}
+
+
+@pytest.mark.parametrize("option", sorted(ABLATIONS))
+def test_ablation_options_train_into_the_spec(dataset_dir, tmp_path, option):
+    out = tmp_path / option
+    metrics = run(dataset_dir, out, epochs=1, **{option: ABLATIONS[option]})
+    assert metrics["spec"][option] == ABLATIONS[option]
+    assert metrics["train_config"][option] == ABLATIONS[option]
+    state = load_checkpoint(out / CHECKPOINT)
+    assert state["spec"] == metrics["spec"]
+    if option == "fixed_p":  # Not trained, and not in the optimizer.
+        assert metrics["dropout_p"] == pytest.approx([0.2] * 3)
+        assert len(state["optimizer"]["param_groups"][0]["params"]) == 6  # 3 weights + 3 biases.
+    load_policy(out / CHECKPOINT)
+
+
+@pytest.mark.parametrize("learner, options", [
+    ("gps", {"fixed_p": 0.2}), ("gps", {"log_var_bounds": [1.0, 3.0]}),
+    ("gps", {"ensemble_members": 3}), ("left", {"ensemble_members": 2, "fixed_p": 0})])
+def test_checkpoint_round_trip_of_each_ablation_predicts_the_same(tmp_path, learner, options):
+    torch.manual_seed(0)
+    spec = model_spec(learner, "tiny", **options)
+    model = build_model(spec)
+    save_checkpoint(tmp_path / "model.pt", model, spec, epoch=1)
+    loaded = load_policy(tmp_path / "model.pt")
+    rng = np.random.default_rng(0)
+    x = (rng.normal(size=(3, 7)).astype(np.float32) if learner == "gps"
+         else rng.integers(0, 256, (2, 64, 128, 3), dtype=np.uint8))
+    predictions = []
+    for m in (model, loaded):
+        torch.manual_seed(5)
+        predictions.append(mc_predict_batch(m, x, n_mc=6))
+    assert np.array_equal(predictions[0].mean, predictions[1].mean)
+    assert np.array_equal(predictions[0].variance, predictions[1].variance)
+
+
+def test_resuming_a_run_saved_before_the_ablation_options_existed(dataset_dir, tmp_path):
+    out = tmp_path / "old"
+    run(dataset_dir, out, epochs=1)
+    path = out / CHECKPOINT
+    state = torch.load(path, weights_only=True)
+    for key in ABLATIONS:
+        assert key not in state["spec"]  # A default spec is as before.
+        del state["train_config"][key]
+    torch.save(state, path)
+    assert run(dataset_dir, out)["epochs"] == 2
+    with pytest.raises(CheckpointError):
+        run(dataset_dir, out, epochs=3, fixed_p=0.1)
+
+
+def test_train_rejects_n_mc_not_a_multiple_of_the_ensemble(dataset_dir, tmp_path):
+    with pytest.raises(ValueError, match="multiple of ensemble_members"):
+        run(dataset_dir, tmp_path / "e", ensemble_members=3)

@@ -27,9 +27,14 @@ class ConcreteDropout(nn.Module):
     Dropout). With tens of thousands of near-deterministic expert labels the learned p of
     the hidden layers keeps falling towards 0 (the dropout regulariser scales with 1/N), and
     with it the epistemic variance on inputs unlike the training data.
+
+    ``fixed_p`` (a number in [0, 1)) makes it plain MC dropout instead: p is that constant (a
+    buffer, not a parameter; ``init_p`` and ``min_p`` are unused), the mask is a hard
+    Bernoulli one and the regulariser has no entropy term. ``fixed_p=0`` is the identity: no
+    mask is drawn.
     """
 
-    def __init__(self, layer, init_p=0.1, temperature=None, min_p=0.0):
+    def __init__(self, layer, init_p=0.1, temperature=None, min_p=0.0, fixed_p=None):
         super().__init__()
         if not isinstance(layer, (nn.Linear, nn.Conv2d)):
             raise TypeError(f"ConcreteDropout wraps nn.Linear or nn.Conv2d, got {type(layer)}")
@@ -38,32 +43,50 @@ class ConcreteDropout(nn.Module):
         self.input_features = layer.in_channels if self.spatial else layer.in_features
         self.temperature = temperature or (
             SPATIAL_TEMPERATURE if self.spatial else ELEMENTWISE_TEMPERATURE)
-        if not 0.0 <= min_p < init_p < 1.0:
-            raise ValueError(f"need 0 <= min_p < init_p < 1, got {min_p}, {init_p}")
-        self.min_p = float(min_p)
-        q = (init_p - min_p) / (1.0 - min_p)
-        self.p_logit = nn.Parameter(torch.tensor(math.log(q) - math.log(1.0 - q)))
+        self.learned = fixed_p is None
+        if self.learned:
+            if not 0.0 <= min_p < init_p < 1.0:
+                raise ValueError(f"need 0 <= min_p < init_p < 1, got {min_p}, {init_p}")
+            self.min_p = float(min_p)
+            q = (init_p - min_p) / (1.0 - min_p)
+            self.p_logit = nn.Parameter(torch.tensor(math.log(q) - math.log(1.0 - q)))
+        else:
+            if not 0.0 <= fixed_p < 1.0:
+                raise ValueError(f"need 0 <= fixed_p < 1, got {fixed_p}")
+            self.register_buffer("fixed_p", torch.tensor(float(fixed_p)))
+            self.identity = fixed_p == 0
 
     @property
     def p(self):
         """The current dropout probability (a 0-d tensor)."""
+        if not self.learned:
+            return self.fixed_p
         return self.min_p + (1.0 - self.min_p) * torch.sigmoid(self.p_logit)
 
     def forward(self, x):
+        if not self.learned and self.identity:
+            return self.layer(x)
         p = self.p
         shape = (x.shape[0], x.shape[1], 1, 1) if self.spatial else x.shape
         u = torch.rand(shape, dtype=x.dtype, device=x.device)
-        drop = torch.sigmoid((torch.log(p + EPS) - torch.log(1.0 - p + EPS)
-                              + torch.log(u + EPS) - torch.log(1.0 - u + EPS)) / self.temperature)
+        if self.learned:
+            drop = torch.sigmoid((torch.log(p + EPS) - torch.log(1.0 - p + EPS) + torch.log(u + EPS)
+                                  - torch.log(1.0 - u + EPS)) / self.temperature)
+        else:
+            drop = (u < p).to(x.dtype)
         return self.layer(x * ((1.0 - drop) / (1.0 - p)))
 
     def regularizer(self, weight_reg, dropout_reg):
         """``weight_reg * sum(theta^2) / (1 - p) + dropout_reg * K * (p log p + (1-p) log(1-p))``
-        over this layer's weights and bias (K = input features or channels)."""
+        over this layer's weights and bias (K = input features or channels); the second term
+        only for a learned p."""
         p = self.p
         squares = sum(param.pow(2).sum() for param in self.layer.parameters())
+        weight = weight_reg * squares / (1.0 - p)
+        if not self.learned:
+            return weight
         neg_entropy = p * torch.log(p + EPS) + (1.0 - p) * torch.log(1.0 - p + EPS)
-        return weight_reg * squares / (1.0 - p) + dropout_reg * self.input_features * neg_entropy
+        return weight + dropout_reg * self.input_features * neg_entropy
 
 
 def concrete_layers(model):
@@ -72,5 +95,5 @@ def concrete_layers(model):
 
 
 def dropout_probabilities(model):
-    """The learned p of every ConcreteDropout layer of ``model`` (a list of floats)."""
+    """The (learned or fixed) p of every ConcreteDropout layer of ``model`` (a list of floats)."""
     return [m.p.item() for m in concrete_layers(model)]

@@ -3,7 +3,9 @@ outputs into a control and its predictive variance.
 
 The input is repeated n_MC times in ONE batch and passed through the network once; every copy
 draws its own dropout masks. u = mean of the sampled means (eq. 4); epistemic = their variance
-(1/K form, eq. 3); aleatoric = mean of exp(s); variance = epistemic + aleatoric.
+(1/K form, eq. 3); aleatoric = mean of exp(s); variance = epistemic + aleatoric. A deep
+ensemble (models.DeepEnsemble) sends copy j to member j % M instead, so that the same moments
+are the ensemble's.
 
 The two camera networks are called one after the other: one vmapped call over stacked
 parameters (torch.func) was measured slower on 2 CPU cores (benchmarks/learning.py compares).
@@ -14,6 +16,8 @@ from dataclasses import dataclass
 
 import numpy as np
 import torch
+
+from ebnn_drake.learning.models import members_of
 
 DEFAULT_N_MC = 10
 
@@ -59,7 +63,12 @@ def moments(means, log_vars):
 
 def mc_predict_batch(model, x, n_mc=DEFAULT_N_MC, chunk=32):
     """Prediction (arrays (B, 2)) for a batch of observations ``x`` (B, ...): one forward pass
-    per ``chunk`` observations, each repeated ``n_mc`` times."""
+    per ``chunk`` observations, each repeated ``n_mc`` times. For a DeepEnsemble of M
+    members ``n_mc`` must be a multiple of M (each member then gets n_mc / M copies)."""
+    members = len(members_of(model))
+    if n_mc % members:
+        raise ValueError(f"n_mc = {n_mc} is not a multiple of the deep ensemble's {members} "
+                         "members; use a multiple so that every member gets the same weight")
     x = _as_batch(x)
     parts = []
     with torch.inference_mode():

@@ -21,6 +21,7 @@ from dataclasses import dataclass
 import torch
 
 from ebnn_drake.learning.concrete_dropout import concrete_layers
+from ebnn_drake.learning.models import members_of
 
 DEFAULT_LENGTH_SCALE = 1e-4  # Prior length scale l (the value in Gal's examples).
 
@@ -55,3 +56,12 @@ def imitation_loss(model, mean, log_var, target, dataset_size,
     nll = heteroscedastic_nll(mean, log_var, target)
     reg = dropout_regularizer(model, dataset_size, length_scale)
     return LossTerms(nll + reg, nll, reg)
+
+
+def training_loss(model, x, target, dataset_size, length_scale=DEFAULT_LENGTH_SCALE):
+    """imitation_loss of ``model`` on a batch ``x``; for a DeepEnsemble, every member sees the
+    whole batch and each term is the mean over the members of their own."""
+    terms = [imitation_loss(net, *net(x), target, dataset_size, length_scale)
+             for net in members_of(model)]
+    return LossTerms(*(torch.stack(values).mean() for values in
+                       zip(*((t.total, t.nll, t.regularizer) for t in terms))))

@@ -1,7 +1,9 @@
 """The three learners: ``GpsNet`` (FC on the GPS 7-vector) and ``CameraNet`` (Dropout-VGG16 on a
 64x128x3 image). Each outputs the mean and log-variance ``s`` of [steer, throttle] and has
 Concrete Dropout on every weight layer. Inputs are normalised inside the model with buffers
-set from the training data, so a checkpoint is self-contained.
+set from the training data, so a checkpoint is self-contained. For ablations a learner can
+instead use fixed-p MC dropout, a bounded log-variance head, or be a deep ensemble
+(``DeepEnsemble``) of dropout-free nets.
 
 An architecture is a plain dict (a "spec", see :func:`model_spec`), stored in checkpoints.
 """
@@ -33,33 +35,64 @@ PROFILES = {
 
 
 def model_spec(learner, profile="cpu", image_shape=IMAGE_SHAPE, track=None, min_p=0.0,
-               input_min_p=0.0):
+               input_min_p=0.0, fixed_p=None, log_var_bounds=None, ensemble_members=1):
     """The architecture dict of a learner ("gps", "left" or "right") in a named profile.
     ``track`` (a TrackConfig as a dict) adds the GPS network's track-relative features;
     ``min_p`` is the dropout-probability floor of every layer but the first, which has
-    ``input_min_p`` (see ConcreteDropout)."""
+    ``input_min_p`` (see ConcreteDropout). The ablation options, written to the spec only
+    when not at their defaults (so a default spec is the same as before they existed):
+    ``fixed_p`` (MC dropout at that fixed p in every layer), ``log_var_bounds`` ([lo, hi],
+    see _Heads) and ``ensemble_members`` (> 1: a DeepEnsemble of that many nets, each with
+    fixed_p 0, i.e. no dropout)."""
     if learner not in LEARNERS:
         raise ValueError(f"learner must be one of {LEARNERS}, got {learner!r}")
     if profile not in PROFILES:
         raise ValueError(f"profile must be one of {sorted(PROFILES)}, got {profile!r}")
+    if ensemble_members != int(ensemble_members) or ensemble_members < 1:
+        raise ValueError(f"ensemble_members must be an integer >= 1, got {ensemble_members!r}")
+    if ensemble_members > 1:
+        if fixed_p not in (None, 0):
+            raise ValueError(f"the members of a deep ensemble have no dropout; got fixed_p "
+                             f"{fixed_p} with ensemble_members {ensemble_members}")
+        fixed_p = 0.0
     p = PROFILES[profile]
     if learner == "gps":
         oval = {k: float(track[k]) for k in ("straight_length_m", "radius_m")} if track else None
-        return {"kind": "gps", "profile": profile, "hidden": list(p["gps_hidden"]), "track": oval,
-                "min_p": min_p, "input_min_p": input_min_p}
-    return {"kind": "camera", "profile": profile, "width": p["camera_width"],
-            "fc": p["camera_fc"], "image_shape": list(image_shape), "min_p": min_p,
-            "input_min_p": input_min_p}
+        spec = {"kind": "gps", "profile": profile, "hidden": list(p["gps_hidden"]),
+                "track": oval, "min_p": min_p, "input_min_p": input_min_p}
+    else:
+        spec = {"kind": "camera", "profile": profile, "width": p["camera_width"],
+                "fc": p["camera_fc"], "image_shape": list(image_shape), "min_p": min_p,
+                "input_min_p": input_min_p}
+    if fixed_p is not None:
+        spec["fixed_p"] = float(fixed_p)
+    if log_var_bounds is not None:
+        spec["log_var_bounds"] = [float(b) for b in log_var_bounds]
+    if ensemble_members > 1:
+        spec["ensemble_members"] = int(ensemble_members)
+    return spec
 
 
 def build_model(spec):
-    """A freshly initialised model for an architecture dict."""
+    """A freshly initialised model for an architecture dict (one written before the ablation
+    options existed builds as before)."""
+    members = spec.get("ensemble_members", 1)
+    if members > 1:
+        member = {**spec, "ensemble_members": 1}
+        return ENSEMBLES[spec["kind"]]([build_model(member) for _ in range(members)])
+    options = {"fixed_p": spec.get("fixed_p"), "log_var_bounds": spec.get("log_var_bounds")}
     if spec["kind"] == "gps":
-        return GpsNet(spec["hidden"], spec["track"], spec["min_p"], spec["input_min_p"])
+        return GpsNet(spec["hidden"], spec["track"], spec["min_p"], spec["input_min_p"],
+                      **options)
     if spec["kind"] == "camera":
         return CameraNet(spec["width"], spec["fc"], tuple(spec["image_shape"]), spec["min_p"],
-                         spec["input_min_p"])
+                         spec["input_min_p"], **options)
     raise ValueError(f"unknown model kind {spec['kind']!r}")
+
+
+def members_of(model):
+    """The member nets of a DeepEnsemble, or [model] for a single net."""
+    return list(model.members) if isinstance(model, DeepEnsemble) else [model]
 
 
 def parameter_count(model):
@@ -79,29 +112,46 @@ def he_init(model):
     return model
 
 
-def _fc_stack(sizes, min_p, first_min_p=None):
+def _fc_stack(sizes, min_p, first_min_p=None, fixed_p=None):
     """Concrete-dropout Linear + ReLU layers through ``sizes`` (the first layer's p floor is
     ``first_min_p``, default ``min_p``)."""
     layers = []
     for n_in, n_out in itertools.pairwise(sizes):
         floor = min_p if layers or first_min_p is None else first_min_p
-        layers += [ConcreteDropout(nn.Linear(n_in, n_out), min_p=floor), nn.ReLU()]
+        layers += [ConcreteDropout(nn.Linear(n_in, n_out), min_p=floor, fixed_p=fixed_p),
+                   nn.ReLU()]
     return layers
 
 
 class _Heads(nn.Module):
-    """One Concrete-dropout Linear to [mean (2), log-variance s (2)]."""
+    """One Concrete-dropout Linear to [mean (2), log-variance s (2)]. With ``log_var_bounds``
+    [lo, hi] the s outputs are squashed: s = lo + (hi - lo) * sigmoid(raw)."""
 
-    def __init__(self, n_in, min_p):
+    def __init__(self, n_in, min_p, fixed_p=None, log_var_bounds=None):
         super().__init__()
-        self.out = ConcreteDropout(nn.Linear(n_in, 2 * OUTPUTS), min_p=min_p)
+        self.out = ConcreteDropout(nn.Linear(n_in, 2 * OUTPUTS), min_p=min_p, fixed_p=fixed_p)
         # Start near mean 0 and s = 0 (unit variance), whatever the width of the input.
         nn.init.normal_(self.out.layer.weight, std=0.01 / n_in ** 0.5)
         nn.init.zeros_(self.out.layer.bias)
+        self.bounds = None
+        if log_var_bounds is not None:
+            lo, hi = map(float, log_var_bounds)
+            if not -math.inf < lo < hi < math.inf:
+                raise ValueError(f"log_var_bounds must be finite [lo, hi] with lo < hi, got "
+                                 f"{log_var_bounds}")
+            self.bounds = lo, hi
+            # The raw output starts near 0; a bias puts s at 0 there like the unbounded head
+            # if 0 is inside the bounds, else at their middle (sigmoid(0) = 1/2, bias 0).
+            start = 0.5 if not lo < 0 < hi else -lo / (hi - lo)
+            nn.init.constant_(self.out.layer.bias[OUTPUTS:], math.log(start / (1 - start)))
 
     def forward(self, h):
         y = self.out(h)
-        return y[:, :OUTPUTS], y[:, OUTPUTS:]
+        mean, s = y[:, :OUTPUTS], y[:, OUTPUTS:]
+        if self.bounds:
+            lo, hi = self.bounds
+            s = lo + (hi - lo) * torch.sigmoid(s)
+        return mean, s
 
 
 class GpsNet(nn.Module):
@@ -115,14 +165,16 @@ class GpsNet(nn.Module):
     error is 10+ standard deviations out, where the dropout sub-networks disagree.
     """
 
-    def __init__(self, hidden=(1024, 512, 256, 128), track=None, min_p=0.0, input_min_p=0.0):
+    def __init__(self, hidden=(1024, 512, 256, 128), track=None, min_p=0.0, input_min_p=0.0,
+                 fixed_p=None, log_var_bounds=None):
         super().__init__()
         self.track = dict(track) if track else None
         n_features = GPS_FEATURES + (TRACK_FEATURES if track else 0)
         self.register_buffer("feature_mean", torch.zeros(n_features))
         self.register_buffer("feature_std", torch.ones(n_features))
-        self.body = nn.Sequential(*_fc_stack([n_features, *hidden], min_p, input_min_p))
-        self.heads = _Heads(hidden[-1], min_p)
+        self.body = nn.Sequential(*_fc_stack([n_features, *hidden], min_p, input_min_p,
+                                             fixed_p))
+        self.heads = _Heads(hidden[-1], min_p, fixed_p, log_var_bounds)
         he_init(self.body)
 
     def features(self, gps):
@@ -157,7 +209,8 @@ class CameraNet(nn.Module):
     (4096 in the paper profile).
     """
 
-    def __init__(self, width=1.0, fc=4096, image_shape=IMAGE_SHAPE, min_p=0.0, input_min_p=0.0):
+    def __init__(self, width=1.0, fc=4096, image_shape=IMAGE_SHAPE, min_p=0.0, input_min_p=0.0,
+                 fixed_p=None, log_var_bounds=None):
         super().__init__()
         height, img_width, channels = image_shape
         self.register_buffer("pixel_mean", torch.full((1, channels, 1, 1), 127.5))
@@ -168,14 +221,15 @@ class CameraNet(nn.Module):
             for _ in range(repeats):
                 conv = nn.Conv2d(c_in, c_out, 3, padding=1)
                 floor = min_p if layers else input_min_p
-                layers += [ConcreteDropout(conv, min_p=floor), nn.ReLU()]
+                layers += [ConcreteDropout(conv, min_p=floor, fixed_p=fixed_p), nn.ReLU()]
                 c_in = c_out
             layers.append(nn.MaxPool2d(2))
         self.features = nn.Sequential(*layers)
         pooled = 2 ** len(VGG16_BLOCKS)
         flat = c_in * (height // pooled) * (img_width // pooled)
-        self.classifier = nn.Sequential(nn.Flatten(), *_fc_stack([flat, fc], min_p))
-        self.heads = _Heads(fc, min_p)
+        self.classifier = nn.Sequential(nn.Flatten(), *_fc_stack([flat, fc], min_p,
+                                                                 fixed_p=fixed_p))
+        self.heads = _Heads(fc, min_p, fixed_p, log_var_bounds)
         he_init(self.features)
         he_init(self.classifier)
 
@@ -189,6 +243,57 @@ class CameraNet(nn.Module):
         # NHWC uint8 → NCHW float; the permuted view is already channels_last in memory.
         x = (image.permute(0, 3, 1, 2).float() - self.pixel_mean) / self.pixel_std
         return self.heads(self.classifier(self.features(x)))
+
+
+class DeepEnsemble(nn.Module):
+    """A deep ensemble (Lakshminarayanan et al. 2017) of heteroscedastic nets of one kind,
+    each with its own initialisation and no dropout. Training fits every member to every
+    batch (loss.training_loss). ``forward(x)`` sends row i to member i % M, so that
+    mc_predict's n_MC copies of an observation (consecutive rows), n_MC a multiple of M, go
+    to each member n_MC / M times and its MC moments are exactly the ensemble's (the variance
+    of the members' means plus the mean of their variances). Every member holds the same
+    input normalisation.
+    """
+
+    def __init__(self, members):
+        # Not super().__init__(): the subclasses below also derive from the member class.
+        nn.Module.__init__(self)
+        self.members = nn.ModuleList(members)
+
+    def set_normalization(self, inputs):
+        for member in self.members:
+            member.set_normalization(inputs)
+
+    def features(self, x):
+        return self.members[0].features(x)
+
+    def forward(self, x):
+        m = len(self.members)
+        # Members without rows are skipped (conv_linear_flops passes one input).
+        outputs = [member(x[j::m]) for j, member in enumerate(self.members[:max(len(x), 1)])]
+        return tuple(_interleave(parts, m) for parts in zip(*outputs))
+
+
+def _interleave(chunks, step):
+    """Rows j::step of the result from chunks[j]."""
+    out = chunks[0].new_empty((sum(map(len, chunks)), *chunks[0].shape[1:]))
+    for j, chunk in enumerate(chunks):
+        out[j::step] = chunk
+    return out
+
+
+# An ensemble is an instance of its member class too, for code that dispatches on the kind
+# of learner (BnnPolicy picks its observation port by isinstance(model, GpsNet)). The member
+# class's __init__ is not run; forward, set_normalization and features are DeepEnsemble's.
+class GpsEnsemble(DeepEnsemble, GpsNet):
+    """A DeepEnsemble of GpsNets."""
+
+
+class CameraEnsemble(DeepEnsemble, CameraNet):
+    """A DeepEnsemble of CameraNets."""
+
+
+ENSEMBLES = {"gps": GpsEnsemble, "camera": CameraEnsemble}
 
 
 def conv_linear_flops(model, input_shape):

@@ -32,7 +32,7 @@ from ebnn_drake.learning.concrete_dropout import dropout_probabilities
 from ebnn_drake.learning.dataset import open_dataset
 from ebnn_drake.learning.evaluate import prediction_metrics, variance_ratio
 from ebnn_drake.learning.inference import mc_predict_batch, set_threads
-from ebnn_drake.learning.loss import DEFAULT_LENGTH_SCALE, heteroscedastic_nll, imitation_loss
+from ebnn_drake.learning.loss import DEFAULT_LENGTH_SCALE, heteroscedastic_nll, training_loss
 from ebnn_drake.learning.models import LEARNERS, build_model, model_spec, parameter_count
 
 CHECKPOINT = "checkpoint.pt"
@@ -75,6 +75,20 @@ class TrainConfig:
     # The learning rate follows a cosine from lr (first epoch) to lr * lr_final_fraction (last
     # epoch of ``epochs``; resuming with more epochs stretches the rest of the curve).
     lr_final_fraction: float = 0.05
+    # Ablations (models.model_spec), all off by default. fixed_p: plain MC dropout at this p in
+    # every layer (min_p and input_min_p then unused); log_var_bounds: [lo, hi] bounds of the
+    # log-variance head; ensemble_members > 1: a deep ensemble of dropout-free nets (n_mc must
+    # be a multiple of it).
+    fixed_p: float | None = None
+    log_var_bounds: list[float] | None = None
+    ensemble_members: int = 1
+
+    def __post_init__(self):
+        if self.log_var_bounds is not None:  # A list, as it is saved and compared on resume.
+            self.log_var_bounds = [float(b) for b in self.log_var_bounds]
+        if self.n_mc % self.ensemble_members:
+            raise ValueError(f"n_mc ({self.n_mc}) must be a multiple of ensemble_members "
+                             f"({self.ensemble_members})")
 
 
 def epoch_lr(cfg, epoch):
@@ -108,9 +122,9 @@ def _batch(array, index):
 
 
 def train_step(model, optimizer, x, y, dataset_size, length_scale=DEFAULT_LENGTH_SCALE):
-    """One Adam step on a batch; returns the LossTerms (detached floats are up to the caller)."""
-    mean, log_var = model(x)
-    terms = imitation_loss(model, mean, log_var, y, dataset_size, length_scale)
+    """One Adam step on a batch (every member of a DeepEnsemble sees all of it); returns the
+    LossTerms (detached floats are up to the caller)."""
+    terms = training_loss(model, x, y, dataset_size, length_scale)
     optimizer.zero_grad(set_to_none=True)
     terms.total.backward()
     optimizer.step()
@@ -162,7 +176,7 @@ def train(dataset_dir, learner="gps", profile="cpu", out_dir="runs/learner", epo
     """Trains (or resumes training) one learner; returns the metrics dict also written to
     ``out_dir/metrics.json``. ``dataset_dir`` may also be an opened Dataset. ``options`` are
     the other TrainConfig fields (length_scale, n_mc, check_frames, gps_track_features,
-    min_p, input_min_p, lr_final_fraction)."""
+    min_p, input_min_p, lr_final_fraction, fixed_p, log_var_bounds, ensemble_members)."""
     if learner not in LEARNERS:
         raise ValueError(f"learner must be one of {LEARNERS}, got {learner!r}")
     cfg = TrainConfig(learner, profile, epochs, batch_size, lr, seed, val_fraction, **options)
@@ -179,7 +193,8 @@ def train(dataset_dir, learner="gps", profile="cpu", out_dir="runs/learner", epo
     run_config = _run_config(dataset)
     track = run_config.get("track", {}) if cfg.gps_track_features else None
     spec = model_spec(learner, profile, image_shape=list(inputs.shape[1:]), track=track,
-                      min_p=cfg.min_p, input_min_p=cfg.input_min_p)
+                      min_p=cfg.min_p, input_min_p=cfg.input_min_p, fixed_p=cfg.fixed_p,
+                      log_var_bounds=cfg.log_var_bounds, ensemble_members=cfg.ensemble_members)
 
     model, optimizer, history, train_seconds = _start_or_resume(out / CHECKPOINT, spec, cfg,
                                                                 x_train)
@@ -253,8 +268,10 @@ def _train_epoch(model, optimizer, x, y, cfg, epoch, bar):
 
 
 def _check_resumable(path, saved, cfg):
+    # A setting missing from an older checkpoint's train_config had its (current) default.
+    saved = {**dataclasses.asdict(TrainConfig()), **saved}
     new = dataclasses.asdict(cfg)
-    changed = {k: (saved.get(k), v) for k, v in new.items() if k != "epochs" and saved.get(k) != v}
+    changed = {k: (saved[k], v) for k, v in new.items() if k != "epochs" and saved[k] != v}
     if changed:
         raise CheckpointError(
             f"{path} was trained with other settings ({changed}); use another out_dir, or "
