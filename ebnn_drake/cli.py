@@ -89,6 +89,14 @@ def _study(out, results):
           f"(replay: {out}/runs/ensemble_paper_0/replay.html)")
 
 
+def _campaign(args):
+    from ebnn_drake.campaign import load_spec, run_campaign
+    campaign = run_campaign(load_spec(args.spec), args.out, args.address, args.workers)
+    print(json.dumps({"tasks": campaign["tasks"], "wall_time_s": campaign["wall_time_s"]}))
+    print(f"wrote {args.out}/campaign.md and campaign.json")
+    return 1 if campaign["errors"] else 0
+
+
 def _bench(args):
     from ebnn_drake.bench import run_benchmark, run_ensemble_benchmark
     config = load_config(args.config)
@@ -170,6 +178,18 @@ def make_parser():
     demo.add_argument("--out", default="runs/demo")
     demo.add_argument("--config", help="run YAML config")
     demo.set_defaults(run=_demo)
+
+    campaign = commands.add_parser(
+        "campaign", help="grids of trainings and drives as Ray tasks, with metrics and CIs")
+    campaign.add_argument("--spec", required=True,
+                          help="a spec YAML (see campaign.CampaignSpec) or a shipped one: "
+                               "paper, ablations")
+    campaign.add_argument("--out", required=True, help="results directory (resumable)")
+    campaign.add_argument("--address", help="an existing Ray cluster (e.g. 10.0.0.1:6379); "
+                                            "default: a local Ray started and stopped here")
+    campaign.add_argument("--workers", type=_positive_int,
+                          help="CPUs of the local Ray (default: all cores)")
+    campaign.set_defaults(run=_campaign)
 
     bench = commands.add_parser("bench", help="print timing benchmarks as JSON")
     bench.add_argument("--config")

@@ -56,6 +56,11 @@ SENSORS = ("gps", "left", "right")
 _FAULTS_BY_SENSOR = {"gps": GpsFault, "left": CameraFault, "right": CameraFault}
 
 
+def fault_name(sensor, code):
+    """The scenario name ("jump", "bars", ...) of a sensor's fault code."""
+    return _FAULTS_BY_SENSOR[sensor](round(float(code))).name.lower()
+
+
 class ScenarioError(ValueError):
     """An unknown scenario name or an invalid scenario file; the message says what to do."""
 

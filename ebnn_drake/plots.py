@@ -103,3 +103,75 @@ def plot_usage(path, ours, paper, block_names, names):
 def rgba_of(name):
     """(r, g, b) in [0, 1] of a learner's plot colour (blue for anything else)."""
     return matplotlib.colors.to_rgb(LEARNER_COLORS.get(name, "tab:blue"))
+
+
+def plot_roc(path, panels):
+    """ROC curves, one panel per (title, {score: {"fpr", "tpr"}}), a curve per score."""
+    cols = min(3, len(panels))
+    rows = -(-len(panels) // cols)
+    fig, axes = plt.subplots(rows, cols, figsize=(4.2 * cols, 4 * rows), dpi=110, squeeze=False)
+    for ax, (title, curves) in zip(axes.flat, panels):
+        for (score, curve), style in zip(curves.items(), ("-", "--", ":")):
+            ax.plot(curve["fpr"], curve["tpr"], style, label=score)
+        ax.plot([0, 1], [0, 1], color="0.7", lw=0.8)
+        ax.set_xlabel("false positive rate")
+        ax.set_ylabel("true positive rate")
+        ax.set_title(title, fontsize=9)
+        ax.legend(fontsize=7, loc="lower right")
+    for ax in list(axes.flat)[len(panels):]:
+        ax.axis("off")
+    _save(fig, path)
+
+
+def plot_table_i(path, ours, paper, names, title):
+    """Grouped bars of usage per lap block with CI error bars (ours: {block: {learner:
+    {"mean", "low", "high"}}}) and the paper's values as black diamonds (paper: {block: %s})."""
+    blocks = list(ours)
+    fig, ax = plt.subplots(figsize=(9, 4), dpi=120)
+    width = 0.8 / len(names)
+    for i, learner in enumerate(names):
+        x = np.arange(len(blocks)) + (i - (len(names) - 1) / 2) * width
+        cells = [ours[b][learner] for b in blocks]
+        mean = np.array([c["mean"] if c["mean"] is not None else np.nan for c in cells])
+        low = np.array([c["low"] if c["low"] is not None else np.nan for c in cells])
+        high = np.array([c["high"] if c["high"] is not None else np.nan for c in cells])
+        ax.bar(x, mean, width, color=LEARNER_COLORS.get(learner, "b"), label=learner,
+               yerr=[mean - low, high - mean], capsize=3, ecolor="0.2")
+        reference = [paper[b][i] if b in paper else np.nan for b in blocks]
+        ax.plot(x, reference, "kD", ms=4, label="paper" if i == 0 else None)
+    ax.set_xticks(np.arange(len(blocks)), blocks)
+    ax.set_ylabel("usage (% of ticks)")
+    ax.set_ylim(0, 100)
+    ax.legend(fontsize=7, ncol=4)
+    ax.set_title(title, fontsize=10)
+    _save(fig, path)
+
+
+def plot_trajectory_blocks(path, track, arrays, blocks, names, title):
+    """Small multiples: one panel per lap block [(first, last, faulted)], the path in those
+    laps coloured by the learner driving."""
+    from ebnn_drake.track import unwrap_progress
+    xy, selected = arrays["state"][:-1, :2], arrays["selected"][:-1, 0]
+    lap = np.floor(unwrap_progress(arrays["frenet"][:-1, 0], track.lap_length)
+                   / track.lap_length) + 1
+    cols = min(4, len(blocks))
+    rows = -(-len(blocks) // cols)
+    fig, axes = plt.subplots(rows, cols, figsize=(4.5 * cols, 3 * rows), dpi=110, squeeze=False)
+    for ax, (first, last, faulted) in zip(axes.flat, blocks):
+        draw_track(ax, track)
+        in_block = (lap >= first) & (lap <= last)
+        for index, name in [*enumerate(names), (-1, "fail_safe")]:
+            mask = in_block & (selected == index)
+            if mask.any():
+                ax.scatter(xy[mask, 0], xy[mask, 1], s=2, color=LEARNER_COLORS.get(name, "b"),
+                           label=f"{name} {100 * mask.sum() / max(in_block.sum(), 1):.0f}%")
+        laps = f"lap {first}" if first == last else f"laps {first}-{last}"
+        ax.set_title(f"{laps}: " + ("+".join(sorted(faulted)) + " faulted" if faulted
+                                    else "clean"), fontsize=9)
+        ax.legend(fontsize=6, loc="center", markerscale=3, frameon=False)
+        ax.set_xlabel("")
+        ax.set_ylabel("")
+    for ax in list(axes.flat)[len(blocks):]:
+        ax.axis("off")
+    fig.suptitle(title, fontsize=10)
+    _save(fig, path)

@@ -228,12 +228,16 @@ def finish(out_dir, logs, run, world, controller, laps, meshcat=None, **extra):
 
 
 def load_models(models_dir, learners):
-    """{learner: model} from ``models_dir/<learner>/checkpoint.pt`` (see ebnn-drake train)."""
+    """{learner: model} from ``models_dir/<learner>/checkpoint.pt`` (see ebnn-drake train), or
+    from ``models_dir[learner]/checkpoint.pt`` where ``models_dir`` maps learners to
+    directories."""
     from ebnn_drake.learning.checkpoint import load_policy
     if models_dir is None:
         raise ConfigError("a learner controller needs --models DIR (the output of "
                           "`ebnn-drake train --learner all --out DIR`)")
-    return {learner: load_policy(Path(models_dir) / learner / "checkpoint.pt")
+    directory = models_dir.get if isinstance(models_dir, dict) else (
+        lambda learner: Path(models_dir) / learner)
+    return {learner: load_policy(Path(directory(learner)) / "checkpoint.pt")
             for learner in learners}
 
 

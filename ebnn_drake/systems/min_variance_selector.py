@@ -93,11 +93,16 @@ class MinVarianceSelector(LeafSystem):
 INITIAL_MEMORY = np.array([0.0, -1.0, 0.0])
 
 
+def ranking(variance, rank_by):
+    """The variance the learners are ranked by, from variances of shape (..., 2)."""
+    return {"steer": variance[..., 0], "throttle": variance[..., 1],
+            "sum": variance.sum(axis=-1)}[rank_by]
+
+
 def select(u, variance, memory, config):
     """The selection rule on arrays u, variance (learners, 2); see MinVarianceSelector."""
     c = config
-    rank = {"steer": variance[:, 0], "throttle": variance[:, 1],
-            "sum": variance.sum(axis=1)}[c.rank_by]
+    rank = ranking(variance, c.rank_by)
     valid = np.isfinite(u).all(axis=1) & np.isfinite(variance).all(axis=1) & (rank >= 0)
     rank = np.where(valid, rank, np.inf)
     previous = int(memory[0])

@@ -1,0 +1,419 @@
+"""Campaigns: grids of trainings and drives, each a Ray task, resumable, with metrics and CIs.
+
+``ebnn-drake campaign --spec FILE.yaml --out DIR`` loads a :class:`CampaignSpec`, plans every
+task, checks the whole plan (a bad spec is a ConfigError before any task starts), runs what is
+not done yet on Ray, and writes ``campaign.json`` and ``campaign.md`` (campaign_report.py).
+
+Tasks, each writing into its own place (the first two resume inside a task, too):
+
+- ``collect``: expert demonstrations into a dataset directory, if it is not complete;
+- ``train``: one learner of one learner set into ``DIR/models/<set>/<learner>`` (done when its
+  ``metrics.json`` has the configured epochs; an interrupted one resumes after its last epoch);
+- ``drive``: one drive into ``DIR/drives/<grid>/<set>/<run>`` (done when its ``result.json``,
+  written last and atomically, exists).
+
+A task that raises, or whose worker dies, gets an ``error.json`` beside its results; the others
+go on, the report lists it, and a rerun tries it again. Tasks write their results into ``DIR``
+themselves: on a multi-node cluster ``DIR`` must be on a file system that every node mounts
+(as Ray's own docs assume for shared outputs).
+"""
+
+import dataclasses
+import math
+import os
+import time
+import traceback
+import typing
+from dataclasses import dataclass, field
+from pathlib import Path
+
+from pydrake.common.yaml import yaml_load_typed
+
+from ebnn_drake.config import YAML_ERRORS, Config, ConfigError
+from ebnn_drake.faults import ScenarioError, load_scenario
+from ebnn_drake.files import read_json, write_json
+from ebnn_drake.learning.models import LEARNERS, PROFILES
+from ebnn_drake.learning.train import LEARNER_DEFAULTS, TrainConfig
+from ebnn_drake.systems.min_variance_selector import SelectorConfig
+
+SPECS_DIR = Path(__file__).parent / "campaigns"
+SHIPPED = "shipped"  # A learner set's ``models: shipped``: the package's learners.
+CONTROLLERS = (*LEARNERS, "ensemble")
+
+# Every TrainConfig field a learner set may override; None keeps the learner's default
+# (train.LEARNER_DEFAULTS, then TrainConfig's).
+TrainOverrides = dataclasses.make_dataclass(
+    "TrainOverrides",
+    [(f.name, typing.Optional[f.type], None) for f in dataclasses.fields(TrainConfig)
+     if f.name not in ("learner", "profile", "seed")])
+
+
+@dataclass
+class DatasetSpec:
+    """Expert demonstrations (ebnn-drake collect), collected by the campaign into ``path``
+    (relative to the working directory) unless they are there already."""
+
+    path: str = "runs/datasets/expert100"
+    laps: int = 100
+    laps_per_shard: int = 5
+    recovery_std: float = 0.15
+    random_start: bool = True
+
+
+@dataclass
+class LearnerSet:
+    """One set of the three learners: an existing models directory (``models``; ``shipped``
+    is the package's), or trained by the campaign, one set per training seed (named
+    ``<name>_s<seed>``). With both, the learners in ``learners`` are trained and the others
+    come from ``models`` (e.g. a GPS-only variant beside the shipped cameras)."""
+
+    name: str = ""
+    models: str = ""
+    seeds: list[int] = field(default_factory=list)
+    learners: list[str] = field(default_factory=lambda: list(LEARNERS))
+    dataset: DatasetSpec = field(default_factory=DatasetSpec)
+    profile: str = "cpu"
+    train: TrainOverrides = field(default_factory=TrainOverrides)
+
+
+@dataclass
+class DriveGrid:
+    """Every combination of learner set x controller x scenario x selector x drive seed.
+
+    ``scenarios`` are built-in names or YAML files; ``{controller}`` in one is replaced by the
+    controller's name (``{controller}_after_4``: each learner alone on its own fault). A drive
+    seed s runs with ``config.seed + s``. ``laps`` 0 drives the scenario's laps."""
+
+    name: str = ""
+    learner_sets: list[str] = field(default_factory=list)  # Set names; empty: all.
+    controllers: list[str] = field(default_factory=lambda: ["ensemble"])
+    scenarios: list[str] = field(default_factory=lambda: ["paper"])
+    selectors: list[SelectorConfig] = field(default_factory=lambda: [SelectorConfig()])
+    seeds: list[int] = field(default_factory=list)
+    laps: int = 0
+    config: Config = field(default_factory=Config)
+    # Write replay.html for the first seed of each condition in the first learner set.
+    replay: bool = True
+
+
+@dataclass
+class CampaignSpec:
+    name: str = "campaign"
+    learner_sets: list[LearnerSet] = field(default_factory=list)
+    drives: list[DriveGrid] = field(default_factory=list)
+    bootstrap_resamples: int = 1000
+    confidence: float = 0.95
+
+
+def load_spec(name_or_path):
+    """A shipped spec by name (ebnn_drake/campaigns/NAME.yaml) or a spec YAML file."""
+    path = SPECS_DIR / f"{name_or_path}.yaml"
+    if not path.is_file():
+        path = Path(name_or_path)
+    if not path.is_file():
+        shipped = sorted(p.stem for p in SPECS_DIR.glob("*.yaml"))
+        raise ConfigError(f"no campaign spec {name_or_path!r}: give a YAML file or one of "
+                          f"{shipped}")
+    try:
+        return yaml_load_typed(schema=CampaignSpec, filename=str(path))
+    except YAML_ERRORS as e:
+        raise ConfigError(f"invalid campaign spec {path}: {' '.join(str(e).split())}") from None
+
+
+@dataclass
+class Task:
+    key: str          # Unique; for train and drive tasks also the directory under the out dir.
+    kind: str         # collect | train | drive
+    args: dict
+    deps: list = field(default_factory=list)  # Keys of the tasks this one needs first.
+
+
+@dataclass
+class Plan:
+    tasks: dict                                   # key -> Task, in submission order
+    sets: dict                                    # set name -> {learner: directory}
+    conditions: list = field(default_factory=list)
+
+
+def _models_dir(models):
+    if models == SHIPPED:
+        from ebnn_drake.weights import shipped_models
+        return shipped_models()
+    return Path(models)
+
+
+def plan(spec, out):
+    """Every task of ``spec`` (Plan); raises ConfigError / ScenarioError on a bad spec."""
+    out = Path(out)
+    tasks, sets = {}, {}
+    if not spec.learner_sets:
+        raise ConfigError("campaign spec: learner_sets is empty")
+    if not spec.drives:
+        raise ConfigError("campaign spec: drives is empty")
+    if spec.bootstrap_resamples < 100 or not 0 < spec.confidence < 1:
+        raise ConfigError("campaign spec: need bootstrap_resamples >= 100 and 0 < confidence < 1")
+    for entry in spec.learner_sets:
+        _add_learner_set(entry, out, tasks, sets)
+    conditions = []
+    for grid in spec.drives:
+        conditions += _add_grid(grid, out, tasks, sets)
+    return Plan(tasks, sets, conditions)
+
+
+def _add_learner_set(entry, out, tasks, sets):
+    where = f"learner set {entry.name!r}"
+    if not entry.name or "/" in entry.name:
+        raise ConfigError(f"campaign spec: every learner set needs a name without '/', got "
+                          f"{entry.name!r}")
+    unknown = set(entry.learners) - set(LEARNERS)
+    if unknown:
+        raise ConfigError(f"{where}: unknown learners {sorted(unknown)}; choose from {LEARNERS}")
+    base = _models_dir(entry.models) if entry.models else None
+    if not entry.seeds:
+        if base is None:
+            raise ConfigError(f"{where}: give models (a directory) or training seeds")
+        missing = [n for n in LEARNERS if not (base / n / "checkpoint.pt").is_file()]
+        if missing:
+            raise ConfigError(f"{where}: models directory {base} has no checkpoint for "
+                              f"{missing} (expected {base}/<learner>/checkpoint.pt)")
+        _add_set(sets, entry.name, {n: base / n for n in LEARNERS})
+        return
+    if entry.profile not in PROFILES:
+        raise ConfigError(f"{where}: unknown profile {entry.profile!r}; choose from "
+                          f"{sorted(PROFILES)}")
+    kept = [n for n in LEARNERS if n not in entry.learners]
+    if kept and (base is None or any(not (base / n / "checkpoint.pt").is_file() for n in kept)):
+        raise ConfigError(f"{where}: trains only {entry.learners}; the others ({kept}) need "
+                          "a models directory with their checkpoints")
+    overrides = {k: v for k, v in dataclasses.asdict(entry.train).items() if v is not None}
+    dataset = entry.dataset
+    data_key = f"collect {dataset.path}"
+    if data_key not in tasks:
+        tasks[data_key] = Task(data_key, "collect", dataclasses.asdict(dataset))
+    for seed in entry.seeds:
+        name = f"{entry.name}_s{seed}"
+        learners = {n: base / n for n in kept}
+        for learner in entry.learners:
+            key = f"models/{name}/{learner}"
+            options = LEARNER_DEFAULTS[learner] | overrides
+            try:
+                TrainConfig(learner, entry.profile, seed=seed, **options)
+            except (TypeError, ValueError) as e:
+                raise ConfigError(f"{where}: {e}") from None
+            tasks[key] = Task(key, "train", {
+                "dataset": dataset.path, "learner": learner, "profile": entry.profile,
+                "seed": seed, "options": options, "out": str(out / key)},
+                deps=[data_key])
+            learners[learner] = out / key
+        _add_set(sets, name, learners)
+
+
+def _add_set(sets, name, learners):
+    if name in sets:
+        raise ConfigError(f"campaign spec: two learner sets are named {name!r}")
+    sets[name] = learners
+
+
+def _dataset_complete(dataset):
+    manifest = read_json(Path(dataset.path) / "manifest.json")
+    return manifest is not None and len(manifest.get("shards", [])) >= math.ceil(
+        dataset.laps / dataset.laps_per_shard)
+
+
+def _add_grid(grid, out, tasks, sets):
+    """Adds a grid's drive tasks; returns its conditions (one per controller x scenario x
+    selector: the drives over learner sets and seeds that the report pools)."""
+    where = f"drive grid {grid.name!r}"
+    if not grid.name or "/" in grid.name:
+        raise ConfigError(f"campaign spec: every drive grid needs a name without '/', got "
+                          f"{grid.name!r}")
+    if not grid.seeds:
+        raise ConfigError(f"{where}: no drive seeds")
+    names = grid.learner_sets or [n for n in sets]
+    expanded = [s for n in names for s in sets if s == n or s.startswith(f"{n}_s")]
+    if not expanded or len(expanded) < len(names):
+        raise ConfigError(f"{where}: learner sets {names}; the spec has {list(sets)}")
+    bad = [c for c in grid.controllers if c not in CONTROLLERS]
+    if bad:
+        raise ConfigError(f"{where}: unknown controllers {bad}; choose from {CONTROLLERS}")
+    try:
+        config = grid.config.validate()
+        for selector in grid.selectors:
+            selector.validate()
+    except ValueError as e:
+        raise ConfigError(f"{where}: {e}") from None
+    strategies = [s.strategy for s in grid.selectors]
+    conditions = []
+    for controller in grid.controllers:
+        selectors = list(enumerate(grid.selectors)) if controller == "ensemble" else [(0, None)]
+        for pattern in grid.scenarios:
+            source = pattern.replace("{controller}", controller)
+            try:
+                scenario = load_scenario(source)
+            except ScenarioError as e:
+                raise ConfigError(f"{where}: {e}") from None
+            laps = grid.laps or scenario.laps
+            for index, selector in selectors:
+                label = "alone" if selector is None else (
+                    selector.strategy if strategies.count(selector.strategy) == 1
+                    else f"{selector.strategy}{index}")
+                run = f"{controller}_{scenario.name}_{label}"
+                condition = {"grid": grid.name, "controller": controller,
+                             "scenario": scenario.name, "selector": label, "drives": []}
+                for set_index, set_name in enumerate(expanded):
+                    for seed_index, seed in enumerate(grid.seeds):
+                        key = f"drives/{grid.name}/{set_name}/{run}_s{seed}"
+                        if key in tasks:
+                            raise ConfigError(f"{where}: drive {key} is planned twice")
+                        tasks[key] = Task(key, "drive", {
+                            "config": dataclasses.asdict(
+                                dataclasses.replace(config, seed=config.seed + seed)),
+                            "controller": controller, "scenario": source, "laps": laps,
+                            "selector": dataclasses.asdict(selector) if selector else None,
+                            "models": {n: str(p) for n, p in sets[set_name].items()},
+                            "replay": grid.replay and set_index == 0 and seed_index == 0,
+                            "out": str(out / key), "set": set_name, "seed": seed,
+                            "grid": grid.name, "selector_label": label},
+                            deps=[k for k in tasks if k.startswith(f"models/{set_name}/")])
+                        condition["drives"].append(key)
+                conditions.append(condition)
+    return conditions
+
+
+# --- Doing the tasks -----------------------------------------------------------------------
+
+def is_done(task, out):
+    if task.kind == "collect":
+        return _dataset_complete(DatasetSpec(**task.args))
+    if task.kind == "train":
+        epochs = task.args["options"].get("epochs")
+        metrics = read_json(Path(task.args["out"]) / "metrics.json")
+        return metrics is not None and metrics.get("epochs") == epochs
+    return (Path(out) / task.key / "result.json").exists()
+
+
+def execute(kind, args, *dependencies):
+    """Runs one task in this process (a Ray worker); ``dependencies`` only order it."""
+    if kind == "collect":
+        from ebnn_drake.collect import collect
+        collect(Config(), args["laps"], args["path"], args["laps_per_shard"],
+                recovery_std=args["recovery_std"], random_start=args["random_start"],
+                progress=False)
+    elif kind == "train":
+        from ebnn_drake.learning.train import train
+        train(args["dataset"], args["learner"], args["profile"], args["out"],
+              seed=args["seed"], progress=False, **args["options"])
+    else:
+        _drive(args)
+    return kind
+
+
+def _drive(args):
+    import numpy as np
+
+    from ebnn_drake.campaign_metrics import drive_metrics
+    from ebnn_drake.run import drive
+
+    out = Path(args["out"])
+    config = _from_dict(Config, args["config"])
+    selector = SelectorConfig(**args["selector"]) if args["selector"] else None
+    summary = read_json(out / "summary.json")
+    if summary is None:
+        summary = drive(config, args["controller"], args["laps"], args["scenario"], out,
+                        models_dir=args["models"], selector_config=selector,
+                        progress=False, replay=args["replay"])
+    arrays = dict(np.load(out / "log.npz"))
+    result = {k: args[k] for k in ("grid", "set", "seed", "controller", "scenario")}
+    result["selector"] = args["selector_label"]
+    result.update(drive_metrics(arrays, summary, selector or SelectorConfig()))
+    write_json(out / "result.json", result)
+
+
+def _from_dict(schema, data):
+    """A dataclass (nested) from its asdict() form."""
+    kwargs = {}
+    for f in dataclasses.fields(schema):
+        value = data[f.name]
+        kwargs[f.name] = _from_dict(f.type, value) if dataclasses.is_dataclass(f.type) else value
+    return schema(**kwargs)
+
+
+def run_campaign(spec, out, address=None, workers=None, progress=True):
+    """Plans ``spec``, runs the tasks not done yet on Ray and writes the report; returns the
+    campaign dict (also in ``out/campaign.json``). Without ``address`` a local Ray with
+    ``workers`` CPUs (default: all) is started and shut down at the end."""
+    import ray
+    from tqdm import tqdm
+
+    from ebnn_drake.campaign_report import write_campaign
+
+    out = Path(out)
+    the_plan = plan(spec, out)  # Raises before anything starts.
+    out.mkdir(parents=True, exist_ok=True)
+    pending = [t for t in the_plan.tasks.values() if not is_done(t, out)]
+    started = time.perf_counter()
+    errors = {}
+    if pending:
+        # "local": a new Ray of our own, even where `ray start` left one running here.
+        ray.init(address=address or "local",
+                 num_cpus=None if address else (workers or os.cpu_count()),
+                 include_dashboard=False, log_to_driver=False, configure_logging=False,
+                 runtime_env={"env_vars": {"EBNN_DRAKE_THREADS": "1"}})
+        try:
+            errors = _run_on_ray(ray, pending, out, tqdm(total=len(the_plan.tasks),
+                                 initial=len(the_plan.tasks) - len(pending), unit="task",
+                                 desc=f"campaign {spec.name}", disable=not progress))
+        finally:
+            ray.shutdown()
+    for task in the_plan.tasks.values():
+        if task.key not in errors:
+            errors.update(_read_error(task, out))
+    return write_campaign(out, spec, the_plan, errors, time.perf_counter() - started)
+
+
+def _run_on_ray(ray, pending, out, bar):
+    remote = ray.remote(num_cpus=1, max_retries=0)(execute)
+    refs, errors = {}, {}
+    for task in pending:
+        deps = [refs[k] for k in task.deps if k in refs]
+        _clear_error(task, out)
+        refs[task.key] = remote.remote(task.kind, task.args, *deps)
+    waiting = {ref: key for key, ref in refs.items()}
+    by_key = {t.key: t for t in pending}
+    while waiting:
+        ready, _ = ray.wait(list(waiting), num_returns=1)
+        key = waiting.pop(ready[0])
+        try:
+            ray.get(ready[0])
+        except Exception as e:  # A task's exception, a dead worker, a failed dependency.
+            errors[key] = _record_error(by_key[key], out, e)
+        bar.update(1)
+        bar.set_postfix(failed=len(errors))
+    bar.close()
+    return errors
+
+
+def _error_path(task, out):
+    base = Path(task.args["path"]) if task.kind == "collect" else Path(out) / task.key
+    return base / "error.json"
+
+
+def _record_error(task, out, error):
+    cause = getattr(error, "cause", None) or error
+    message = f"{type(cause).__name__}: {cause}".strip().splitlines()
+    record = {"task": task.key, "error": message[0] if message else repr(error),
+              "detail": "".join(traceback.format_exception(error))[-4000:]}
+    path = _error_path(task, out)
+    path.parent.mkdir(parents=True, exist_ok=True)
+    write_json(path, record)
+    return record
+
+
+def _read_error(task, out):
+    record = read_json(_error_path(task, out))
+    return {task.key: record} if record and not is_done(task, out) else {}
+
+
+def _clear_error(task, out):
+    _error_path(task, out).unlink(missing_ok=True)
+

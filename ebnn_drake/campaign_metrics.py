@@ -1,0 +1,182 @@
+"""Fault-detection and selection metrics of drives, and their cluster-bootstrap intervals.
+
+Per drive (from its ``log.npz`` and ``summary.json``; every row is one 20 Hz tick, the last
+row, whose control was never computed, left out):
+
+- the learners' scores per tick: the variance the selector ranks by (``SelectorConfig.
+  rank_by``), and the same part of its epistemic and aleatoric variance, beside which fault
+  is present on the learner's own sensor (``detection_ticks``);
+- ``windows``: each fault window (a run of ticks whose scheduled fault code is non-zero) on a
+  learner's sensor, whether that learner was driving on the tick before the onset, and if so
+  the latency: ticks from the onset to the first tick it no longer drives (None: it drove to
+  the window's end);
+- ``corrupted``: per learner and fault type, ticks with the fault present, and how many of
+  them the learner drove;
+- ``clean_ticks`` and ``clean_switches``: ticks with no fault scheduled on any sensor, and the
+  selection changes between two such ticks in a row (false switches);
+- the summary's laps, crash, lateral error and, for the ensemble, Table I usage.
+
+Across drives the statistics are weighted by drive: a bootstrap resample is a weight vector
+(how often each drive was drawn), so one function per metric serves the estimate (all weights
+1) and every resample alike. Intervals resample training seeds, then drives within each drawn
+seed (a two-stage cluster bootstrap; Davison & Hinkley 1997, §3.8), as percentile intervals.
+"""
+
+import numpy as np
+from sklearn.metrics import roc_auc_score, roc_curve
+
+from ebnn_drake.config import TICK_S
+from ebnn_drake.faults import SENSORS, fault_name
+from ebnn_drake.run import logged_learners
+from ebnn_drake.systems.min_variance_selector import ranking
+
+SCORES = ("variance", "epistemic", "aleatoric")
+
+
+def detection_ticks(arrays, rank_by):
+    """{learner: {"fault": (ticks,) code present on its sensor (0: none), score: (ticks,)}}.
+    A non-finite score (NaN input) counts as the largest: the selector never picks it."""
+    n = len(arrays["time"]) - 1
+    ticks = {}
+    for learner in logged_learners(arrays):
+        present = arrays[f"{learner}_fault_present"][:n, 0] > 0
+        entry = {"fault": np.where(present, arrays[f"{learner}_fault"][:n, 0], 0).astype(int)}
+        for score in SCORES:
+            values = ranking(arrays[f"{learner}_{score}"][:n], rank_by)
+            entry[score] = np.nan_to_num(values, nan=np.finfo(float).max)
+        ticks[learner] = entry
+    return ticks
+
+
+def drive_metrics(arrays, summary, selector):
+    """The JSON-able metrics of one drive (see the module docstring)."""
+    from ebnn_drake.reproduce import usage_table
+
+    n = len(arrays["time"]) - 1
+    lap_times = summary["lap_times_s"]
+    result = {"rank_by": selector.rank_by,
+              "laps_completed": summary["laps_completed"], "laps_target": summary["laps_target"],
+              "crashed": summary["crashed"], "crash_time_s": summary["crash_time_s"],
+              "rms_lateral_error_m": summary["rms_lateral_error_m"],
+              "mean_lap_time_s": float(np.mean(lap_times)) if lap_times else None,
+              "realtime_factor": summary["realtime_factor"], "ticks": n}
+    if "selected" not in arrays:
+        return result
+    selected = arrays["selected"][:n, 0].astype(int)
+    learners = logged_learners(arrays)
+    scheduled = {s: arrays[f"{s}_fault"][:n, 0] for s in SENSORS}
+    clean = np.all([codes == 0 for codes in scheduled.values()], axis=0)
+    # Only the lap blocks the drive reached (a crash or a short drive ends early).
+    reached = {"usage": {"blocks": [b for b in summary["usage"]["blocks"] if b["ticks"]]}}
+    result.update(
+        table_i=usage_table([reached]),
+        fail_safe_ticks=int(np.count_nonzero(selected < 0)),
+        clean_ticks=int(clean.sum()),
+        clean_switches=int(np.count_nonzero(clean[1:] & clean[:-1]
+                                            & (selected[1:] != selected[:-1]))),
+        corrupted=_corrupted(arrays, selected, learners, n),
+        windows=[w for i, learner in enumerate(learners)
+                 for w in _windows(learner, i, scheduled[learner], selected)])
+    return result
+
+
+def _corrupted(arrays, selected, learners, n):
+    table = {}
+    for index, learner in enumerate(learners):
+        present = arrays[f"{learner}_fault_present"][:n, 0] > 0
+        codes = arrays[f"{learner}_fault"][:n, 0]
+        for code in np.unique(codes[present]):
+            ticks = present & (codes == code)
+            table.setdefault(learner, {})[fault_name(learner, code)] = {
+                "faulted": int(ticks.sum()), "driven": int((ticks & (selected == index)).sum())}
+    return table
+
+
+def _windows(learner, index, codes, selected):
+    active = codes != 0
+    onsets = np.flatnonzero(active & ~np.concatenate([[False], active[:-1]]))
+    for onset in onsets:
+        end = onset + (np.argmin(active[onset:]) if not active[onset:].all()
+                       else len(active) - onset)
+        driving = onset > 0 and selected[onset - 1] == index
+        latency = None
+        if driving:
+            left = np.flatnonzero(selected[onset:end] != index)
+            latency = int(left[0]) if left.size else None
+        yield {"learner": learner, "fault": fault_name(learner, codes[onset]),
+               "onset_tick": int(onset), "ticks": int(end - onset),
+               "driving_at_onset": bool(driving), "latency_ticks": latency}
+
+
+# --- Across drives --------------------------------------------------------------------------
+
+def bootstrap_weights(clusters, resamples, seed=0):
+    """(resamples, drives) multiplicities of a two-stage bootstrap: ``clusters`` is a list of
+    drive counts per training set (drives numbered set after set)."""
+    rng = np.random.default_rng(seed)
+    offsets = np.concatenate([[0], np.cumsum(clusters)[:-1]]).astype(int)
+    weights = np.zeros((resamples, int(sum(clusters))))
+    for row in weights:
+        for c in rng.integers(len(clusters), size=len(clusters)):
+            np.add.at(row, offsets[c] + rng.integers(clusters[c], size=clusters[c]), 1.0)
+    return weights
+
+
+def estimate(statistic, weights, confidence):
+    """{"mean": statistic with every drive once, "low"/"high": percentile interval over the
+    resampled ``weights`` rows, "n": drives}; None where the statistic is undefined."""
+    point = statistic(np.ones(weights.shape[1]))
+    if point is None or not np.isfinite(point):
+        return {"mean": None, "low": None, "high": None, "n": int(weights.shape[1])}
+    draws = np.array([statistic(w) for w in weights], dtype=float)
+    draws = draws[np.isfinite(draws)]
+    alpha = 100 * (1 - confidence) / 2
+    low, high = np.percentile(draws, [alpha, 100 - alpha]) if draws.size else (None, None)
+    return {"mean": float(point), "low": float(low), "high": float(high),
+            "n": int(weights.shape[1])}
+
+
+def weighted_mean(values):
+    values = np.asarray(values, dtype=float)
+    return lambda w: float(np.average(values, weights=w)) if w.sum() else np.nan
+
+
+def pooled_ratio(numerators, denominators, scale=1.0):
+    num, den = (np.asarray(v, dtype=float) for v in (numerators, denominators))
+    return lambda w: scale * float(w @ num / (w @ den)) if w @ den > 0 else np.nan
+
+
+def weighted_median(values, drive_of):
+    """Median of ``values`` (one per window, np.inf for 'never'), each window counted as often
+    as its drive was drawn."""
+    values, drive_of = np.asarray(values, dtype=float), np.asarray(drive_of, dtype=int)
+    order = np.argsort(values)
+    values, drive_of = values[order], drive_of[order]
+
+    def statistic(w):
+        counts = w[drive_of]
+        if counts.sum() == 0:
+            return np.nan
+        cumulative = np.cumsum(counts)
+        return float(values[np.searchsorted(cumulative, 0.5 * cumulative[-1])])
+    return statistic
+
+
+def pooled_auroc(labels, scores, drive_of):
+    """AUROC of ``scores`` for ``labels`` pooled over ticks, each tick weighted by its drive's
+    multiplicity (sklearn.metrics.roc_auc_score with sample weights)."""
+    labels, scores = np.asarray(labels, bool), np.asarray(scores, float)
+    drive_of = np.asarray(drive_of, int)
+
+    def statistic(w):
+        weight = w[drive_of]
+        if weight[labels].sum() == 0 or weight[~labels].sum() == 0:
+            return np.nan
+        return float(roc_auc_score(labels, scores, sample_weight=weight))
+    return statistic
+
+
+def pooled_roc(labels, scores):
+    """(false positive rates, true positive rates) over all ticks."""
+    fpr, tpr, _ = roc_curve(np.asarray(labels, bool), np.asarray(scores, float))
+    return fpr, tpr

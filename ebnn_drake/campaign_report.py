@@ -1,0 +1,263 @@
+"""A campaign's numbers (``campaign.json``) and report (``campaign.md`` with its figures).
+
+Every number is recomputed from the drives' ``result.json`` and ``log.npz`` and the learners'
+``metrics.json``, with a 95% (``CampaignSpec.confidence``) cluster-bootstrap interval over
+learner sets and the drives within them (campaign_metrics).
+"""
+
+import dataclasses
+import platform
+import time
+from pathlib import Path
+
+import numpy as np
+
+from ebnn_drake.bench import machine
+from ebnn_drake.campaign_metrics import (
+    SCORES,
+    bootstrap_weights,
+    detection_ticks,
+    estimate,
+    pooled_auroc,
+    pooled_ratio,
+    pooled_roc,
+    weighted_mean,
+    weighted_median,
+)
+from ebnn_drake.config import TICK_S, TrackConfig
+from ebnn_drake.faults import FaultWindow, Scenario, fault_name
+from ebnn_drake.files import read_json, write_json
+from ebnn_drake.learning.models import LEARNERS
+from ebnn_drake.plots import plot_roc, plot_table_i, plot_trajectory_blocks
+from ebnn_drake.reproduce import BLOCK_NAMES, PAPER_TABLE_I
+from ebnn_drake.track import OvalTrack
+
+SWITCHES_PER_MINUTE = 60.0 / TICK_S  # Switches per tick -> per minute.
+
+
+def write_campaign(out, spec, plan, errors, wall_s):
+    """Writes campaign.json and campaign.md (and the figures) into ``out``; returns the dict."""
+    out = Path(out)
+    history = (read_json(out / "invocations.json") or []) + [
+        {"finished": time.strftime("%Y-%m-%d %H:%M:%S"), "wall_time_s": round(wall_s, 1)}]
+    write_json(out / "invocations.json", history)
+    conditions = [_condition(out, c, spec) for c in plan.conditions]
+    done = sum(1 for c in conditions for _ in c["done"])
+    campaign = {
+        "spec": dataclasses.asdict(spec), "machine": machine(),
+        "python": platform.python_version(),
+        "wall_time_s": {"this_run": round(wall_s, 1),
+                        "all_runs": round(sum(h["wall_time_s"] for h in history), 1)},
+        "tasks": {"total": len(plan.tasks), "drives_done": done, "failed": len(errors)},
+        "errors": list(errors.values()),
+        "learner_sets": {name: _learner_metrics(learners) for name, learners in plan.sets.items()},
+        "conditions": [{k: v for k, v in c.items() if k != "done"} for c in conditions]}
+    write_json(out / "campaign.json", campaign)
+    _write_markdown(out, campaign, conditions)
+    return campaign
+
+
+def _learner_metrics(learners):
+    rows = {}
+    for learner, directory in learners.items():
+        m = read_json(Path(directory) / "metrics.json")
+        if m:
+            rows[learner] = {"dir": str(directory), "val_rmse_steer": m["val_rmse"]["steer"],
+                             "variance_ratio": m["variance_ratio"]["ratio"],
+                             "epochs": m["epochs"], "seed": m["train_config"]["seed"]}
+    return rows
+
+
+def _condition(out, condition, spec):
+    """The metrics of one condition, pooled over its finished drives."""
+    results = [(key, r) for key in condition["drives"]
+               if (r := read_json(out / key / "result.json"))]
+    sets = list(dict.fromkeys(r["set"] for _, r in results))
+    results.sort(key=lambda kr: sets.index(kr[1]["set"]))  # Drives numbered set after set.
+    row = {k: condition[k] for k in ("grid", "controller", "scenario", "selector")}
+    row.update(planned=len(condition["drives"]), drives=len(results), learner_sets=sets,
+               done=[k for k, _ in results])
+    if not results:
+        return row
+    weights = bootstrap_weights([sum(r["set"] == s for _, r in results) for s in sets],
+                                spec.bootstrap_resamples)
+
+    def ci(statistic):
+        return estimate(statistic, weights, spec.confidence)
+
+    drives = [r for _, r in results]
+    column = lambda name: [np.nan if d[name] is None else float(d[name]) for d in drives]  # noqa: E731
+    row.update(
+        crashes=int(sum(d["crashed"] for d in drives)),
+        crash_rate=ci(weighted_mean(column("crashed"))),
+        laps_completed=ci(weighted_mean(column("laps_completed"))),
+        laps_target=drives[0]["laps_target"],
+        crash_laps=sorted(d["laps_completed"] + 1 for d in drives if d["crashed"]),
+        rms_lateral_error_m=ci(weighted_mean(column("rms_lateral_error_m"))),
+        mean_lap_time_s=ci(weighted_mean(column("mean_lap_time_s"))),
+        realtime_factor=ci(weighted_mean(column("realtime_factor"))))
+    ticks = [detection_ticks(dict(np.load(out / key / "log.npz")), r["rank_by"])
+             for key, r in results]
+    row["detection"] = _detection(drives, ticks, ci)
+    if "table_i" in drives[0]:
+        row["false_switches_per_min"] = ci(pooled_ratio(
+            column("clean_switches"), column("clean_ticks"), SWITCHES_PER_MINUTE))
+        row["fail_safe_pct"] = ci(pooled_ratio(column("fail_safe_ticks"), column("ticks"), 100))
+        blocks = list(dict.fromkeys(b for d in drives for b in d["table_i"]))
+        row["table_i"] = {b: {n: ci(weighted_mean([d["table_i"].get(b, {}).get(n, np.nan)
+                                                   for d in drives]))
+                              for n in (*LEARNERS, "fail_safe")} for b in blocks}
+    return row
+
+
+def _detection(drives, ticks, ci):
+    """[{learner, fault, auroc per score, latency, time on corrupted}] for each learner and
+    each fault type present on its own sensor in these drives."""
+    rows = []
+    pairs = sorted({(learner, code) for t in ticks for learner, e in t.items()
+                    for code in np.unique(e["fault"]) if code})
+    for learner, code in pairs:
+        fault = fault_name(learner, code)
+        kept = [(i, t[learner]) for i, t in enumerate(ticks) if learner in t]
+        fault_of = np.concatenate([e["fault"] for _, e in kept])
+        mask = (fault_of == code) | (fault_of == 0)
+        drive_of = np.concatenate([np.full(len(e["fault"]), i) for i, e in kept])[mask]
+        labels = fault_of[mask] == code
+        row = {"learner": learner, "fault": fault, "positive_ticks": int(labels.sum()),
+               "negative_ticks": int((~labels).sum()), "auroc": {}, "roc": {}}
+        for score in SCORES:
+            scores = np.concatenate([e[score] for _, e in kept])[mask]
+            row["auroc"][score] = ci(pooled_auroc(labels, scores, drive_of))
+            fpr, tpr = pooled_roc(labels, scores)
+            keep = np.unique(np.linspace(0, len(fpr) - 1, min(len(fpr), 200)).astype(int))
+            row["roc"][score] = {"fpr": fpr[keep].round(5).tolist(),
+                                 "tpr": tpr[keep].round(5).tolist()}
+        if "windows" in drives[0]:
+            windows = [(i, w) for i, d in enumerate(drives) for w in d["windows"]
+                       if w["learner"] == learner and w["fault"] == fault]
+            driving = [(i, w) for i, w in windows if w["driving_at_onset"]]
+            row["windows"] = len(windows)
+            row["windows_driving_at_onset"] = len(driving)
+            row["latency_ticks"] = ci(weighted_median(
+                [np.inf if w["latency_ticks"] is None else w["latency_ticks"]
+                 for _, w in driving], [i for i, _ in driving])) if driving else None
+            cells = [d["corrupted"].get(learner, {}).get(fault, {"driven": 0, "faulted": 0})
+                     for d in drives]
+            row["time_on_corrupted_pct"] = ci(pooled_ratio(
+                [c["driven"] for c in cells], [c["faulted"] for c in cells], 100.0))
+        rows.append(row)
+    return rows
+
+
+# --- campaign.md ------------------------------------------------------------------------------
+
+def _ci(e, digits=2, scale=1.0):
+    if not e or e["mean"] is None:
+        return "–"
+    value = lambda x: "∞" if not np.isfinite(x) else f"{scale * x:.{digits}f}"  # noqa: E731
+    return f"{value(e['mean'])} [{value(e['low'])}, {value(e['high'])}]"
+
+
+def _write_markdown(out, campaign, conditions):
+    spec, lines = campaign["spec"], []
+    add = lines.append
+    pct = int(round(100 * spec["confidence"]))
+    add(f"# Campaign `{spec['name']}`\n")
+    add(f"Machine: {campaign['machine']}, Python {campaign['python']}. Wall time "
+        f"{campaign['wall_time_s']['all_runs'] / 60:.1f} min over all invocations "
+        f"({campaign['wall_time_s']['this_run'] / 60:.1f} min in the last). Tasks: "
+        f"{campaign['tasks']['total']}, failed: {campaign['tasks']['failed']}. Intervals: "
+        f"{pct}% two-stage cluster bootstrap (learner sets, then drives within them; "
+        f"{spec['bootstrap_resamples']} resamples). Every number is in `campaign.json`.\n")
+    if campaign["errors"]:
+        add("## Failed tasks\n")
+        for e in campaign["errors"]:
+            add(f"- `{e['task']}`: {e['error']}")
+        add("")
+    add("## Learner sets\n")
+    add("| set | learner | seed | epochs | val RMSE steer | variance ratio (fault / clean) |")
+    add("|---|---|---|---|---|---|")
+    for name, rows in campaign["learner_sets"].items():
+        for learner, m in rows.items():
+            add(f"| {name} | {learner} | {m['seed']} | {m['epochs']} | "
+                f"{m['val_rmse_steer']:.3f} | {m['variance_ratio']:.1f} |")
+    add("\n## Drives\n")
+    add("| grid | controller | scenario | selector | drives | crashes | crash rate | laps "
+        "completed | RMS lateral m | false switches / min | fail-safe % |")
+    add("|---|---|---|---|---|---|---|---|---|---|---|")
+    for c in conditions:
+        if not c["drives"]:
+            add(f"| {c['grid']} | {c['controller']} | {c['scenario']} | {c['selector']} | "
+                f"0/{c['planned']} | | | | | | |")
+            continue
+        add(f"| {c['grid']} | {c['controller']} | {c['scenario']} | {c['selector']} | "
+            f"{c['drives']}/{c['planned']} | {c['crashes']} | {_ci(c['crash_rate'])} | "
+            f"{_ci(c['laps_completed'], 1)} of {c['laps_target']} | "
+            f"{_ci(c['rms_lateral_error_m'], 3)} | {_ci(c.get('false_switches_per_min'), 1)} | "
+            f"{_ci(c.get('fail_safe_pct'), 1)} |")
+    add("\nCrash laps (alone drives, lap in which the car left the track): " + "; ".join(
+        f"{c['controller']} on {c['scenario']}: {c['crash_laps']}" for c in conditions
+        if c["drives"] and c["controller"] != "ensemble" and c["crash_laps"]) + "\n")
+    add("## Fault detection\n")
+    add("AUROC of each learner's score (the selector's ranking variance, and its epistemic and "
+        "aleatoric parts) as a detector of its own sensor's fault on a tick (positives: the "
+        "fault present; negatives: no fault on that sensor). Latency: ticks from a window's "
+        "onset until the selector stops using the faulted learner, over the windows it was "
+        "driving at the onset (∞: it drove to the window's end). Time on corrupted: % of the "
+        "learner's faulted ticks on which it drove.\n")
+    add("| grid | controller | learner | fault | AUROC variance | AUROC epistemic | AUROC "
+        "aleatoric | latency ticks (median) | windows driving / all | time on corrupted % |")
+    add("|---|---|---|---|---|---|---|---|---|---|")
+    for c in conditions:
+        for d in c.get("detection", []):
+            windows = (f"{d['windows_driving_at_onset']}/{d['windows']}" if "windows" in d
+                       else "–")
+            add(f"| {c['grid']} | {c['controller']} | {d['learner']} | {d['fault']} | "
+                + " | ".join(_ci(d["auroc"][s], 3) for s in SCORES)
+                + f" | {_ci(d.get('latency_ticks'), 1)} | {windows} | "
+                  f"{_ci(d.get('time_on_corrupted_pct'), 1)} |")
+    add("")
+    for grid in dict.fromkeys(c["grid"] for c in conditions):
+        rows = [(c, d) for c in conditions if c["grid"] == grid for d in c.get("detection", [])]
+        if rows:
+            plot_roc(out / f"roc_{grid}.png", [
+                (f"{c['controller']}: {d['learner']} / {d['fault']}", d["roc"]) for c, d in rows])
+            add(f"![ROC {grid}](roc_{grid}.png)\n")
+    for c in conditions:
+        if c.get("table_i"):
+            _table_i(out, add, c, pct)
+    (out / "campaign.md").write_text("\n".join(lines))
+
+
+def _table_i(out, add, c, pct):
+    name = f"{c['grid']}_{c['controller']}_{c['scenario']}_{c['selector']}"
+    add(f"## Table I: {c['grid']}, {c['controller']} ({c['selector']}) on {c['scenario']}\n")
+    add(f"Usage (% of ticks), mean over {c['drives']} drives [{pct}% CI], the paper's "
+        "beside it.\n")
+    add("| lap block | GPS | left | right | fail-safe | paper (GPS / left / right) |")
+    add("|---|---|---|---|---|---|")
+    paper = {BLOCK_NAMES[k]: v for k, v in PAPER_TABLE_I.items()}
+    for block, usage in c["table_i"].items():
+        cells = " | ".join(_ci(usage[n], 1) for n in (*LEARNERS, "fail_safe"))
+        reference = " / ".join(map(str, paper[block])) if block in paper else "–"
+        add(f"| {block} | {cells} | {reference} |")
+    plot_table_i(out / f"table_i_{name}.png", c["table_i"], paper, LEARNERS,
+                 f"Table I: {c['grid']} ({c['selector']}), {c['drives']} drives, {pct}% CI")
+    add(f"\n![Table I](table_i_{name}.png)\n")
+    first = out / c["done"][0]
+    summary = read_json(first / "summary.json")
+    track = OvalTrack(TrackConfig(**summary["track"]))
+    blocks = load_scenario_blocks(summary)
+    plot_trajectory_blocks(out / f"trajectory_{name}.png", track, dict(np.load(first / "log.npz")),
+                           blocks, LEARNERS, f"{c['done'][0]}: path by lap block")
+    add(f"![trajectory per lap block](trajectory_{name}.png)\n")
+    if (first / "replay.html").exists():
+        add(f"Replay: [{c['done'][0]}/replay.html]({c['done'][0]}/replay.html)\n")
+
+
+def load_scenario_blocks(summary):
+    """The lap blocks [(first, last, faulted sensors)] of a drive's scenario."""
+    scenario = Scenario(summary["scenario"], summary["laps_target"],
+                        [FaultWindow(**w) for w in summary["fault_windows"]])
+    return scenario.lap_blocks()
+

@@ -1,0 +1,246 @@
+"""ebnn-drake campaign on a tiny spec: real collect, train and drives as Ray tasks, killed and
+resumed; a Ray cluster on the loopback by --address; bad specs; the metrics' arithmetic."""
+
+import json
+import os
+import signal
+import socket
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from ebnn_drake.campaign import load_spec, plan, run_campaign
+from ebnn_drake.campaign_metrics import (
+    bootstrap_weights,
+    drive_metrics,
+    estimate,
+    pooled_auroc,
+    pooled_ratio,
+    weighted_median,
+)
+from ebnn_drake.cli import main
+from ebnn_drake.config import ConfigError
+from ebnn_drake.faults import CameraFault, GpsFault
+from ebnn_drake.systems.min_variance_selector import SelectorConfig
+
+SCENARIO = """name: short_faults
+laps: 1
+windows:
+  - {sensor: gps, fault: jump, start: 3, end: 7, unit: seconds, probability: 1.0}
+  - {sensor: left, fault: bars, start: 8, end: 12, unit: seconds, probability: 0.7}
+"""
+
+
+def write_spec(tmp, drives=None, sets=None):
+    (tmp / "short.yaml").write_text(SCENARIO)
+    sets = sets or f"""
+  - {{name: shipped, models: shipped}}
+  - name: tiny
+    seeds: [0]
+    profile: tiny
+    dataset: {{path: {tmp}/data, laps: 2, laps_per_shard: 1}}
+    train: {{epochs: 1, check_frames: 50}}"""
+    drives = drives or f"""
+  - name: mix
+    learner_sets: [shipped]
+    scenarios: [clean, {tmp}/short.yaml]
+    seeds: [0, 1]
+    laps: 1
+  - name: alone
+    learner_sets: [tiny]
+    controllers: [gps]
+    scenarios: [{tmp}/short.yaml]
+    seeds: [0]
+    laps: 1"""
+    spec = tmp / "spec.yaml"
+    spec.write_text(f"name: tiny\nbootstrap_resamples: 200\nlearner_sets:{sets}\n"
+                    f"drives:{drives}\n")
+    return spec
+
+
+def ray_processes():
+    out = subprocess.run(["pgrep", "-f", "raylet|gcs_server"], capture_output=True, text=True)
+    return set(out.stdout.split())
+
+
+def results_of(out):
+    return {p: p.stat().st_mtime_ns for p in Path(out).glob("drives/**/result.json")}
+
+
+def test_killed_campaign_resumes_without_rerunning_finished_tasks(tmp_path):
+    spec, out = write_spec(tmp_path), tmp_path / "out"
+    before = ray_processes()
+    command = [sys.executable, "-m", "ebnn_drake.cli", "campaign", "--spec", str(spec),
+               "--out", str(out), "--workers", "2"]
+    process = subprocess.Popen(command, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE,
+                               start_new_session=True)
+    deadline = time.time() + 600
+    while not results_of(out) and time.time() < deadline and process.poll() is None:
+        time.sleep(0.5)
+    process.send_signal(signal.SIGINT)
+    try:
+        assert process.wait(timeout=120) == 130, process.stderr.read()
+    finally:
+        if process.poll() is None:
+            os.killpg(process.pid, signal.SIGKILL)
+    finished = results_of(out)
+    assert 1 <= len(finished) < 5, "the kill should land mid-way"
+    assert ray_processes() <= before, "the interrupted campaign left Ray running"
+
+    campaign = run_campaign(load_spec(spec), out, workers=2, progress=False)
+    assert ray_processes() <= before
+    assert campaign["errors"] == []
+    assert campaign["tasks"]["drives_done"] == 5
+    assert all(results_of(out)[p] == mtime for p, mtime in finished.items())
+    metrics = out / "models" / "tiny_s0" / "gps" / "metrics.json"
+    trained, done = metrics.stat().st_mtime_ns, results_of(out)
+    rerun = run_campaign(load_spec(spec), out, workers=2, progress=False)
+    assert metrics.stat().st_mtime_ns == trained and results_of(out) == done
+    assert rerun["tasks"]["drives_done"] == 5
+
+    by_scenario = {(c["grid"], c["scenario"]): c for c in campaign["conditions"]}
+    faulted = by_scenario[("mix", "short_faults")]
+    assert faulted["drives"] == 2 and faulted["learner_sets"] == ["shipped"]
+    gps = next(d for d in faulted["detection"] if d["learner"] == "gps")
+    assert gps["fault"] == "jump" and gps["positive_ticks"] > 100
+    # The shipped GPS net sees a fix metres off the track: a near-perfect detector.
+    assert gps["auroc"]["variance"]["mean"] > 0.95
+    assert gps["windows"] == 2
+    # Lap blocks come from lap-indexed windows only; these are in seconds.
+    assert set(faulted["table_i"]) == {"clean"}
+    alone = by_scenario[("alone", "short_faults")]
+    assert "table_i" not in alone and alone["drives"] == 1
+    report = (out / "campaign.md").read_text()
+    for text in ("## Fault detection", "## Table I", "tiny_s0", "roc_mix.png"):
+        assert text in report
+    for figure in ("roc_mix.png", "table_i_mix_ensemble_short_faults_min_variance.png",
+                   "trajectory_mix_ensemble_short_faults_min_variance.png"):
+        assert (out / figure).stat().st_size > 10_000
+    assert json.loads((out / "campaign.json").read_text())["tasks"]["total"] == 9
+
+
+def free_port():
+    with socket.socket() as s:
+        s.bind(("127.0.0.1", 0))
+        return s.getsockname()[1]
+
+
+def test_campaign_on_a_loopback_ray_cluster_by_address(tmp_path):
+    spec = write_spec(tmp_path, sets="\n  - {name: shipped, models: shipped}", drives="""
+  - {name: one, scenarios: [clean], seeds: [3], laps: 1, replay: false}""")
+    before = ray_processes()
+    port = free_port()
+    ray = Path(sys.executable).with_name("ray")
+    head = subprocess.Popen(
+        [str(ray), "start", "--head", "--block", f"--port={port}", "--node-ip-address=127.0.0.1",
+         "--num-cpus=1", "--include-dashboard=false", "--disable-usage-stats"],
+        stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL, start_new_session=True)
+    try:
+        deadline = time.time() + 60
+        while time.time() < deadline:
+            with socket.socket() as s:
+                if s.connect_ex(("127.0.0.1", port)) == 0:
+                    break
+            time.sleep(0.5)
+        assert main(["campaign", "--spec", str(spec), "--out", str(tmp_path / "out"),
+                     "--address", f"127.0.0.1:{port}"]) == 0
+        result = json.loads(next((tmp_path / "out").glob("drives/**/result.json")).read_text())
+        assert result["seed"] == 3 and result["laps_completed"] == 1
+        assert head.poll() is None, "the campaign must not stop a cluster it did not start"
+    finally:
+        os.killpg(head.pid, signal.SIGTERM)
+        head.wait(timeout=60)
+    deadline = time.time() + 30
+    while not ray_processes() <= before and time.time() < deadline:
+        time.sleep(0.5)
+    assert ray_processes() <= before
+
+
+@pytest.mark.parametrize("change, message", [
+    ("learner_sets:\n  - {name: a, models: shipped, colour: red}", "colour"),
+    ("learner_sets:\n  - {name: a, models: /no/such/dir}", "/no/such/dir"),
+    ("drives:\n  - {name: d, scenarios: [nowhere], seeds: [0]}", "nowhere"),
+    ("drives:\n  - {name: d, scenarios: [clean], seeds: []}", "no drive seeds"),
+    ("drives:\n  - {name: d, controllers: [autopilot], seeds: [0]}", "autopilot"),
+])
+def test_a_bad_spec_is_a_one_line_error_before_any_task(tmp_path, capsys, change, message):
+    good = {"learner_sets": "learner_sets:\n  - {name: a, models: shipped}",
+            "drives": "drives:\n  - {name: d, scenarios: [clean], seeds: [0]}"}
+    good[change.split(":")[0]] = change
+    spec = tmp_path / "bad.yaml"
+    spec.write_text("\n".join(good.values()) + "\n")
+    assert main(["campaign", "--spec", str(spec), "--out", str(tmp_path / "out")]) == 2
+    error = capsys.readouterr().err.strip()
+    assert message in error and len(error.splitlines()) == 1
+    assert not (tmp_path / "out").exists()
+
+
+def test_the_shipped_specs_plan():
+    paper = plan(load_spec("paper"), "runs/x")
+    drives = [t for t in paper.tasks.values() if t.kind == "drive"]
+    assert len(paper.sets) == 3 and len(drives) == 3 * 5 + 3 * 3 + 3 * 3 * 3
+    with pytest.raises(ConfigError, match="no campaign spec"):
+        load_spec("no_such_spec")
+
+
+# --- Metrics on hand-made logs ---------------------------------------------------------------
+
+def fake_log(selected, gps_code, gps_present):
+    n = len(selected)
+    zeros = np.zeros((n, 1))
+    arrays = {"time": np.arange(n) * 0.05, "selected": np.array(selected, float)[:, None],
+              "gps_fault": np.array(gps_code, float)[:, None],
+              "gps_fault_present": np.array(gps_present, float)[:, None],
+              "left_fault": zeros, "left_fault_present": zeros,
+              "right_fault": zeros, "right_fault_present": zeros}
+    for learner in ("gps", "left", "right"):
+        for part in ("variance", "epistemic", "aleatoric"):
+            arrays[f"{learner}_{part}"] = np.ones((n, 2))
+    return arrays
+
+
+def fake_summary():
+    return {"lap_times_s": [10.0], "laps_completed": 1, "laps_target": 1, "crashed": False,
+            "crash_time_s": None, "rms_lateral_error_m": 0.1, "realtime_factor": 2.0,
+            "usage": {"blocks": []}}
+
+
+def test_drive_metrics_latency_time_on_corrupted_and_false_switches():
+    jump = int(GpsFault.JUMP)
+    # Ticks 0-3 clean (one switch 0 -> 1 -> 0), a GPS window over ticks 4-9 with the GPS
+    # learner (0) driving at its onset and leaving after 2 ticks; the last row is never counted.
+    selected = [0, 1, 0, 0, 0, 0, 2, 2, 0, 2, 0, 0, 0]
+    codes = [0, 0, 0, 0, jump, jump, jump, jump, jump, jump, 0, 0, 0]
+    present = [0, 0, 0, 0, 1, 1, 1, 0, 1, 1, 0, 0, 0]
+    m = drive_metrics(fake_log(selected, codes, present), fake_summary(), SelectorConfig())
+    assert m["windows"] == [{"learner": "gps", "fault": "jump", "onset_tick": 4, "ticks": 6,
+                             "driving_at_onset": True, "latency_ticks": 2}]
+    assert m["corrupted"] == {"gps": {"jump": {"faulted": 5, "driven": 3}}}
+    assert m["clean_ticks"] == 6 and m["clean_switches"] == 2  # 0->1, 1->0; not across the window.
+    assert m["ticks"] == 12 and m["fail_safe_ticks"] == 0
+
+
+def test_bootstrap_weights_resample_sets_then_drives():
+    weights = bootstrap_weights([2, 3], 500, seed=1)
+    assert weights.shape == (500, 5)
+    per_set = np.stack([weights[:, :2].sum(1), weights[:, 2:].sum(1)], 1)
+    # Two sets drawn per resample; a drawn set contributes as many drives as it has.
+    assert set(map(tuple, per_set)) <= {(4, 0), (2, 3), (0, 6)}
+    assert {(4, 0), (2, 3), (0, 6)} <= set(map(tuple, per_set))
+
+
+def test_statistics_on_known_answers():
+    w = np.ones(3)
+    assert pooled_ratio([1, 2, 3], [2, 2, 2], 100)(w) == pytest.approx(100.0)
+    assert weighted_median([5, 1, np.inf], [0, 1, 2])(w) == 5
+    assert weighted_median([5, 1, np.inf], [0, 1, 2])(np.array([0, 3.0, 0])) == 1
+    labels, scores = [0, 0, 1, 1], [0.1, 0.2, 0.3, 0.9]
+    assert pooled_auroc(labels, scores, [0, 1, 0, 1])(np.ones(2)) == 1.0
+    assert np.isnan(pooled_auroc(labels, scores, [0, 0, 0, 0])(np.array([0.0, 1.0])))
+    e = estimate(pooled_ratio([1, 2], [1, 2]), bootstrap_weights([2], 200), 0.95)
+    assert e == {"mean": 1.0, "low": 1.0, "high": 1.0, "n": 2}
+    assert int(CameraFault.BARS) == 1
