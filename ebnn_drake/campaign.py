@@ -23,7 +23,6 @@ import math
 import os
 import time
 import traceback
-import typing
 from dataclasses import dataclass, field
 from pathlib import Path
 
@@ -44,7 +43,7 @@ CONTROLLERS = (*LEARNERS, "ensemble")
 # (train.LEARNER_DEFAULTS, then TrainConfig's).
 TrainOverrides = dataclasses.make_dataclass(
     "TrainOverrides",
-    [(f.name, typing.Optional[f.type], None) for f in dataclasses.fields(TrainConfig)
+    [(f.name, f.type | None, None) for f in dataclasses.fields(TrainConfig)
      if f.name not in ("learner", "profile", "seed")])
 
 
@@ -68,6 +67,9 @@ class LearnerSet:
     come from ``models`` (e.g. a GPS-only variant beside the shipped cameras)."""
 
     name: str = ""
+    # Sets of one group are pooled in the report as training seeds of one condition (e.g. the
+    # shipped learners beside two more seeds trained here); default: the set's own name.
+    group: str = ""
     models: str = ""
     seeds: list[int] = field(default_factory=list)
     learners: list[str] = field(default_factory=lambda: list(LEARNERS))
@@ -85,14 +87,14 @@ class DriveGrid:
     seed s runs with ``config.seed + s``. ``laps`` 0 drives the scenario's laps."""
 
     name: str = ""
-    learner_sets: list[str] = field(default_factory=list)  # Set names; empty: all.
+    learner_sets: list[str] = field(default_factory=list)  # Set or group names; empty: all.
     controllers: list[str] = field(default_factory=lambda: ["ensemble"])
     scenarios: list[str] = field(default_factory=lambda: ["paper"])
     selectors: list[SelectorConfig] = field(default_factory=lambda: [SelectorConfig()])
     seeds: list[int] = field(default_factory=list)
     laps: int = 0
     config: Config = field(default_factory=Config)
-    # Write replay.html for the first seed of each condition in the first learner set.
+    # Write replay.html for the first seed of each condition in its first learner set.
     replay: bool = True
 
 
@@ -126,13 +128,33 @@ class Task:
     kind: str         # collect | train | drive
     args: dict
     deps: list = field(default_factory=list)  # Keys of the tasks this one needs first.
+    set: str = ""     # The learner set it trains or drives.
 
 
 @dataclass
 class Plan:
-    tasks: dict                                   # key -> Task, in submission order
-    sets: dict                                    # set name -> {learner: directory}
+    tasks: dict = field(default_factory=dict)    # key -> Task
+    sets: dict = field(default_factory=dict)     # set name -> {learner: directory}
+    group_of: dict = field(default_factory=dict)  # set name -> group
+    members: dict = field(default_factory=dict)  # entry or group name -> [set names]
     conditions: list = field(default_factory=list)
+
+    def add_set(self, entry, name, learners):
+        if name in self.sets:
+            raise ConfigError(f"campaign spec: two learner sets are named {name!r}")
+        self.sets[name] = learners
+        group = entry.group or entry.name
+        self.group_of[name] = group
+        for label in dict.fromkeys((entry.name, group)):
+            self.members.setdefault(label, []).append(name)
+
+    def submission_order(self, tasks):
+        """Collection first, then set after set (its trainings, then its drives), so that
+        finished drives come early and from every set in turn."""
+        order = list(self.sets)
+        rank = {"collect": 0, "train": 1, "drive": 2}
+        return sorted(tasks, key=lambda t: (t.kind != "collect",
+                                            order.index(t.set) if t.set else -1, rank[t.kind]))
 
 
 def _models_dir(models):
@@ -145,7 +167,7 @@ def _models_dir(models):
 def plan(spec, out):
     """Every task of ``spec`` (Plan); raises ConfigError / ScenarioError on a bad spec."""
     out = Path(out)
-    tasks, sets = {}, {}
+    the_plan = Plan()
     if not spec.learner_sets:
         raise ConfigError("campaign spec: learner_sets is empty")
     if not spec.drives:
@@ -153,14 +175,13 @@ def plan(spec, out):
     if spec.bootstrap_resamples < 100 or not 0 < spec.confidence < 1:
         raise ConfigError("campaign spec: need bootstrap_resamples >= 100 and 0 < confidence < 1")
     for entry in spec.learner_sets:
-        _add_learner_set(entry, out, tasks, sets)
-    conditions = []
+        _add_learner_set(entry, out, the_plan)
     for grid in spec.drives:
-        conditions += _add_grid(grid, out, tasks, sets)
-    return Plan(tasks, sets, conditions)
+        _add_grid(grid, out, the_plan)
+    return the_plan
 
 
-def _add_learner_set(entry, out, tasks, sets):
+def _add_learner_set(entry, out, the_plan):
     where = f"learner set {entry.name!r}"
     if not entry.name or "/" in entry.name:
         raise ConfigError(f"campaign spec: every learner set needs a name without '/', got "
@@ -176,7 +197,7 @@ def _add_learner_set(entry, out, tasks, sets):
         if missing:
             raise ConfigError(f"{where}: models directory {base} has no checkpoint for "
                               f"{missing} (expected {base}/<learner>/checkpoint.pt)")
-        _add_set(sets, entry.name, {n: base / n for n in LEARNERS})
+        the_plan.add_set(entry, entry.name, {n: base / n for n in LEARNERS})
         return
     if entry.profile not in PROFILES:
         raise ConfigError(f"{where}: unknown profile {entry.profile!r}; choose from "
@@ -187,6 +208,7 @@ def _add_learner_set(entry, out, tasks, sets):
                           "a models directory with their checkpoints")
     overrides = {k: v for k, v in dataclasses.asdict(entry.train).items() if v is not None}
     dataset = entry.dataset
+    tasks = the_plan.tasks
     data_key = f"collect {dataset.path}"
     if data_key not in tasks:
         tasks[data_key] = Task(data_key, "collect", dataclasses.asdict(dataset))
@@ -203,15 +225,9 @@ def _add_learner_set(entry, out, tasks, sets):
             tasks[key] = Task(key, "train", {
                 "dataset": dataset.path, "learner": learner, "profile": entry.profile,
                 "seed": seed, "options": options, "out": str(out / key)},
-                deps=[data_key])
+                deps=[data_key], set=name)
             learners[learner] = out / key
-        _add_set(sets, name, learners)
-
-
-def _add_set(sets, name, learners):
-    if name in sets:
-        raise ConfigError(f"campaign spec: two learner sets are named {name!r}")
-    sets[name] = learners
+        the_plan.add_set(entry, name, learners)
 
 
 def _dataset_complete(dataset):
@@ -220,19 +236,24 @@ def _dataset_complete(dataset):
         dataset.laps / dataset.laps_per_shard)
 
 
-def _add_grid(grid, out, tasks, sets):
-    """Adds a grid's drive tasks; returns its conditions (one per controller x scenario x
-    selector: the drives over learner sets and seeds that the report pools)."""
+def _add_grid(grid, out, the_plan):
+    """Adds a grid's drive tasks and its conditions (one per group x controller x scenario x
+    selector: the drives over the group's learner sets and the seeds, pooled in the report)."""
     where = f"drive grid {grid.name!r}"
     if not grid.name or "/" in grid.name:
         raise ConfigError(f"campaign spec: every drive grid needs a name without '/', got "
                           f"{grid.name!r}")
     if not grid.seeds:
         raise ConfigError(f"{where}: no drive seeds")
-    names = grid.learner_sets or [n for n in sets]
-    expanded = [s for n in names for s in sets if s == n or s.startswith(f"{n}_s")]
-    if not expanded or len(expanded) < len(names):
-        raise ConfigError(f"{where}: learner sets {names}; the spec has {list(sets)}")
+    tasks, sets = the_plan.tasks, the_plan.sets
+    unknown = [n for n in grid.learner_sets if n not in the_plan.members]
+    if unknown:
+        raise ConfigError(f"{where}: unknown learner sets {unknown}; the spec has "
+                          f"{list(the_plan.members)}")
+    chosen = [s for n in grid.learner_sets for s in the_plan.members[n]] or list(sets)
+    groups = {}
+    for name in dict.fromkeys(chosen):
+        groups.setdefault(the_plan.group_of[name], []).append(name)
     bad = [c for c in grid.controllers if c not in CONTROLLERS]
     if bad:
         raise ConfigError(f"{where}: unknown controllers {bad}; choose from {CONTROLLERS}")
@@ -242,8 +263,36 @@ def _add_grid(grid, out, tasks, sets):
             selector.validate()
     except ValueError as e:
         raise ConfigError(f"{where}: {e}") from None
+    for run in _runs(grid, where):
+        for group, members in groups.items():
+            condition = {"grid": grid.name, "group": group, **{k: run[k] for k in (
+                "controller", "scenario", "selector")}, "drives": []}
+            for set_index, set_name in enumerate(members):
+                for seed_index, seed in enumerate(grid.seeds):
+                    key = f"drives/{grid.name}/{set_name}/{run['name']}_s{seed}"
+                    if key in tasks:
+                        raise ConfigError(f"{where}: drive {key} is planned twice")
+                    selector = run["selector_config"]
+                    tasks[key] = Task(key, "drive", {
+                        "config": dataclasses.asdict(
+                            dataclasses.replace(config, seed=config.seed + seed)),
+                        "controller": run["controller"], "scenario": run["source"],
+                        "laps": run["laps"],
+                        "selector": dataclasses.asdict(selector) if selector else None,
+                        "models": {n: str(p) for n, p in sets[set_name].items()},
+                        "replay": grid.replay and set_index == 0 and seed_index == 0,
+                        "out": str(out / key), "set": set_name, "seed": seed,
+                        "grid": grid.name, "selector_label": run["selector"]},
+                        deps=[k for k, t in tasks.items() if t.kind == "train"
+                              and t.set == set_name], set=set_name)
+                    condition["drives"].append(key)
+            the_plan.conditions.append(condition)
+
+
+def _runs(grid, where):
+    """The grid's controller x scenario x selector combinations (a selector only for the
+    ensemble), each {name, controller, source, scenario, laps, selector, selector_config}."""
     strategies = [s.strategy for s in grid.selectors]
-    conditions = []
     for controller in grid.controllers:
         selectors = list(enumerate(grid.selectors)) if controller == "ensemble" else [(0, None)]
         for pattern in grid.scenarios:
@@ -252,32 +301,14 @@ def _add_grid(grid, out, tasks, sets):
                 scenario = load_scenario(source)
             except ScenarioError as e:
                 raise ConfigError(f"{where}: {e}") from None
-            laps = grid.laps or scenario.laps
             for index, selector in selectors:
                 label = "alone" if selector is None else (
                     selector.strategy if strategies.count(selector.strategy) == 1
                     else f"{selector.strategy}{index}")
-                run = f"{controller}_{scenario.name}_{label}"
-                condition = {"grid": grid.name, "controller": controller,
-                             "scenario": scenario.name, "selector": label, "drives": []}
-                for set_index, set_name in enumerate(expanded):
-                    for seed_index, seed in enumerate(grid.seeds):
-                        key = f"drives/{grid.name}/{set_name}/{run}_s{seed}"
-                        if key in tasks:
-                            raise ConfigError(f"{where}: drive {key} is planned twice")
-                        tasks[key] = Task(key, "drive", {
-                            "config": dataclasses.asdict(
-                                dataclasses.replace(config, seed=config.seed + seed)),
-                            "controller": controller, "scenario": source, "laps": laps,
-                            "selector": dataclasses.asdict(selector) if selector else None,
-                            "models": {n: str(p) for n, p in sets[set_name].items()},
-                            "replay": grid.replay and set_index == 0 and seed_index == 0,
-                            "out": str(out / key), "set": set_name, "seed": seed,
-                            "grid": grid.name, "selector_label": label},
-                            deps=[k for k in tasks if k.startswith(f"models/{set_name}/")])
-                        condition["drives"].append(key)
-                conditions.append(condition)
-    return conditions
+                yield {"name": f"{controller}_{scenario.name}_{label}", "controller": controller,
+                       "source": source, "scenario": scenario.name,
+                       "laps": grid.laps or scenario.laps, "selector": label,
+                       "selector_config": selector}
 
 
 # --- Doing the tasks -----------------------------------------------------------------------
@@ -350,7 +381,8 @@ def run_campaign(spec, out, address=None, workers=None, progress=True):
     out = Path(out)
     the_plan = plan(spec, out)  # Raises before anything starts.
     out.mkdir(parents=True, exist_ok=True)
-    pending = [t for t in the_plan.tasks.values() if not is_done(t, out)]
+    pending = the_plan.submission_order(
+        [t for t in the_plan.tasks.values() if not is_done(t, out)])
     started = time.perf_counter()
     errors = {}
     if pending:
@@ -385,7 +417,7 @@ def _run_on_ray(ray, pending, out, bar):
         key = waiting.pop(ready[0])
         try:
             ray.get(ready[0])
-        except Exception as e:  # A task's exception, a dead worker, a failed dependency.
+        except ray.exceptions.RayError as e:  # The task raised, its worker died, or a dependency.
             errors[key] = _record_error(by_key[key], out, e)
         bar.update(1)
         bar.set_postfix(failed=len(errors))

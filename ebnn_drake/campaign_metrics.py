@@ -25,7 +25,6 @@ seed (a two-stage cluster bootstrap; Davison & Hinkley 1997, §3.8), as percenti
 import numpy as np
 from sklearn.metrics import roc_auc_score, roc_curve
 
-from ebnn_drake.config import TICK_S
 from ebnn_drake.faults import SENSORS, fault_name
 from ebnn_drake.run import logged_learners
 from ebnn_drake.systems.min_variance_selector import ranking

@@ -74,7 +74,7 @@ def _condition(out, condition, spec):
                if (r := read_json(out / key / "result.json"))]
     sets = list(dict.fromkeys(r["set"] for _, r in results))
     results.sort(key=lambda kr: sets.index(kr[1]["set"]))  # Drives numbered set after set.
-    row = {k: condition[k] for k in ("grid", "controller", "scenario", "selector")}
+    row = {k: condition[k] for k in ("grid", "group", "controller", "scenario", "selector")}
     row.update(planned=len(condition["drives"]), drives=len(results), learner_sets=sets,
                done=[k for k, _ in results])
     if not results:
@@ -86,7 +86,7 @@ def _condition(out, condition, spec):
         return estimate(statistic, weights, spec.confidence)
 
     drives = [r for _, r in results]
-    column = lambda name: [np.nan if d[name] is None else float(d[name]) for d in drives]  # noqa: E731
+    column = lambda name: [np.nan if d[name] is None else float(d[name]) for d in drives]
     row.update(
         crashes=int(sum(d["crashed"] for d in drives)),
         crash_rate=ci(weighted_mean(column("crashed"))),
@@ -154,14 +154,14 @@ def _detection(drives, ticks, ci):
 def _ci(e, digits=2, scale=1.0):
     if not e or e["mean"] is None:
         return "–"
-    value = lambda x: "∞" if not np.isfinite(x) else f"{scale * x:.{digits}f}"  # noqa: E731
+    value = lambda x: "∞" if not np.isfinite(x) else f"{scale * x:.{digits}f}"
     return f"{value(e['mean'])} [{value(e['low'])}, {value(e['high'])}]"
 
 
 def _write_markdown(out, campaign, conditions):
     spec, lines = campaign["spec"], []
     add = lines.append
-    pct = int(round(100 * spec["confidence"]))
+    pct = round(100 * spec["confidence"])
     add(f"# Campaign `{spec['name']}`\n")
     add(f"Machine: {campaign['machine']}, Python {campaign['python']}. Wall time "
         f"{campaign['wall_time_s']['all_runs'] / 60:.1f} min over all invocations "
@@ -182,21 +182,22 @@ def _write_markdown(out, campaign, conditions):
             add(f"| {name} | {learner} | {m['seed']} | {m['epochs']} | "
                 f"{m['val_rmse_steer']:.3f} | {m['variance_ratio']:.1f} |")
     add("\n## Drives\n")
-    add("| grid | controller | scenario | selector | drives | crashes | crash rate | laps "
-        "completed | RMS lateral m | false switches / min | fail-safe % |")
-    add("|---|---|---|---|---|---|---|---|---|---|---|")
+    add("| grid | learner sets | controller | scenario | selector | drives | crashes | crash rate "
+        "| laps completed | RMS lateral m | false switches / min | fail-safe % |")
+    add("|---|---|---|---|---|---|---|---|---|---|---|---|")
     for c in conditions:
         if not c["drives"]:
-            add(f"| {c['grid']} | {c['controller']} | {c['scenario']} | {c['selector']} | "
-                f"0/{c['planned']} | | | | | | |")
+            add(f"| {c['grid']} | {c['group']} | {c['controller']} | {c['scenario']} | "
+                f"{c['selector']} | 0/{c['planned']} | | | | | | |")
             continue
-        add(f"| {c['grid']} | {c['controller']} | {c['scenario']} | {c['selector']} | "
-            f"{c['drives']}/{c['planned']} | {c['crashes']} | {_ci(c['crash_rate'])} | "
+        add(f"| {c['grid']} | {c['group']} | {c['controller']} | {c['scenario']} | "
+            f"{c['selector']} | {c['drives']}/{c['planned']} | {c['crashes']} | {_ci(c['crash_rate'])} | "
             f"{_ci(c['laps_completed'], 1)} of {c['laps_target']} | "
             f"{_ci(c['rms_lateral_error_m'], 3)} | {_ci(c.get('false_switches_per_min'), 1)} | "
             f"{_ci(c.get('fail_safe_pct'), 1)} |")
     add("\nCrash laps (alone drives, lap in which the car left the track): " + "; ".join(
-        f"{c['controller']} on {c['scenario']}: {c['crash_laps']}" for c in conditions
+        f"{c['group']} {c['controller']} on {c['scenario']}: {c['crash_laps']}"
+        for c in conditions
         if c["drives"] and c["controller"] != "ensemble" and c["crash_laps"]) + "\n")
     add("## Fault detection\n")
     add("AUROC of each learner's score (the selector's ranking variance, and its epistemic and "
@@ -205,14 +206,16 @@ def _write_markdown(out, campaign, conditions):
         "onset until the selector stops using the faulted learner, over the windows it was "
         "driving at the onset (∞: it drove to the window's end). Time on corrupted: % of the "
         "learner's faulted ticks on which it drove.\n")
-    add("| grid | controller | learner | fault | AUROC variance | AUROC epistemic | AUROC "
-        "aleatoric | latency ticks (median) | windows driving / all | time on corrupted % |")
-    add("|---|---|---|---|---|---|---|---|---|---|")
+    add("| grid | learner sets | controller | learner | fault | AUROC variance | AUROC epistemic "
+        "| AUROC aleatoric | latency ticks (median) | windows driving / all | time on "
+        "corrupted % |")
+    add("|---|---|---|---|---|---|---|---|---|---|---|")
     for c in conditions:
         for d in c.get("detection", []):
             windows = (f"{d['windows_driving_at_onset']}/{d['windows']}" if "windows" in d
                        else "–")
-            add(f"| {c['grid']} | {c['controller']} | {d['learner']} | {d['fault']} | "
+            add(f"| {c['grid']} | {c['group']} | {c['controller']} | {d['learner']} | "
+                f"{d['fault']} | "
                 + " | ".join(_ci(d["auroc"][s], 3) for s in SCORES)
                 + f" | {_ci(d.get('latency_ticks'), 1)} | {windows} | "
                   f"{_ci(d.get('time_on_corrupted_pct'), 1)} |")
@@ -221,7 +224,8 @@ def _write_markdown(out, campaign, conditions):
         rows = [(c, d) for c in conditions if c["grid"] == grid for d in c.get("detection", [])]
         if rows:
             plot_roc(out / f"roc_{grid}.png", [
-                (f"{c['controller']}: {d['learner']} / {d['fault']}", d["roc"]) for c, d in rows])
+                (f"{c['group']}, {c['controller']}: {d['learner']} / {d['fault']}", d["roc"])
+                for c, d in rows])
             add(f"![ROC {grid}](roc_{grid}.png)\n")
     for c in conditions:
         if c.get("table_i"):
@@ -230,8 +234,9 @@ def _write_markdown(out, campaign, conditions):
 
 
 def _table_i(out, add, c, pct):
-    name = f"{c['grid']}_{c['controller']}_{c['scenario']}_{c['selector']}"
-    add(f"## Table I: {c['grid']}, {c['controller']} ({c['selector']}) on {c['scenario']}\n")
+    name = f"{c['grid']}_{c['group']}_{c['controller']}_{c['scenario']}_{c['selector']}"
+    add(f"## Table I: {c['grid']}, {c['group']}, {c['controller']} ({c['selector']}) on "
+        f"{c['scenario']}\n")
     add(f"Usage (% of ticks), mean over {c['drives']} drives [{pct}% CI], the paper's "
         "beside it.\n")
     add("| lap block | GPS | left | right | fail-safe | paper (GPS / left / right) |")
@@ -242,7 +247,8 @@ def _table_i(out, add, c, pct):
         reference = " / ".join(map(str, paper[block])) if block in paper else "–"
         add(f"| {block} | {cells} | {reference} |")
     plot_table_i(out / f"table_i_{name}.png", c["table_i"], paper, LEARNERS,
-                 f"Table I: {c['grid']} ({c['selector']}), {c['drives']} drives, {pct}% CI")
+                 f"Table I: {c['grid']}, {c['group']} ({c['selector']}), {c['drives']} drives "
+                 f"of {len(c['learner_sets'])} learner set(s), {pct}% CI")
     add(f"\n![Table I](table_i_{name}.png)\n")
     first = out / c["done"][0]
     summary = read_json(first / "summary.json")

@@ -63,7 +63,7 @@ def write_spec(tmp, drives=None, sets=None):
 
 
 def ray_processes():
-    out = subprocess.run(["pgrep", "-f", "raylet|gcs_server"], capture_output=True, text=True)
+    out = subprocess.run(["pgrep", "-f", "raylet|gcs_server"], capture_output=True, text=True, check=False)
     return set(out.stdout.split())
 
 
@@ -117,8 +117,8 @@ def test_killed_campaign_resumes_without_rerunning_finished_tasks(tmp_path):
     report = (out / "campaign.md").read_text()
     for text in ("## Fault detection", "## Table I", "tiny_s0", "roc_mix.png"):
         assert text in report
-    for figure in ("roc_mix.png", "table_i_mix_ensemble_short_faults_min_variance.png",
-                   "trajectory_mix_ensemble_short_faults_min_variance.png"):
+    for figure in ("roc_mix.png", "table_i_mix_shipped_ensemble_short_faults_min_variance.png",
+                   "trajectory_mix_shipped_ensemble_short_faults_min_variance.png"):
         assert (out / figure).stat().st_size > 10_000
     assert json.loads((out / "campaign.json").read_text())["tasks"]["total"] == 9
 
@@ -179,10 +179,27 @@ def test_a_bad_spec_is_a_one_line_error_before_any_task(tmp_path, capsys, change
     assert not (tmp_path / "out").exists()
 
 
-def test_the_shipped_specs_plan():
+def test_the_shipped_specs_plan(tmp_path, monkeypatch):
     paper = plan(load_spec("paper"), "runs/x")
     drives = [t for t in paper.tasks.values() if t.kind == "drive"]
     assert len(paper.sets) == 3 and len(drives) == 3 * 5 + 3 * 3 + 3 * 3 * 3
+    assert {c["group"] for c in paper.conditions} == {"paper"}
+    order = paper.submission_order(paper.tasks.values())
+    assert order[0].kind == "collect" and order[-1].set == "trained_s2"
+    # The ablations' baseline is the paper campaign's learners: named when missing.
+    monkeypatch.chdir(tmp_path)
+    with pytest.raises(ConfigError, match="trained_s1"):
+        plan(load_spec("ablations"), "out")
+    for seed in (1, 2):
+        for learner in ("gps", "left", "right"):
+            directory = tmp_path / f"runs/campaigns/paper/models/trained_s{seed}/{learner}"
+            directory.mkdir(parents=True)
+            (directory / "checkpoint.pt").touch()
+    ablations = plan(load_spec("ablations"), "out")
+    groups = {c["group"] for c in ablations.conditions}
+    assert {"baseline", "gps_deep_ensemble", "cam_bounded_log_var"} <= groups
+    trains = [t for t in ablations.tasks.values() if t.kind == "train"]
+    assert len(trains) == 6 * 3 + 4 * 2 + 3
     with pytest.raises(ConfigError, match="no campaign spec"):
         load_spec("no_such_spec")
 

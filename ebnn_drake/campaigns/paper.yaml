@@ -6,10 +6,11 @@ name: paper
 learner_sets:
   # Training seed 0: the shipped learners (ebnn_drake/weights/cpu/provenance.json), trained
   # with the same settings on the dataset below (its manifest SHA-256 is in provenance.json).
-  - {name: shipped, models: shipped}
+  - {name: shipped, group: paper, models: shipped}
   # Seeds 1 and 2, trained here: 100 expert laps, half with DART-style recovery noise,
   # episodes starting at random places on the lap (what `ebnn-drake reproduce` collects).
   - name: trained
+    group: paper
     seeds: [1, 2]
     dataset: {path: runs/datasets/expert100, laps: 100, recovery_std: 0.15, random_start: true}
 drives:
