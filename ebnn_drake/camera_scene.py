@@ -10,9 +10,9 @@ import time
 import numpy as np
 from pydrake.systems.framework import DiagramBuilder
 
-from ebnn_drake.builder import CAMERA_SIDES as SIDES
 from ebnn_drake.builder import add_cameras, add_scene
 from ebnn_drake.config import Config
+from ebnn_drake.systems.camera_sensor import CAMERA_SIDES as SIDES
 from ebnn_drake.track import OvalTrack
 
 
@@ -21,7 +21,7 @@ def build_camera_scene(config=None, supersample=1):
     config = config or Config()
     builder = DiagramBuilder()
     scene_graph, geometry = add_scene(builder, None, config)
-    builder.ExportInput(geometry.get_input_port(), "state")
+    builder.ExportInput(geometry.GetInputPort("state"), "state")
     for side, camera in add_cameras(builder, scene_graph, geometry, config, supersample).items():
         builder.ExportInput(camera.GetInputPort("fault"), f"{side}_fault")
         builder.ExportOutput(camera.GetOutputPort("image"), f"{side}_image")

@@ -28,10 +28,10 @@ from pathlib import Path
 
 from pydrake.common.yaml import yaml_load_typed
 
-from ebnn_drake.config import YAML_ERRORS, Config, ConfigError
+from ebnn_drake.config import LEARNERS, YAML_ERRORS, Config, ConfigError
 from ebnn_drake.faults import ScenarioError, load_scenario
 from ebnn_drake.files import read_json, write_json
-from ebnn_drake.learning.models import LEARNERS, PROFILES
+from ebnn_drake.learning.models import PROFILES
 from ebnn_drake.learning.train import LEARNER_DEFAULTS, TrainConfig
 from ebnn_drake.systems.min_variance_selector import SelectorConfig
 

@@ -15,6 +15,9 @@ from pydrake.common.yaml import yaml_load_typed
 # One tick of every controller, policy, selector and sampled sensor (20 Hz).
 TICK_S = 0.05
 
+# The three sensors, and the three learners: each learner is named after the sensor it reads.
+LEARNERS = ("gps", "left", "right")
+
 
 # What yaml_load_typed raises: unknown or mistyped keys (RuntimeError), or bad YAML syntax.
 YAML_ERRORS = (RuntimeError, ValueError, TypeError, yaml.YAMLError)

@@ -13,7 +13,7 @@ from pathlib import Path
 import numpy as np
 from pydrake.common.yaml import yaml_load_typed
 
-from ebnn_drake.config import TICK_S, YAML_ERRORS
+from ebnn_drake.config import LEARNERS, TICK_S, YAML_ERRORS
 
 
 class GpsFault(IntEnum):
@@ -37,6 +37,10 @@ def tick_index(time_s):
     return int(np.floor(time_s / TICK_S + 1e-6))
 
 
+# The tick_rng stream of each system that draws per tick, so that no two draw alike.
+STREAMS = {"gps": 0, "left": 101, "right": 102, "action_perturbation": 200}
+
+
 def tick_rng(seed, stream, time_s):
     """A generator that depends only on (seed, stream, tick): re-evaluating a port within a tick
     gives the same draw, and runs are reproducible."""
@@ -52,7 +56,7 @@ def fault_present(fault, rng):
 
 # --- Scenarios -----------------------------------------------------------------------------
 
-SENSORS = ("gps", "left", "right")
+SENSORS = LEARNERS
 _FAULTS_BY_SENSOR = {"gps": GpsFault, "left": CameraFault, "right": CameraFault}
 
 

@@ -6,9 +6,8 @@ import math
 import numpy as np
 
 from ebnn_drake.config import CameraConfig, GpsConfig, TrackConfig
+from ebnn_drake.fault_effects import add_bars, off_track_position
 from ebnn_drake.learning.inference import mc_predict_batch
-from ebnn_drake.systems.camera_image import add_bars
-from ebnn_drake.systems.gps_sensor import off_track_position
 from ebnn_drake.track import OvalTrack
 
 OUTPUT_NAMES = ("steer", "throttle")

@@ -15,9 +15,9 @@ import numpy as np
 import torch
 from torch import nn
 
+from ebnn_drake.config import LEARNERS
 from ebnn_drake.learning.concrete_dropout import ConcreteDropout
 
-LEARNERS = ("gps", "left", "right")
 GPS_FEATURES = 8  # [p_x, p_y, sin yaw, cos yaw, roll, V_x, V_y, yaw_rate]
 TRACK_FEATURES = 3  # [lateral error, sin heading error, cos heading error]
 OUTPUTS = 2       # [steer, throttle]

@@ -5,9 +5,7 @@ from pydrake.systems.framework import LeafSystem
 
 from ebnn_drake.config import TICK_S
 from ebnn_drake.dynamics import NUM_CONTROLS
-from ebnn_drake.faults import tick_rng
-
-_STREAM = 200
+from ebnn_drake.faults import STREAMS, tick_rng
 
 
 class ActionPerturbation(LeafSystem):
@@ -33,17 +31,18 @@ class ActionPerturbation(LeafSystem):
         self._std = np.asarray(std, dtype=float)
         self._decay = float(np.exp(-TICK_S / correlation_s))
         self._seed = seed
-        self.DeclareVectorInputPort("control", NUM_CONTROLS)
+        self._control = self.DeclareVectorInputPort("control", NUM_CONTROLS)
         self._noise = self.DeclareDiscreteState(NUM_CONTROLS)
         self.DeclarePeriodicDiscreteUpdateEvent(TICK_S, 0.0, self._step_noise)
         self.DeclareVectorOutputPort("perturbed", NUM_CONTROLS, self._calc)
 
     def _step_noise(self, context, discrete_state):
         noise = context.get_discrete_state(self._noise).get_value()
-        innovation = tick_rng(self._seed, _STREAM, context.get_time()).standard_normal(2)
+        rng = tick_rng(self._seed, STREAMS["action_perturbation"], context.get_time())
+        innovation = rng.standard_normal(NUM_CONTROLS)
         discrete_state.set_value(self._noise, self._decay * noise
                                  + np.sqrt(1 - self._decay ** 2) * self._std * innovation)
 
     def _calc(self, context, output):
         noise = context.get_discrete_state(self._noise).get_value()
-        output.SetFromVector(np.clip(self.get_input_port().Eval(context) + noise, -1.0, 1.0))
+        output.SetFromVector(np.clip(self._control.Eval(context) + noise, -1.0, 1.0))

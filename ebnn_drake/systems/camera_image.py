@@ -7,17 +7,8 @@ from pydrake.systems.framework import LeafSystem
 from pydrake.systems.sensors import ImageRgba8U
 
 from ebnn_drake.config import CameraConfig
+from ebnn_drake.fault_effects import add_bars
 from ebnn_drake.faults import FAULT_PORT_SIZE, CameraFault, fault_present, tick_rng
-
-
-def add_bars(image, camera_config, phase):
-    """A copy of ``image`` (H, W, 3) with rows ``r`` where ``(r - phase) % period < thickness``
-    set to the bar gray (the paper's periodic interference)."""
-    c = camera_config
-    rows = (np.arange(image.shape[0]) - phase) % c.bar_period_px < c.bar_thickness_px
-    out = image.copy()
-    out[rows] = c.bar_gray
-    return out
 
 
 class CameraImage(LeafSystem):
@@ -50,8 +41,8 @@ class CameraImage(LeafSystem):
         self._config = camera_config or CameraConfig()
         self._shape = (self._config.height_px, self._config.width_px, 3)
         self._seed, self._stream = int(seed), int(stream)
-        self.DeclareAbstractInputPort("rgba", AbstractValue.Make(ImageRgba8U()))
-        self.DeclareVectorInputPort("fault", FAULT_PORT_SIZE)
+        self._rgba = self.DeclareAbstractInputPort("rgba", AbstractValue.Make(ImageRgba8U()))
+        self._fault_input = self.DeclareVectorInputPort("fault", FAULT_PORT_SIZE)
         self.DeclareAbstractOutputPort(
             "image", lambda: AbstractValue.Make(np.zeros(self._shape, np.uint8)), self._calc)
         self.DeclareVectorOutputPort(
@@ -60,10 +51,10 @@ class CameraImage(LeafSystem):
     def _fault(self, context):
         """(code, present, rng) of this tick; rng continues the tick's draws."""
         rng = tick_rng(self._seed, self._stream, context.get_time())
-        return (*fault_present(self.get_input_port(1).Eval(context), rng), rng)
+        return (*fault_present(self._fault_input.Eval(context), rng), rng)
 
     def _calc(self, context, output):
-        image = self.clean_image(self.get_input_port(0).Eval(context))
+        image = self.clean_image(self._rgba.Eval(context))
         code, present, rng = self._fault(context)
         if present and code == CameraFault.BARS:
             image = add_bars(image, self._config, rng.integers(self._config.bar_period_px))

@@ -17,13 +17,13 @@ from pydrake.systems.framework import Diagram, DiagramBuilder
 from pydrake.systems.sensors import CameraInfo, RgbdSensor
 
 from ebnn_drake.config import CameraConfig
+from ebnn_drake.faults import STREAMS
 from ebnn_drake.systems.camera_image import CameraImage
 
 RENDERER_NAME = "vtk"
 SKY_BLUE = np.array([0.53, 0.76, 0.95])
-# Fault-draw streams of the two cameras (distinct from the other sensors' streams).
-CAMERA_STREAMS = {"left": 101, "right": 102}
 SIDE_SIGN = {"left": 1.0, "right": -1.0}
+CAMERA_SIDES = tuple(SIDE_SIGN)
 
 
 def add_render_engine(scene_graph, name=RENDERER_NAME):
@@ -93,7 +93,7 @@ class CameraSensor(Diagram):
             car_frame_id, camera_mount(side, c), ColorRenderCamera(core, False),
             DepthRenderCamera(core, DepthRange(0.1, 60.0))))
         image = builder.AddNamedSystem(
-            "camera_image", CameraImage(c, seed=seed, stream=CAMERA_STREAMS[side]))
+            "camera_image", CameraImage(c, seed=seed, stream=STREAMS[side]))
         builder.Connect(sensor.color_image_output_port(), image.GetInputPort("rgba"))
         builder.ExportInput(sensor.query_object_input_port(), "query_object")
         builder.ExportInput(image.GetInputPort("fault"), "fault")

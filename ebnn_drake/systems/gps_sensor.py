@@ -5,21 +5,8 @@ from pydrake.systems.framework import LeafSystem
 
 from ebnn_drake.config import TICK_S, GpsConfig
 from ebnn_drake.dynamics import NUM_STATES
-from ebnn_drake.faults import FAULT_PORT_SIZE, GpsFault, fault_present, tick_rng
-
-_STREAM = 0  # tick_rng stream of the GPS (cameras use others).
-
-
-def off_track_position(track, gps_config, u):
-    """The (x, y) of a GPS jump from 3 uniforms u in [0, 1): anywhere along the lap, beyond
-    the outer edge or (where the oval leaves room) the inner one by ``jump_min_offset_m`` to
-    ``jump_max_offset_m``."""
-    c = gps_config
-    inside_room = min(c.jump_max_offset_m, track.radius - track.half_width - 0.25)
-    inside = u[0] < 0.5 and inside_room > c.jump_min_offset_m
-    top = inside_room if inside else c.jump_max_offset_m
-    offset = track.half_width + c.jump_min_offset_m + u[1] * (top - c.jump_min_offset_m)
-    return track.point(u[2] * track.lap_length, offset if inside else -offset)
+from ebnn_drake.fault_effects import off_track_position
+from ebnn_drake.faults import FAULT_PORT_SIZE, STREAMS, GpsFault, fault_present, tick_rng
 
 
 class GpsSensor(LeafSystem):
@@ -67,7 +54,7 @@ class GpsSensor(LeafSystem):
 
     def _measure(self, context):
         """(code, present, measurement) of this tick."""
-        rng = tick_rng(self._seed, _STREAM, context.get_time())
+        rng = tick_rng(self._seed, STREAMS["gps"], context.get_time())
         x = self._state_port.Eval(context)
         noisy = x + self._noise_std * rng.standard_normal(NUM_STATES)
         fault = self._fault_port.Eval(context) if self._fault_port.HasValue(context) else (0, 0)
