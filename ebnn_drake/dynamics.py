@@ -18,8 +18,6 @@ import numpy as np
 from ebnn_drake.config import VehicleConfig
 
 GRAVITY = 9.81
-STATE_NAMES = ("p_x", "p_y", "yaw", "roll", "V_x", "V_y", "yaw_rate")
-CONTROL_NAMES = ("steer", "throttle")
 NUM_STATES, NUM_CONTROLS = 7, 2
 
 VehicleParams = namedtuple("VehicleParams", [
