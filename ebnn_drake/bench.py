@@ -12,7 +12,9 @@ import time
 import numpy as np
 
 from ebnn_drake.camera_scene import build_camera_scene, measure_render_ms, render
-from ebnn_drake.run import LEARNERS, drive, load_models
+from ebnn_drake.config import LEARNERS
+from ebnn_drake.learning.checkpoint import load_models
+from ebnn_drake.run import drive
 from ebnn_drake.track import OvalTrack
 
 
@@ -69,9 +71,8 @@ def run_ensemble_benchmark(config, models_dir, quick=False, n_mc=10):
     """The ensemble's tick: latency of the three BnnPolicy updates plus the selection, on
     rendered camera frames and GPS along the lap; its FLOPs against this machine's matmul
     GFLOP/s; and the closed-loop realtime factor of an ensemble drive (cameras rendering)."""
-    from ebnn_drake.learning.inference import set_threads
+    from ebnn_drake.learning.inference import INFERENCE_THREADS, set_threads
     from ebnn_drake.learning.models import conv_linear_flops
-    from ebnn_drake.run import INFERENCE_THREADS
     from ebnn_drake.systems.bnn_policy import BnnPolicy
     from ebnn_drake.systems.min_variance_selector import INITIAL_MEMORY, SelectorConfig, select
 
@@ -90,7 +91,7 @@ def run_ensemble_benchmark(config, models_dir, quick=False, n_mc=10):
         obs = observations[tick[0] % len(observations)]
         tick[0] += 1
         out = [policies[n].predict(obs[n]) for n in LEARNERS]
-        select(np.array([o["u"] for o in out]), np.array([o["variance"] for o in out]), memory,
+        select(np.array([o["control"] for o in out]), np.array([o["variance"] for o in out]), memory,
                selector)
 
     latency = timings_ms(one_tick, 50 if quick else 300)

@@ -12,13 +12,16 @@ DESIGN.md §1 lives here once::
 
 from dataclasses import dataclass
 
+import torch
 from pydrake.geometry import MeshcatVisualizer, MeshcatVisualizerParams, Role, SceneGraph
 from pydrake.systems.primitives import LogVectorOutput
 
-from ebnn_drake.config import TICK_S
+from ebnn_drake.config import LEARNERS, TICK_S, ConfigError
 from ebnn_drake.faults import SENSORS, load_scenario
-from ebnn_drake.systems.bnn_policy import BnnPolicy
-from ebnn_drake.systems.camera_sensor import CameraSensor
+from ebnn_drake.learning.checkpoint import load_models
+from ebnn_drake.learning.inference import DEFAULT_N_MC, INFERENCE_THREADS, set_threads
+from ebnn_drake.systems.bnn_policy import OUTPUTS, BnnPolicy
+from ebnn_drake.systems.camera_sensor import CAMERA_SIDES, CameraSensor
 from ebnn_drake.systems.fault_schedule import FaultSchedule
 from ebnn_drake.systems.gps_sensor import GpsSensor
 from ebnn_drake.systems.image_log_sink import ImageLogSink
@@ -29,8 +32,7 @@ from ebnn_drake.systems.vehicle_geometry import VehicleGeometry
 from ebnn_drake.systems.vehicle_plant import VehiclePlant
 from ebnn_drake.track import OvalTrack
 
-CAMERA_SIDES = ("left", "right")
-
+CONTROLLERS = ("expert", *LEARNERS, "ensemble")
 
 @dataclass
 class World:
@@ -164,14 +166,14 @@ def observation_port(world, learner):
         world.cameras[learner].GetOutputPort("image")
 
 
-def add_policy(builder, world, learner, model, n_mc=10):
+def add_policy(builder, world, learner, model, n_mc=DEFAULT_N_MC):
     """A BnnPolicy named after its learner, reading its sensor."""
     policy = builder.AddNamedSystem(f"{learner}_policy", BnnPolicy(model, n_mc))
     builder.Connect(observation_port(world, learner), policy.GetInputPort("observation"))
     return policy
 
 
-def add_ensemble(builder, world, models, selector_config=None, n_mc=10):
+def add_ensemble(builder, world, models, selector_config=None, n_mc=DEFAULT_N_MC):
     """One BnnPolicy per learner in `models` (dict learner -> model) feeding a
     MinVarianceSelector; returns (policies dict, selector)."""
     policies = {learner: add_policy(builder, world, learner, model, n_mc)
@@ -179,7 +181,42 @@ def add_ensemble(builder, world, models, selector_config=None, n_mc=10):
     selector = builder.AddNamedSystem(
         "selector", MinVarianceSelector(list(policies), selector_config))
     for learner, policy in policies.items():
-        builder.Connect(policy.GetOutputPort("u"), selector.GetInputPort(f"{learner}_u"))
-        builder.Connect(policy.GetOutputPort("variance"),
-                        selector.GetInputPort(f"{learner}_variance"))
+        for name in ("control", "variance"):
+            builder.Connect(policy.GetOutputPort(name),
+                            selector.GetInputPort(f"{learner}_{name}"))
     return policies, selector
+
+
+def policy_logs(policies):
+    """The outputs of each BnnPolicy (dict learner -> policy) to log, as ``<learner>_<output>``
+    -> port: control, variance, epistemic, aleatoric."""
+    return {f"{learner}_{name}": policy.GetOutputPort(name)
+            for learner, policy in policies.items() for name in OUTPUTS}
+
+
+def add_controller(builder, world, controller, models_dir=None, selector_config=None,
+                   n_mc=DEFAULT_N_MC, inference_threads=INFERENCE_THREADS):
+    """Adds the named controller (one of CONTROLLERS) and connects it to the plant; the
+    learners come from ``models_dir`` (see learning.checkpoint.load_models). Returns (the held
+    outputs to log, dict name -> port, with "control" the one driving the plant; the main
+    system: the expert, the policy or the selector)."""
+    if controller not in CONTROLLERS:
+        raise ConfigError(f"unknown controller {controller!r}; choose from {CONTROLLERS}")
+    if controller == "expert":
+        system = add_expert(builder, world)
+        logged = {"control": system.GetOutputPort("control")}
+    else:
+        set_threads(inference_threads)
+        torch.manual_seed(world.config.seed)  # The dropout masks: a seeded run repeats.
+        models = load_models(models_dir, LEARNERS if controller == "ensemble" else [controller])
+        if controller == "ensemble":
+            policies, system = add_ensemble(builder, world, models, selector_config, n_mc)
+            logged = {"control": system.GetOutputPort("control"),
+                      "selected": system.GetOutputPort("selected")}
+        else:
+            system = add_policy(builder, world, controller, models[controller], n_mc)
+            policies = {controller: system}
+            logged = {"control": system.GetOutputPort("control")}
+        logged.update(policy_logs(policies))
+    connect_controller(builder, world, logged["control"])
+    return logged, system

@@ -26,7 +26,7 @@ import numpy as np
 from sklearn.metrics import roc_auc_score, roc_curve
 
 from ebnn_drake.faults import SENSORS, fault_name
-from ebnn_drake.run import logged_learners
+from ebnn_drake.results import logged_learners
 from ebnn_drake.systems.min_variance_selector import ranking
 
 SCORES = ("variance", "epistemic", "aleatoric")

@@ -4,11 +4,11 @@ import argparse
 import json
 import sys
 
-from ebnn_drake.config import ConfigError, load_config
+from ebnn_drake.config import LEARNERS, ConfigError, load_config
 from ebnn_drake.faults import ScenarioError
 from ebnn_drake.learning.checkpoint import CheckpointError
 from ebnn_drake.learning.dataset import DatasetError
-from ebnn_drake.run import DriveError
+from ebnn_drake.simulation import DriveError
 
 
 def _drive(args):
@@ -50,7 +50,7 @@ def _train(args):
     from pathlib import Path
 
     from ebnn_drake.learning.train import LEARNER_DEFAULTS, train
-    learners = ("gps", "left", "right") if args.learner == "all" else (args.learner,)
+    learners = LEARNERS if args.learner == "all" else (args.learner,)
     for learner in learners:
         options = dict(LEARNER_DEFAULTS[learner])
         if args.epochs:
@@ -154,7 +154,7 @@ def make_parser():
 
     train = commands.add_parser("train", help="train learners on a dataset (resumable)")
     train.add_argument("--data", required=True, help="a dataset from `ebnn-drake collect`")
-    train.add_argument("--learner", choices=("gps", "left", "right", "all"), default="all")
+    train.add_argument("--learner", choices=(*LEARNERS, "all"), default="all")
     train.add_argument("--profile", choices=("cpu", "paper"), default="cpu")
     train.add_argument("--out", default="runs/models",
                        help="output directory (with --learner all: one subdirectory each)")

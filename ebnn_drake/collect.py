@@ -16,8 +16,9 @@ from pydrake.systems.framework import DiagramBuilder
 from tqdm import tqdm
 
 from ebnn_drake import builder as b
+from ebnn_drake.config import LEARNERS
 from ebnn_drake.learning.dataset import DatasetWriter, forget_missing_shards, write_shard
-from ebnn_drake.run import simulate, tick_logs
+from ebnn_drake.simulation import simulate, tick_logs
 from ebnn_drake.systems.action_perturbation import ActionPerturbation
 from ebnn_drake.track import OvalTrack
 
@@ -38,7 +39,7 @@ def _episode_arrays(logs, simulator, episode, first_lap):
         "executed": arrays["control"][:n].astype(np.float32),
         "state": arrays["state"][:n].astype(np.float32),
         **{f"{s}_fault_present": arrays[f"{s}_fault_present"][:n, 0].astype(np.uint8)
-           for s in ("gps", "left", "right")},
+           for s in LEARNERS},
     }
 
 

@@ -6,6 +6,9 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt
 import numpy as np
 
+from ebnn_drake.systems.min_variance_selector import drivers
+from ebnn_drake.track import lap_numbers
+
 
 def _save(fig, path):
     fig.tight_layout()
@@ -46,7 +49,7 @@ def plot_trajectory_by_learner(path, track, xy, selected, names, title, crash=No
     """Saves the path coloured by the learner that was driving (index into names, -1 = stop)."""
     fig, ax = plt.subplots(figsize=(9, 5.5), dpi=120)
     draw_track(ax, track)
-    for index, name in [*enumerate(names), (-1, "fail_safe")]:
+    for index, name in drivers(names):
         mask = selected == index
         if mask.any():
             ax.scatter(xy[mask, 0], xy[mask, 1], s=3, color=LEARNER_COLORS.get(name, "b"),
@@ -150,17 +153,15 @@ def plot_table_i(path, ours, paper, names, title):
 def plot_trajectory_blocks(path, track, arrays, blocks, names, title):
     """Small multiples: one panel per lap block [(first, last, faulted)], the path in those
     laps coloured by the learner driving."""
-    from ebnn_drake.track import unwrap_progress
     xy, selected = arrays["state"][:-1, :2], arrays["selected"][:-1, 0]
-    lap = np.floor(unwrap_progress(arrays["frenet"][:-1, 0], track.lap_length)
-                   / track.lap_length) + 1
+    lap = lap_numbers(arrays["frenet"][:-1, 0], track.lap_length)
     cols = min(4, len(blocks))
     rows = -(-len(blocks) // cols)
     fig, axes = plt.subplots(rows, cols, figsize=(4.5 * cols, 3 * rows), dpi=110, squeeze=False)
     for ax, (first, last, faulted) in zip(axes.flat, blocks):
         draw_track(ax, track)
         in_block = (lap >= first) & (lap <= last)
-        for index, name in [*enumerate(names), (-1, "fail_safe")]:
+        for index, name in drivers(names):
             mask = in_block & (selected == index)
             if mask.any():
                 ax.scatter(xy[mask, 0], xy[mask, 1], s=2, color=LEARNER_COLORS.get(name, "b"),

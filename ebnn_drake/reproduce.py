@@ -26,12 +26,11 @@ from pydrake.common.yaml import yaml_load_typed
 from tqdm import tqdm
 
 from ebnn_drake.bench import machine
-from ebnn_drake.config import YAML_ERRORS, Config, ConfigError
+from ebnn_drake.config import LEARNERS, YAML_ERRORS, Config, ConfigError
 from ebnn_drake.faults import load_scenario
 from ebnn_drake.files import read_json, write_json
 from ebnn_drake.learning.train import LEARNER_DEFAULTS
 from ebnn_drake.plots import plot_usage
-from ebnn_drake.run import LEARNERS
 
 # Paper Table I (usage %, GPS / left / right) by the sensors faulted in the lap block.
 PAPER_TABLE_I = {(): (73.4, 13.9, 12.7), ("gps",): (22.7, 42.7, 34.6),

@@ -105,3 +105,9 @@ def unwrap_progress(s, lap_length):
     ds = np.diff(np.asarray(s, dtype=float))
     ds = np.mod(ds + 0.5 * lap_length, lap_length) - 0.5 * lap_length
     return np.concatenate([[0.0], np.cumsum(ds)])
+
+
+def lap_numbers(s, lap_length):
+    """The lap (1-based, as the paper counts laps) of each sample of a sequence of arc lengths
+    (see unwrap_progress)."""
+    return np.floor(unwrap_progress(s, lap_length) / lap_length) + 1

@@ -3,7 +3,7 @@ import pytest
 import torch
 
 from ebnn_drake.learning.models import build_model, model_spec
-from ebnn_drake.systems.bnn_policy import BnnPolicy
+from ebnn_drake.systems.bnn_policy import OUTPUTS, BnnPolicy
 
 GPS = np.array([1.0, -6.0, 0.1, 0.0, 5.0, 0.0, 0.1])
 
@@ -18,14 +18,14 @@ def update(policy, context, observation):
     policy.GetInputPort("observation").FixValue(context, observation)
     context.get_mutable_discrete_state().SetFrom(policy.EvalUniquePeriodicDiscreteUpdate(context))
     return {name: policy.GetOutputPort(name).Eval(context).copy()
-            for name in ("u", "variance", "epistemic", "aleatoric")}
+            for name in OUTPUTS}
 
 
 @pytest.mark.parametrize("learner, observation", [
     ("gps", GPS), ("left", np.full((64, 128, 3), 90, np.uint8))])
 def test_outputs_and_variance_parts(learner, observation):
     policy, context = make(learner)
-    assert np.all(policy.GetOutputPort("u").Eval(context) == 0)  # Held until the first tick.
+    assert np.all(policy.GetOutputPort("control").Eval(context) == 0)  # Held until the first tick.
     out = update(policy, context, observation)
     for value in out.values():
         assert value.shape == (2,) and np.isfinite(value).all()
@@ -45,7 +45,7 @@ def test_mc_batch_is_one_forward_call():
 def test_non_finite_gps_is_never_trusted():
     policy, context = make("gps")
     out = update(policy, context, np.full(7, np.nan))
-    assert np.isnan(out["u"]).all() and np.isinf(out["variance"]).all()
+    assert np.isnan(out["control"]).all() and np.isinf(out["variance"]).all()
 
 
 def test_wrong_image_shape_is_a_clear_error():
@@ -57,15 +57,16 @@ def test_wrong_image_shape_is_a_clear_error():
 def test_shipped_learners_know_when_the_gps_is_off_the_track():
     """The shipped cpu-profile weights (ebnn-drake demo): on the line at speed the GPS net is
     confident and steers straight; a fix 3 m outside the track raises its variance 20x+."""
-    from ebnn_drake.run import LEARNERS, load_models
+    from ebnn_drake.config import LEARNERS
+    from ebnn_drake.learning.checkpoint import load_models
     from ebnn_drake.weights import shipped_models
     models = load_models(shipped_models(), LEARNERS)
     torch.manual_seed(0)
     gps = BnnPolicy(models["gps"])
     clean = gps.predict(np.array([1.0, -6.0, 0.0, 0.0, 5.0, 0.0, 0.0]))
     jump = gps.predict(np.array([1.0, -10.5, 0.0, 0.0, 5.0, 0.0, 0.0]))
-    assert abs(clean["u"][0]) < 0.15 and clean["variance"][0] < 0.01
+    assert abs(clean["control"][0]) < 0.15 and clean["variance"][0] < 0.01
     assert jump["variance"][0] > 20 * clean["variance"][0]
     for side in ("left", "right"):
         out = BnnPolicy(models[side]).predict(np.full((64, 128, 3), 90, np.uint8))
-        assert out["u"].shape == (2,) and np.all(np.isfinite(out["variance"]))
+        assert out["control"].shape == (2,) and np.all(np.isfinite(out["variance"]))

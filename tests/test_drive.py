@@ -12,7 +12,8 @@ from pydrake.systems.primitives import ConstantVectorSource
 from ebnn_drake import builder as b
 from ebnn_drake.cli import main
 from ebnn_drake.config import Config, TrackConfig
-from ebnn_drake.run import DriveError, drive, simulate
+from ebnn_drake.run import drive
+from ebnn_drake.simulation import DriveError, simulate
 
 SMALL = Config(track=TrackConfig(6.0, 5.0, 3.0))
 

@@ -24,7 +24,8 @@ def models_dir(tmp_path_factory):
     torch.manual_seed(0)
     for learner in ("gps", "left", "right"):
         spec = model_spec(learner, "tiny")
-        save_checkpoint(out / learner / "checkpoint.pt", build_model(spec), spec, epoch=0)
+        save_checkpoint(out / learner / "checkpoint.pt", build_model(spec), spec, learner,
+                        epoch=0)
     return out
 
 
@@ -60,7 +61,7 @@ def test_missing_or_corrupt_checkpoint_is_exit_2(models_dir, tmp_path, capsys):
 def test_replay_trail_is_coloured_by_the_learner_driving():
     from pydrake.geometry import StartMeshcat
 
-    from ebnn_drake.run import add_trail
+    from ebnn_drake.results import add_trail
     meshcat = StartMeshcat()
     ticks = 7
     arrays = {"state": np.column_stack([np.arange(ticks), np.zeros((ticks, 6))]),

@@ -102,4 +102,4 @@ def test_a_camera_ensemble_predicts_and_a_gps_ensemble_drives_a_bnn_policy():
     one = conv_linear_flops(build_model(model_spec("left", "tiny")), (64, 128, 3))
     assert conv_linear_flops(camera, (64, 128, 3)) == one  # One member per sample.
     out = BnnPolicy(ensemble(2), n_mc=4).predict(np.array([1.0, -6.0, 0.1, 0.0, 5.0, 0.0, 0.1]))
-    assert out["u"].shape == (2,) and np.all(out["epistemic"] > 0)
+    assert out["control"].shape == (2,) and np.all(out["epistemic"] > 0)

@@ -92,7 +92,7 @@ def test_checkpoint_round_trip_and_errors(tmp_path):
     spec = model_spec("gps", "tiny")
     model = build_model(spec)
     path = tmp_path / "model.pt"
-    save_checkpoint(path, model, spec, epoch=1)
+    save_checkpoint(path, model, spec, "gps", epoch=1)
     loaded = load_policy(path)
     assert all(torch.equal(v, loaded.state_dict()[k]) for k, v in model.state_dict().items())
     with pytest.raises(CheckpointError, match="architecture"):
@@ -136,7 +136,7 @@ def test_checkpoint_round_trip_of_each_ablation_predicts_the_same(tmp_path, lear
     torch.manual_seed(0)
     spec = model_spec(learner, "tiny", **options)
     model = build_model(spec)
-    save_checkpoint(tmp_path / "model.pt", model, spec, epoch=1)
+    save_checkpoint(tmp_path / "model.pt", model, spec, learner, epoch=1)
     loaded = load_policy(tmp_path / "model.pt")
     rng = np.random.default_rng(0)
     x = (rng.normal(size=(3, 7)).astype(np.float32) if learner == "gps"

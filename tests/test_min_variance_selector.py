@@ -17,7 +17,7 @@ def make(variances, u=U, **config):
 
 def set_inputs(selector, context, variances, u=U):
     for name in NAMES:
-        selector.GetInputPort(f"{name}_u").FixValue(context, u[name])
+        selector.GetInputPort(f"{name}_control").FixValue(context, u[name])
         selector.GetInputPort(f"{name}_variance").FixValue(context, variances[name])
 
 

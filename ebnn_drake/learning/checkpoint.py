@@ -1,7 +1,8 @@
-"""Atomic training checkpoints and loading a trained policy.
+"""Atomic training checkpoints and loading trained learners.
 
 A checkpoint is one ``torch.save`` dict: ``version``, ``spec`` (architecture, see
-models.model_spec), ``model`` (state dict; it includes the input-normalisation buffers, also
+models.model_spec), ``sensor`` (the one the learner was trained on: "gps", "left" or "right";
+see :func:`checkpoint_sensor` for checkpoints written before it was recorded), ``model`` (state dict; it includes the input-normalisation buffers, also
 copied to ``normalization`` for inspection), ``optimizer``, ``epoch`` (completed epochs),
 ``rng`` (torch RNG state), ``train_config``, ``history`` (per-epoch metrics so far) and
 ``train_seconds``. It is written to a temporary file and renamed over the old one, so a crash
@@ -14,6 +15,7 @@ from pathlib import Path
 
 import torch
 
+from ebnn_drake.config import LEARNERS, ConfigError
 from ebnn_drake.learning.models import build_model
 
 VERSION = 1
@@ -30,13 +32,17 @@ def normalization_of(model):
     return {name: buf.flatten().tolist() for name, buf in model.named_buffers()}
 
 
-def save_checkpoint(path, model, spec, **state):
-    """Writes ``model`` (with its spec) and the extra ``state`` entries to ``path`` atomically."""
+def save_checkpoint(path, model, spec, sensor, **state):
+    """Writes ``model`` (with its spec and the ``sensor`` it was trained on) and the extra
+    ``state`` entries to ``path`` atomically."""
+    if sensor not in LEARNERS or (sensor == "gps") != (spec["kind"] == "gps"):
+        raise ValueError(f"a {spec['kind']} network cannot be trained on sensor {sensor!r}")
     path = Path(path)
     path.parent.mkdir(parents=True, exist_ok=True)
     tmp = path.with_name(path.name + ".tmp")
-    torch.save({"version": VERSION, "spec": spec, "model": model.state_dict(),
-                "normalization": normalization_of(model), **state}, tmp)
+    torch.save({"version": VERSION, "spec": spec, "sensor": sensor,
+                "model": model.state_dict(), "normalization": normalization_of(model),
+                **state}, tmp)
     os.replace(tmp, path)
 
 
@@ -74,8 +80,43 @@ def model_from_checkpoint(state, path="checkpoint"):
     return model
 
 
-def load_policy(path):
-    """The trained model of a checkpoint, ready for mc_predict (dropout stays on)."""
-    model = model_from_checkpoint(load_checkpoint(path), path)
+def checkpoint_sensor(state):
+    """The sensor a checkpoint dict was trained on. Checkpoints written before it was recorded
+    tell only their network's kind: "gps" for a GPS network, None for a camera network (the
+    left and right cameras' networks share one architecture, so which side is unknown)."""
+    return state.get("sensor") or ("gps" if state["spec"]["kind"] == "gps" else None)
+
+
+def check_sensor(state, sensor, path="checkpoint"):
+    """Raises CheckpointError unless the checkpoint dict can drive from ``sensor``."""
+    trained = checkpoint_sensor(state)
+    if trained is None and sensor != "gps":
+        return  # A camera network of an old checkpoint: either side.
+    if trained != sensor:
+        held = "a camera learner" if trained is None else f"the {trained} learner"
+        raise CheckpointError(f"{path} holds {held}, not the {sensor} learner; put each "
+                              "learner's checkpoint in the directory named after it")
+
+
+def load_policy(path, sensor=None):
+    """The trained model of a checkpoint, ready for mc_predict (dropout stays on). With
+    ``sensor``, a checkpoint trained for another sensor is a CheckpointError."""
+    state = load_checkpoint(path)
+    if sensor is not None:
+        check_sensor(state, sensor, path)
+    model = model_from_checkpoint(state, path)
     model.requires_grad_(False)
     return model
+
+
+def load_models(models_dir, learners):
+    """{learner: model} from ``models_dir/<learner>/checkpoint.pt`` (the layout ``train``
+    writes for all learners), or from ``models_dir[learner]/checkpoint.pt`` where
+    ``models_dir`` maps learners to directories. Each checkpoint must be its learner's."""
+    if models_dir is None:
+        raise ConfigError("no models directory: a learner controller needs one, with "
+                          "<learner>/checkpoint.pt for each learner it drives")
+    directory = models_dir.get if isinstance(models_dir, dict) else (
+        lambda learner: Path(models_dir) / learner)
+    return {learner: load_policy(Path(directory(learner)) / "checkpoint.pt", learner)
+            for learner in learners}

@@ -20,6 +20,9 @@ import torch
 from ebnn_drake.learning.models import members_of
 
 DEFAULT_N_MC = 10
+# Torch threads for in-the-loop inference: 2 where there are 2 cores (docs/design.md,
+# "Performance", has the measurements). EBNN_DRAKE_THREADS overrides it (see set_threads).
+INFERENCE_THREADS = min(2, os.cpu_count() or 1)
 
 
 @dataclass

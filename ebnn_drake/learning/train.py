@@ -21,6 +21,7 @@ import numpy as np
 import torch
 from tqdm import tqdm
 
+from ebnn_drake.config import LEARNERS
 from ebnn_drake.files import write_json
 from ebnn_drake.learning.checkpoint import (
     CheckpointError,
@@ -33,7 +34,7 @@ from ebnn_drake.learning.dataset import open_dataset
 from ebnn_drake.learning.evaluate import prediction_metrics, variance_ratio
 from ebnn_drake.learning.inference import mc_predict_batch, set_threads
 from ebnn_drake.learning.loss import DEFAULT_LENGTH_SCALE, heteroscedastic_nll, training_loss
-from ebnn_drake.learning.models import LEARNERS, build_model, model_spec, parameter_count
+from ebnn_drake.learning.models import build_model, model_spec, parameter_count
 
 CHECKPOINT = "checkpoint.pt"
 # Per-learner training defaults (ebnn-drake train and reproduce), measured on 100 expert laps
@@ -207,8 +208,9 @@ def train(dataset_dir, learner="gps", profile="cpu", out_dir="runs/learner", epo
         history.append({"epoch": epoch + 1, **terms, "val_nll": _val_nll(model, x_val, y_val),
                         "dropout_p": dropout_probabilities(model),
                         "train_seconds": train_seconds})
-        save_checkpoint(out / CHECKPOINT, model, spec, optimizer=optimizer.state_dict(),
-                        epoch=epoch + 1, rng=torch.get_rng_state(),
+        save_checkpoint(out / CHECKPOINT, model, spec, learner,
+                        optimizer=optimizer.state_dict(), epoch=epoch + 1,
+                        rng=torch.get_rng_state(),
                         train_config=dataclasses.asdict(cfg), history=history,
                         train_seconds=train_seconds)
         epoch_bar.update(1)

@@ -9,7 +9,7 @@ from ebnn_drake.dynamics import NUM_CONTROLS, NUM_STATES
 from ebnn_drake.learning.inference import DEFAULT_N_MC, mc_predict
 from ebnn_drake.learning.models import IMAGE_SHAPE, GpsNet
 
-OUTPUTS = ("u", "variance", "epistemic", "aleatoric")
+OUTPUTS = ("control", "variance", "epistemic", "aleatoric")
 
 
 class BnnPolicy(LeafSystem):
@@ -21,7 +21,7 @@ class BnnPolicy(LeafSystem):
         input_ports:
         - observation
         output_ports:
-        - u
+        - control
         - variance
         - epistemic
         - aleatoric
@@ -29,11 +29,11 @@ class BnnPolicy(LeafSystem):
     ``observation`` is the GPS 7-vector (GpsNet) or the camera's (64, 128, 3) uint8 image
     (CameraNet). Each tick the observation is repeated ``n_mc`` times in one batch and passed
     once through the network with fresh dropout masks per copy (ebnn_drake.learning.inference.
-    mc_predict): ``u`` is the mean control (paper eq. 4), ``variance`` = ``epistemic`` +
+    mc_predict): ``control`` is the mean control (paper eq. 4), ``variance`` = ``epistemic`` +
     ``aleatoric`` per output (eq. 3). The outputs are held as discrete state (zero-order hold),
     computed from the observation read at t_k, like the expert's.
 
-    A non-finite observation (e.g. GPS dropout) gives u = NaN and variance = inf: the
+    A non-finite observation (e.g. GPS dropout) gives control = NaN and variance = inf: the
     selector never picks it. A wrong image shape raises ValueError naming the shapes.
     """
 
@@ -61,9 +61,9 @@ class BnnPolicy(LeafSystem):
                              f"{self._shape}")
         if not np.all(np.isfinite(x)):
             nan, inf = np.full(NUM_CONTROLS, np.nan), np.full(NUM_CONTROLS, np.inf)
-            return {"u": nan, "variance": inf, "epistemic": inf, "aleatoric": inf}
+            return {"control": nan, "variance": inf, "epistemic": inf, "aleatoric": inf}
         p = mc_predict(self.model, x.astype(np.float32) if self.is_gps else x, self.n_mc)
-        return {"u": p.mean, "variance": p.variance, "epistemic": p.epistemic,
+        return {"control": p.mean, "variance": p.variance, "epistemic": p.epistemic,
                 "aleatoric": p.aleatoric}
 
     def _update(self, context, discrete_state):

@@ -16,7 +16,6 @@ class RunOutcome:
     crashed: bool = False
     crash_time_s: float | None = None
     crash_position: list | None = None
-    crash_lap_progress: float | None = None
     finished: bool = False
 
 
@@ -48,9 +47,9 @@ class LapMonitor(LeafSystem):
         self._odometer = self.DeclareDiscreteState(2)
         self.DeclareInitializationDiscreteUpdateEvent(self._start)
         self.DeclarePeriodicDiscreteUpdateEvent(TICK_S, 0.0, self._advance)
-        self.DeclareVectorOutputPort(
+        self._progress = self.DeclareVectorOutputPort(
             "progress", 1, self._calc_progress, prerequisites_of_calc={self.xd_ticket()})
-        self.DeclareVectorOutputPort("frenet", 3, self._calc_frenet)
+        self._frenet = self.DeclareVectorOutputPort("frenet", 3, self._calc_frenet)
 
     def _s(self, context):
         return float(self._track.project(self._state_port.Eval(context)[:2])[0])
@@ -75,17 +74,15 @@ class LapMonitor(LeafSystem):
         """A Simulator monitor callback and the RunOutcome it fills in."""
         outcome = outcome or RunOutcome()
         context = self.GetMyContextFromRoot(root_context)
-        frenet_port, progress_port = self.GetOutputPort("frenet"), self.GetOutputPort("progress")
 
         def monitor(root):
-            lateral = frenet_port.Eval(context)[1]
+            lateral = self._frenet.Eval(context)[1]
             if not abs(lateral) <= self._track.half_width:
                 outcome.crashed = True
                 outcome.crash_time_s = root.get_time()
                 outcome.crash_position = self._state_port.Eval(context)[:2].tolist()
-                outcome.crash_lap_progress = float(progress_port.Eval(context)[0])
                 return EventStatus.ReachedTermination(self, "the car left the track")
-            if laps is not None and progress_port.Eval(context)[0] >= laps:
+            if laps is not None and self._progress.Eval(context)[0] >= laps:
                 outcome.finished = True
                 return EventStatus.ReachedTermination(self, f"{laps} laps completed")
             return EventStatus.DidNothing()

@@ -12,6 +12,12 @@ STRATEGIES = ("min_variance", "inverse_variance", "hysteresis")
 FAIL_SAFE = -1  # The `selected` value while the fail-safe stop is engaged.
 
 
+def drivers(names):
+    """The (``selected`` value, name) of everything that can drive: each learner of ``names``
+    by its index, then the fail-safe stop."""
+    return [*enumerate(names), (FAIL_SAFE, "fail_safe")]
+
+
 @dataclass
 class SelectorConfig:
     """How the ensemble's control is chosen (DESIGN §6)."""
@@ -42,14 +48,14 @@ class MinVarianceSelector(LeafSystem):
 
         name: MinVarianceSelector
         input_ports:
-        - <name>_u
+        - <name>_control
         - <name>_variance
         - ...
         output_ports:
         - control
         - selected
 
-    One (``<name>_u``, ``<name>_variance``) pair of 2-vectors per learner, in ``names`` order.
+    One (``<name>_control``, ``<name>_variance``) pair of 2-vectors per learner, in ``names`` order.
     ``selected`` is the index of the learner driving (for ``inverse_variance``, the one of
     largest weight), or -1 while the fail-safe stop is engaged (every learner's variance above
     ``fail_safe_variance`` or non-finite): then steer is held at 0 and the throttle brakes.
@@ -64,7 +70,7 @@ class MinVarianceSelector(LeafSystem):
         super().__init__()
         self.names = tuple(names)
         self.config = (config or SelectorConfig()).validate()
-        self._inputs = [(self.DeclareVectorInputPort(f"{n}_u", NUM_CONTROLS),
+        self._inputs = [(self.DeclareVectorInputPort(f"{n}_control", NUM_CONTROLS),
                          self.DeclareVectorInputPort(f"{n}_variance", NUM_CONTROLS))
                         for n in self.names]
         self._memory = self.DeclareDiscreteState(INITIAL_MEMORY)

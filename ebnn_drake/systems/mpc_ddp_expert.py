@@ -39,18 +39,18 @@ class MpcDdpExpert(LeafSystem):
         config = config or Config()
         self.solver = DdpSolver(config, track or OvalTrack(config.track))
         self.solve_times_ms = []
-        self.DeclareVectorInputPort("state", NUM_STATES)
-        control = self.DeclareDiscreteState(np.zeros(NUM_CONTROLS))
+        self._state = self.DeclareVectorInputPort("state", NUM_STATES)
+        self._control = self.DeclareDiscreteState(np.zeros(NUM_CONTROLS))
         self._plan_index = self.DeclareDiscreteState(np.zeros(self.solver.plan_vector_size()))
-        self.DeclareStateOutputPort("control", control)
+        self.DeclareStateOutputPort("control", self._control)
         self.DeclarePeriodicDiscreteUpdateEvent(TICK_S, 0.0, self._update)
 
     def _update(self, context, discrete_state):
-        x = self.get_input_port(0).Eval(context)
+        x = self._state.Eval(context)
         self.solver.plan_from_vector(context.get_discrete_state(self._plan_index).value())
         start = time.perf_counter()
         u = self.solver.solve(x)
         self.solve_times_ms.append(1e3 * (time.perf_counter() - start))
-        discrete_state.set_value(0, u)
+        discrete_state.set_value(self._control, u)
         discrete_state.set_value(self._plan_index, self.solver.plan_to_vector())
 

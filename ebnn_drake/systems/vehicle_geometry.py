@@ -58,7 +58,7 @@ class VehicleGeometry(LeafSystem):
             self._source_id, GeometryFrame("car", frame_group_id=0))
         self._register_car(scene_graph, vehicle_config or VehicleConfig(), car_perception)
         self._register_scenery(scene_graph, track_config or TrackConfig())
-        self.DeclareVectorInputPort("state", NUM_STATES)
+        self._state = self.DeclareVectorInputPort("state", NUM_STATES)
         self.DeclareAbstractOutputPort(
             "geometry_pose", lambda: AbstractValue.Make(FramePoseVector()), self._calc_pose)
 
@@ -71,8 +71,8 @@ class VehicleGeometry(LeafSystem):
             VehicleGeometry(scene_graph, track_config, vehicle_config, car_perception))
         system.set_name("vehicle_geometry")
         if state_port is not None:
-            builder.Connect(state_port, system.get_input_port())
-        builder.Connect(system.get_output_port(),
+            builder.Connect(state_port, system.GetInputPort("state"))
+        builder.Connect(system.GetOutputPort("geometry_pose"),
                         scene_graph.get_source_pose_port(system.source_id()))
         return system
 
@@ -89,7 +89,7 @@ class VehicleGeometry(LeafSystem):
         return RigidTransform(RollPitchYaw(roll, 0.0, yaw), [x, y, 0.0])
 
     def _calc_pose(self, context, output):
-        state = self.get_input_port().Eval(context)
+        state = self._state.Eval(context)
         output.get_mutable_value().set_value(self._frame_id, self.car_pose(state))
 
     def _register_car(self, scene_graph, v, perception):

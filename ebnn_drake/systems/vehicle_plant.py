@@ -29,13 +29,13 @@ class VehiclePlant(LeafSystem):
     def __init__(self, vehicle_config=None, initial_state=None):
         super().__init__()
         self._params = vehicle_params(vehicle_config)
-        self.DeclareVectorInputPort("control", NUM_CONTROLS)
+        self._control = self.DeclareVectorInputPort("control", NUM_CONTROLS)
         initial = np.zeros(NUM_STATES) if initial_state is None else initial_state
         state = self.DeclareContinuousState(BasicVector(np.asarray(initial, dtype=float)))
         self.DeclareStateOutputPort("state", state)
 
     def DoCalcTimeDerivatives(self, context, derivatives):
-        u = self.get_input_port(0).Eval(context)
+        u = self._control.Eval(context)
         if not np.all(np.isfinite(u)):
             raise NonFiniteControlError(
                 f"non-finite control {u.tolist()} reached {self.get_name()} at "

@@ -6,15 +6,14 @@ SHA-256 of the dataset manifest they were trained on."""
 
 from pathlib import Path
 
-from ebnn_drake.config import ConfigError
+from ebnn_drake.config import LEARNERS, ConfigError
 
 WEIGHTS_DIR = Path(__file__).parent / "cpu"
 
 
 def shipped_models():
     """The directory of the shipped learners (the layout ``ebnn-drake train`` writes)."""
-    missing = [n for n in ("gps", "left", "right")
-               if not (WEIGHTS_DIR / n / "checkpoint.pt").exists()]
+    missing = [n for n in LEARNERS if not (WEIGHTS_DIR / n / "checkpoint.pt").exists()]
     if missing:
         raise ConfigError(f"shipped weights missing for {missing} under {WEIGHTS_DIR}; "
                           "reinstall the package, or run `ebnn-drake reproduce` and pass "
@@ -33,6 +32,7 @@ def ship(study_dir, dest=WEIGHTS_DIR):
 
     from ebnn_drake.files import write_json
     from ebnn_drake.learning.checkpoint import (
+        check_sensor,
         load_checkpoint,
         model_from_checkpoint,
         save_checkpoint,
@@ -42,12 +42,14 @@ def ship(study_dir, dest=WEIGHTS_DIR):
     results = json.loads((study_dir / "results.json").read_text())
     manifest = study_dir / "data" / "manifest.json"
     learners = {}
-    for learner in ("gps", "left", "right"):
+    for learner in LEARNERS:
         source = study_dir / "models" / learner
         state = load_checkpoint(source / "checkpoint.pt")
+        check_sensor(state, learner, source / "checkpoint.pt")
         (dest / learner).mkdir(parents=True, exist_ok=True)
         save_checkpoint(dest / learner / "checkpoint.pt", model_from_checkpoint(state),
-                        state["spec"], epoch=state["epoch"], train_config=state["train_config"])
+                        state["spec"], learner, epoch=state["epoch"],
+                        train_config=state["train_config"])
         shutil.copy(source / "metrics.json", dest / learner / "metrics.json")
         learners[learner] = {"epochs": state["epoch"], "seed": state["train_config"]["seed"],
                              "train_config": state["train_config"]}
