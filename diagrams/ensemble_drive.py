@@ -3,21 +3,25 @@
     python diagrams/ensemble_drive.py [--models DIR] [--scenario paper] [--laps 17]
         [--selector min_variance|inverse_variance|hysteresis] [--out runs/ensemble_drive]
 
-Builds the diagram of DESIGN.md §1 explicitly from the builder helpers (``ebnn-drake drive
---controller ensemble`` builds the same one). ``--models`` defaults to the shipped cpu-profile
+The diagram of docs/design.md §1 (``ebnn-drake drive --controller ensemble`` builds the same),
+built and simulated here in plain view. ``--models`` defaults to the shipped cpu-profile
 learners. Writes summary.json (with usage per lap block), trajectory.png coloured by the
 learner driving, variance.png, log.npz and replay.html.
 """
 
 import argparse
 import json
+import time
 
+from pydrake.geometry import StartMeshcat
+from pydrake.systems.analysis import Simulator
 from pydrake.systems.framework import DiagramBuilder
 
 from ebnn_drake import builder as b
-from ebnn_drake.config import load_config
-from ebnn_drake.run import LEARNERS, load_models, run_and_write
-from ebnn_drake.systems.bnn_policy import OUTPUTS
+from ebnn_drake.config import LEARNERS, TICK_S, load_config
+from ebnn_drake.learning.checkpoint import load_models
+from ebnn_drake.results import finish
+from ebnn_drake.simulation import time_limit
 from ebnn_drake.systems.min_variance_selector import SelectorConfig
 from ebnn_drake.weights import shipped_models
 
@@ -36,15 +40,29 @@ def main():
 
     builder = DiagramBuilder()
     world = b.add_world(builder, config, args.scenario)   # plant, geometry, sensors, faults
-    policies, selector = b.add_ensemble(builder, world, models,
+    policies, selector = b.add_ensemble(builder, world, models,   # a policy per sensor
                                         SelectorConfig(strategy=args.selector).validate())
     b.connect_controller(builder, world, selector.GetOutputPort("control"))
-    logged = {"control": selector.GetOutputPort("control"),
-              "selected": selector.GetOutputPort("selected"),
-              **{f"{learner}_{name}": policy.GetOutputPort(name)
-                 for learner, policy in policies.items() for name in OUTPUTS}}
-    # Logs at 20 Hz (cameras render every tick), Meshcat, build, simulate, write results.
-    summary = run_and_write(builder, world, logged, "ensemble", args.laps, args.out)
+    # 20 Hz logs of the selection and every policy; their image sink keeps the cameras rendering.
+    logs = b.add_logs(builder, world, {"control": selector.GetOutputPort("control"),
+                                       "selected": selector.GetOutputPort("selected"),
+                                       **b.policy_logs(policies)})
+    meshcat = StartMeshcat()
+    visualizer = b.add_meshcat(builder, world, meshcat)
+    diagram = builder.Build()
+
+    simulator = Simulator(diagram)
+    monitor, outcome = world.lap_monitor.make_monitor(simulator.get_mutable_context(), args.laps)
+    simulator.set_monitor(monitor)  # Stops the run after the laps, or when the car leaves.
+    visualizer.StartRecording(set_transforms_while_recording=False)
+    simulator.AdvanceTo(TICK_S)  # The first tick compiles (numba) and warms VTK up: untimed.
+    start = time.perf_counter()
+    simulator.AdvanceTo(time_limit(world, args.laps))
+    wall_s = time.perf_counter() - start
+    visualizer.PublishRecording()
+
+    summary = finish(args.out, logs, simulator, outcome, world, "ensemble", args.laps, wall_s,
+                     simulator.get_context().get_time() - TICK_S, meshcat)
     print(json.dumps({k: summary[k] for k in ("laps_completed", "crashed", "usage")}))
 
 

@@ -3,19 +3,24 @@
     python diagrams/learner_drive.py --learner left [--models DIR] [--scenario left_after_4]
         [--laps 6] [--out runs/learner_drive]
 
-Builds the diagram explicitly from the builder helpers (``ebnn-drake drive --controller
-LEARNER`` builds the same one). ``--models`` defaults to the shipped cpu-profile learners.
+The diagram of ``ebnn-drake drive --controller LEARNER``, built and simulated here in plain
+view. ``--models`` defaults to the shipped cpu-profile learners. Writes summary.json,
+trajectory.png, variance.png, log.npz and replay.html.
 """
 
 import argparse
 import json
+import time
 
+from pydrake.geometry import StartMeshcat
+from pydrake.systems.analysis import Simulator
 from pydrake.systems.framework import DiagramBuilder
 
 from ebnn_drake import builder as b
-from ebnn_drake.config import load_config
-from ebnn_drake.run import LEARNERS, load_models, run_and_write
-from ebnn_drake.systems.bnn_policy import OUTPUTS
+from ebnn_drake.config import LEARNERS, TICK_S, load_config
+from ebnn_drake.learning.checkpoint import load_models
+from ebnn_drake.results import finish
+from ebnn_drake.simulation import time_limit
 from ebnn_drake.weights import shipped_models
 
 
@@ -32,13 +37,28 @@ def main():
     model = load_models(args.models or shipped_models(), [args.learner])[args.learner]
 
     builder = DiagramBuilder()
-    world = b.add_world(builder, config, args.scenario)
+    world = b.add_world(builder, config, args.scenario)   # plant, geometry, sensors, faults
     policy = b.add_policy(builder, world, args.learner, model)   # reads its own sensor
-    b.connect_controller(builder, world, policy.GetOutputPort("u"))
-    logged = {"control": policy.GetOutputPort("u"),
-              **{f"{args.learner}_{name}": policy.GetOutputPort(name) for name in OUTPUTS}}
-    # Logs at 20 Hz (cameras render every tick), Meshcat, build, simulate, write results.
-    summary = run_and_write(builder, world, logged, args.learner, args.laps, args.out)
+    b.connect_controller(builder, world, policy.GetOutputPort("control"))
+    # 20 Hz logs of the policy's outputs; their image sink keeps both cameras rendering.
+    logs = b.add_logs(builder, world, {"control": policy.GetOutputPort("control"),
+                                       **b.policy_logs({args.learner: policy})})
+    meshcat = StartMeshcat()
+    visualizer = b.add_meshcat(builder, world, meshcat)
+    diagram = builder.Build()
+
+    simulator = Simulator(diagram)
+    monitor, outcome = world.lap_monitor.make_monitor(simulator.get_mutable_context(), args.laps)
+    simulator.set_monitor(monitor)  # Stops the run after the laps, or when the car leaves.
+    visualizer.StartRecording(set_transforms_while_recording=False)
+    simulator.AdvanceTo(TICK_S)  # The first tick compiles (numba) and warms VTK up: untimed.
+    start = time.perf_counter()
+    simulator.AdvanceTo(time_limit(world, args.laps))
+    wall_s = time.perf_counter() - start
+    visualizer.PublishRecording()
+
+    summary = finish(args.out, logs, simulator, outcome, world, args.learner, args.laps, wall_s,
+                     simulator.get_context().get_time() - TICK_S, meshcat)
     print(json.dumps({k: summary[k] for k in ("laps_completed", "crashed", "realtime_factor")}))
 
 
