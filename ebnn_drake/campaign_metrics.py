@@ -27,6 +27,7 @@ from sklearn.metrics import roc_auc_score, roc_curve
 
 from ebnn_drake.faults import SENSORS, fault_name
 from ebnn_drake.results import logged_learners
+from ebnn_drake.study import usage_table
 from ebnn_drake.systems.min_variance_selector import ranking
 
 SCORES = ("variance", "epistemic", "aleatoric")
@@ -49,8 +50,6 @@ def detection_ticks(arrays, rank_by):
 
 def drive_metrics(arrays, summary, selector):
     """The JSON-able metrics of one drive (see the module docstring)."""
-    from ebnn_drake.reproduce import usage_table
-
     n = len(arrays["time"]) - 1
     lap_times = summary["lap_times_s"]
     result = {"rank_by": selector.rank_by,

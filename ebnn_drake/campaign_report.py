@@ -28,7 +28,7 @@ from ebnn_drake.config import LEARNERS, TICK_S, TrackConfig
 from ebnn_drake.faults import FaultWindow, Scenario, fault_name
 from ebnn_drake.files import read_json, write_json
 from ebnn_drake.plots import plot_roc, plot_table_i, plot_trajectory_blocks
-from ebnn_drake.reproduce import BLOCK_NAMES, PAPER_TABLE_I
+from ebnn_drake.study import BLOCK_NAMES, PAPER_TABLE_I
 from ebnn_drake.track import OvalTrack
 
 SWITCHES_PER_MINUTE = 60.0 / TICK_S  # Switches per tick -> per minute.

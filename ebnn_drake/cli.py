@@ -66,7 +66,8 @@ def _train(args):
 
 
 def _reproduce(args):
-    from ebnn_drake.reproduce import load_study_config, reproduce
+    from ebnn_drake.reproduce import reproduce
+    from ebnn_drake.study import load_study_config
     study = load_study_config(args.study)
     study.profile = args.profile
     if args.experiments:
@@ -76,7 +77,8 @@ def _reproduce(args):
 
 
 def _demo(args):
-    from ebnn_drake.reproduce import StudyConfig, reproduce
+    from ebnn_drake.reproduce import reproduce
+    from ebnn_drake.study import StudyConfig
     from ebnn_drake.weights import shipped_models
     study = StudyConfig(experiments=[4], ensemble_trials=1)
     _study(args.out, reproduce(args.out, study, load_config(args.config), shipped_models()))
@@ -168,7 +170,7 @@ def make_parser():
     reproduce.add_argument("--profile", choices=("cpu", "paper"), default="cpu")
     reproduce.add_argument("--out", default="runs/reproduce")
     reproduce.add_argument("--config", help="run YAML config (track, vehicle, ...)")
-    reproduce.add_argument("--study", help="YAML overrides of reproduce.StudyConfig")
+    reproduce.add_argument("--study", help="YAML overrides of study.StudyConfig")
     reproduce.add_argument("--models", help="drive these learners; skip collect and train")
     reproduce.add_argument("--experiments", type=int, nargs="+", choices=(1, 2, 3, 4))
     reproduce.set_defaults(run=_reproduce)

@@ -8,7 +8,8 @@ import pytest
 from ebnn_drake.cli import main
 from ebnn_drake.config import Config, TrackConfig
 from ebnn_drake.learning.checkpoint import load_checkpoint, load_policy
-from ebnn_drake.reproduce import StudyConfig, planned_runs, reproduce, usage_drops, usage_table
+from ebnn_drake.reproduce import reproduce
+from ebnn_drake.study import StudyConfig, planned_runs, usage_drops, usage_table
 from ebnn_drake.weights import ship
 
 SMALL = Config(track=TrackConfig(6.0, 5.0, 3.0))

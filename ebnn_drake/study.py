@@ -1,0 +1,210 @@
+"""The study of the paper (§V): what runs, and what passes.
+
+The experiments (docs/design.md §7), each one drive into ``out_dir/runs/<name>``:
+
+1. ``alone_clean_<learner>``: each learner alone, clean, ``laps`` laps; a pass is no crash.
+2. ``alone_corrupted_<learner>_<trial>``: each learner alone, its sensor corrupted after
+   CORRUPTION_LAPS clean laps (the ``<sensor>_after_4`` scenarios), ``corrupted_trials`` seeds;
+   a pass is a crash within CRASH_WITHIN_LAPS laps of the corruption in at least
+   PROMPT_CRASH_FRACTION of the trials.
+3. ``ensemble_clean`` beside ``expert_clean``: the ensemble's mean lap time within
+   LAP_TIME_TOLERANCE of the expert's and its RMS lateral error at most RMS_LATERAL_RATIO_MAX
+   times the expert's, without a crash.
+4. ``ensemble_paper_<trial>``: the 17-lap paper schedule, ``ensemble_trials`` seeds, Table I;
+   a pass is every lap without a crash and each corrupted learner used less than when clean.
+
+:func:`evaluate` applies these rules to the runs' summaries; ``study_report`` writes them up
+and ``reproduce`` runs the whole study.
+"""
+
+import dataclasses
+from dataclasses import dataclass, field
+from pathlib import Path
+
+import numpy as np
+from pydrake.common.yaml import yaml_load_typed
+
+from ebnn_drake.config import LEARNERS, YAML_ERRORS, ConfigError
+from ebnn_drake.faults import load_scenario
+from ebnn_drake.files import read_json
+from ebnn_drake.learning.train import LEARNER_DEFAULTS
+
+# Paper Table I (usage %, GPS / left / right) by the sensors faulted in the lap block.
+PAPER_TABLE_I = {(): (73.4, 13.9, 12.7), ("gps",): (22.7, 42.7, 34.6),
+                 ("left",): (72.5, 10.0, 17.5), ("left", "right"): (83.6, 8.1, 8.3)}
+BLOCK_NAMES = {(): "clean", ("gps",): "GPS noise", ("left",): "left-camera noise",
+               ("left", "right"): "both cameras"}
+
+# The pass rules (see the module docstring), for the checks and the report alike.
+CORRUPTION_LAPS = 4            # Clean laps before the fault in the *_after_4 scenarios.
+CRASH_WITHIN_LAPS = 2          # Experiment 2: a prompt crash is within this many laps of it,
+PROMPT_CRASH_FRACTION = 0.9    # in at least this fraction of the trials.
+LAP_TIME_TOLERANCE = 0.10      # Experiment 3: |ensemble / expert mean lap time - 1| at most.
+RMS_LATERAL_RATIO_MAX = 2.0    # Experiment 3: ensemble / expert RMS lateral error at most.
+
+
+@dataclass
+class StudyConfig:
+    """What ``reproduce`` runs; load overrides from YAML with :func:`load_study_config`."""
+
+    profile: str = "cpu"
+    collect_laps: int = 100
+    recovery_std: float = 0.15
+    random_start: bool = True      # See collect.collect.
+    # Per learner; batch size and learning rate are learning.train.LEARNER_DEFAULTS'.
+    epochs: dict[str, int] = field(default_factory=lambda: {
+        n: d["epochs"] for n, d in LEARNER_DEFAULTS.items()})
+    train_seed: int = 0
+    laps: int = 17                 # Experiments 1 and 3.
+    corrupted_trials: int = 10     # Experiment 2, per learner.
+    ensemble_trials: int = 3       # Experiment 4.
+    selector: str = "min_variance"
+    experiments: list[int] = field(default_factory=lambda: [1, 2, 3, 4])
+
+
+def load_study_config(path=None):
+    config = StudyConfig()
+    if path is None:
+        return config
+    try:
+        return yaml_load_typed(filename=str(path), defaults=config)
+    except YAML_ERRORS as e:
+        raise ConfigError(f"{path}: {e}") from None
+
+
+@dataclass
+class Run:
+    name: str
+    experiment: int
+    controller: str
+    scenario: str
+    laps: int
+    seed: int = 0
+    replay: bool = False
+
+
+def planned_runs(study):
+    """The drives of the experiments in ``study.experiments``, in the order they run."""
+    runs = []
+    if 1 in study.experiments:
+        runs += [Run(f"alone_clean_{n}", 1, n, "clean", study.laps) for n in LEARNERS]
+    if 2 in study.experiments:
+        runs += [Run(f"alone_corrupted_{n}_{t}", 2, n, f"{n}_after_4",
+                     CORRUPTION_LAPS + CRASH_WITHIN_LAPS, seed=t)
+                 for n in LEARNERS for t in range(study.corrupted_trials)]
+    if 3 in study.experiments:
+        runs += [Run("expert_clean", 3, "expert", "clean", study.laps),
+                 Run("ensemble_clean", 3, "ensemble", "clean", study.laps, replay=True)]
+    if 4 in study.experiments:
+        runs += [Run(f"ensemble_paper_{t}", 4, "ensemble", "paper", load_scenario("paper").laps,
+                     seed=t, replay=t == 0) for t in range(study.ensemble_trials)]
+    return runs
+
+
+def evaluate(out, runs, models_dir, study):
+    """The numbers and pass/fail checks of each experiment from the runs' summaries."""
+    summaries = {r.name: read_json(out / "runs" / r.name / "summary.json") for r in runs}
+    by_experiment = {e: [r for r in runs if r.experiment == e] for e in (1, 2, 3, 4)}
+    results = {"study": dataclasses.asdict(study), "models_dir": str(models_dir),
+               "learners": _learner_metrics(Path(models_dir)), "experiments": {}}
+    ex = results["experiments"]
+    if by_experiment[1]:
+        rows = {r.controller: _drive_row(summaries[r.name]) for r in by_experiment[1]}
+        ex["1"] = {"rows": rows, "pass": all(not row["crashed"] and row["laps"] == study.laps
+                                             for row in rows.values())}
+    if by_experiment[2]:
+        rows = {}
+        for learner in LEARNERS:
+            trials = [summaries[r.name] for r in by_experiment[2] if r.controller == learner]
+            prompt = [s["crashed"] and CORRUPTION_LAPS <= s["laps_completed"]
+                      < CORRUPTION_LAPS + CRASH_WITHIN_LAPS for s in trials]
+            rows[learner] = {"trials": len(trials), "prompt_crashes": int(sum(prompt)),
+                             "crashed_before_corruption": sum(
+                                 s["crashed"] and s["laps_completed"] < CORRUPTION_LAPS
+                                 for s in trials),
+                             "crash_laps": [s["laps_completed"] + 1 if s["crashed"] else None
+                                            for s in trials]}
+        ex["2"] = {"rows": rows, "pass": all(
+            row["prompt_crashes"] >= PROMPT_CRASH_FRACTION * row["trials"]
+            for row in rows.values())}
+    if by_experiment[3]:
+        expert, ensemble = (_drive_row(summaries[n]) for n in ("expert_clean", "ensemble_clean"))
+        lap_ratio = _ratio(ensemble["mean_lap_time_s"], expert["mean_lap_time_s"])
+        rms_ratio = _ratio(ensemble["rms_lateral_error_m"], expert["rms_lateral_error_m"])
+        ex["3"] = {"expert": expert, "ensemble": ensemble, "lap_time_ratio": lap_ratio,
+                   "rms_lateral_ratio": rms_ratio,
+                   "usage": summaries["ensemble_clean"]["usage"]["overall"],
+                   "pass": (not ensemble["crashed"] and ensemble["laps"] == study.laps
+                            and lap_time_close(lap_ratio) and lateral_close(rms_ratio))}
+    if by_experiment[4]:
+        trials = [summaries[r.name] for r in by_experiment[4]]
+        table = usage_table(trials)
+        laps = sum(s["laps_completed"] for s in trials)
+        target = sum(s["laps_target"] for s in trials)
+        checks = usage_drops(table)
+        ex["4"] = {"trials": [_drive_row(s) | {"switches": s["switches"]} for s in trials],
+                   "laps_completed": laps, "laps_target": target, "table_i": table,
+                   "usage_drops": checks,
+                   "pass": laps == target and not any(s["crashed"] for s in trials)
+                   and all(checks.values())}
+    return results
+
+
+def usage_table(summaries):
+    """{block name: {learner: percent}} over all trials, weighted by ticks, with the lap blocks
+    grouped by the sensors faulted in them (all clean blocks together)."""
+    ticks = {}
+    for s in summaries:
+        for block in s["usage"]["blocks"]:
+            key = tuple(sorted(block["faulted"]))
+            counts = ticks.setdefault(key, np.zeros(len(LEARNERS) + 1))
+            shares = [block["usage"][n] or 0.0 for n in (*LEARNERS, "fail_safe")]
+            counts += np.array(shares) / 100.0 * block["ticks"]
+    return {BLOCK_NAMES.get(k, "+".join(k)): {
+        n: round(100 * float(c[i] / max(c.sum(), 1)), 1)
+        for i, n in enumerate((*LEARNERS, "fail_safe"))} for k, c in ticks.items()}
+
+
+def usage_drops(table):
+    """The four bold comparisons of Table I: a corrupted learner is used less than when clean."""
+    clean = table.get("clean", {})
+    pairs = [("GPS noise", "gps"), ("left-camera noise", "left"), ("both cameras", "left"),
+             ("both cameras", "right")]
+    return {f"{learner} in {block}": table[block][learner] < clean[learner]
+            for block, learner in pairs if block in table and clean}
+
+
+def lap_time_close(ratio):
+    """Experiment 3's lap-time check on the ensemble / expert ratio (None: no lap)."""
+    return ratio is not None and abs(ratio - 1) <= LAP_TIME_TOLERANCE
+
+
+def lateral_close(ratio):
+    """Experiment 3's lateral-error check on the ensemble / expert ratio."""
+    return ratio is not None and ratio <= RMS_LATERAL_RATIO_MAX
+
+
+def _ratio(a, b):
+    return a / b if a is not None and b else None  # E.g. a crash before the first lap.
+
+
+def _drive_row(summary):
+    lap_times = summary["lap_times_s"]
+    return {"laps": summary["laps_completed"], "crashed": summary["crashed"],
+            "mean_lap_time_s": float(np.mean(lap_times)) if lap_times else None,
+            "rms_lateral_error_m": summary["rms_lateral_error_m"],
+            "mean_speed_mps": summary["mean_speed_mps"],
+            "realtime_factor": summary["realtime_factor"]}
+
+
+def _learner_metrics(models_dir):
+    rows = {}
+    for learner in LEARNERS:
+        m = read_json(models_dir / learner / "metrics.json")
+        if m:
+            rows[learner] = {"val_rmse_steer": m["val_rmse"]["steer"],
+                             "variance_ratio": m["variance_ratio"]["ratio"],
+                             "epochs": m["epochs"], "train_seconds": m["train_seconds"]}
+    return rows
+
+
