@@ -20,6 +20,9 @@ def _drive(args):
         selector = SelectorConfig(strategy=args.selector).validate()
     except ValueError as e:
         raise ConfigError(str(e)) from None
+    if args.controller in (*LEARNERS, "ensemble") and args.models is None:
+        raise ConfigError(f"--controller {args.controller} needs --models DIR (the output of "
+                          "`ebnn-drake train --learner all --out DIR`)")
     summary = drive(config, args.controller, args.laps, args.scenario, args.out,
                     models_dir=args.models, selector_config=selector, live=args.meshcat,
                     replay=not args.no_replay)
