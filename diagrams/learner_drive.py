@@ -12,6 +12,7 @@ import argparse
 import json
 import time
 
+import torch
 from pydrake.geometry import StartMeshcat
 from pydrake.systems.analysis import Simulator
 from pydrake.systems.framework import DiagramBuilder
@@ -19,6 +20,7 @@ from pydrake.systems.framework import DiagramBuilder
 from ebnn_drake import builder as b
 from ebnn_drake.config import LEARNERS, TICK_S, load_config
 from ebnn_drake.learning.checkpoint import load_models
+from ebnn_drake.learning.inference import INFERENCE_THREADS, set_threads
 from ebnn_drake.results import finish
 from ebnn_drake.simulation import time_limit
 from ebnn_drake.weights import shipped_models
@@ -35,6 +37,9 @@ def main():
     args = parser.parse_args()
     config = load_config(args.config)
     model = load_models(args.models or shipped_models(), [args.learner])[args.learner]
+
+    set_threads(INFERENCE_THREADS)  # Torch threads for the inference in the loop.
+    torch.manual_seed(config.seed)  # The dropout masks: a seeded run repeats.
 
     builder = DiagramBuilder()
     world = b.add_world(builder, config, args.scenario)   # plant, geometry, sensors, faults
