@@ -54,19 +54,44 @@ def test_wrong_image_shape_is_a_clear_error():
         update(policy, context, np.zeros((32, 32, 3), np.uint8))
 
 
-def test_shipped_learners_know_when_the_gps_is_off_the_track():
-    """The shipped cpu-profile weights (ebnn-drake demo): on the line at speed the GPS net is
-    confident and steers straight; a fix 3 m outside the track raises its variance 20x+."""
+@pytest.fixture(scope="module")
+def shipped():
     from ebnn_drake.config import LEARNERS
     from ebnn_drake.learning.checkpoint import load_models
     from ebnn_drake.weights import shipped_models
-    models = load_models(shipped_models(), LEARNERS)
+    return load_models(shipped_models(), LEARNERS)
+
+
+def test_shipped_gps_learner_knows_when_the_fix_is_off_the_track(shipped):
+    """On the line at speed the shipped GPS net is confident and steers straight; a fix 3 m
+    outside the track raises its variance 20x+."""
     torch.manual_seed(0)
-    gps = BnnPolicy(models["gps"])
+    gps = BnnPolicy(shipped["gps"])
     clean = gps.predict(np.array([1.0, -6.0, 0.0, 0.0, 5.0, 0.0, 0.0]))
     jump = gps.predict(np.array([1.0, -10.5, 0.0, 0.0, 5.0, 0.0, 0.0]))
     assert abs(clean["control"][0]) < 0.15 and clean["variance"][0] < 0.01
     assert jump["variance"][0] > 20 * clean["variance"][0]
-    for side in ("left", "right"):
-        out = BnnPolicy(models[side]).predict(np.full((64, 128, 3), 90, np.uint8))
-        assert out["control"].shape == (2,) and np.all(np.isfinite(out["variance"]))
+
+
+@pytest.mark.parametrize("side", ["left", "right"])
+def test_shipped_camera_learners_see_the_gray_bars(shipped, side):
+    """On the straights, rendered frames of the default oval: gray bars (the paper's fault, at
+    every phase) raise each shipped camera net's steering variance 2x+ (measured 3-5.5x).
+    In the turns the clean variance is already high and the GPS net drives there."""
+    from ebnn_drake.camera_scene import build_camera_scene, render
+    from ebnn_drake.config import Config
+    from ebnn_drake.fault_effects import add_bars
+    from ebnn_drake.track import OvalTrack
+
+    config = Config()
+    track = OvalTrack(config.track)
+    diagram = build_camera_scene(config)
+    context = diagram.CreateDefaultContext()
+    policy = BnnPolicy(shipped[side])
+    torch.manual_seed(0)
+    for s in (0.0, track.straight_length + np.pi * track.radius):  # Mid-straight, both.
+        frame = render(diagram, context, track.start_state(5.0, s))[side].copy()
+        clean = policy.predict(frame)["variance"][0]
+        barred = np.median([policy.predict(add_bars(frame, config.cameras, phase))["variance"][0]
+                            for phase in range(config.cameras.bar_period_px)])
+        assert barred > 2 * clean, (s, clean, barred)

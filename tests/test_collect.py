@@ -4,14 +4,11 @@ import numpy as np
 import pytest
 
 from ebnn_drake import collect as collect_module
-from ebnn_drake.config import Config, TrackConfig
 from ebnn_drake.learning.dataset import FRAME_KEYS, DatasetError, DatasetWriter, open_dataset
-
-SMALL = Config(track=TrackConfig(6.0, 5.0, 3.0))
 
 
 @pytest.fixture(scope="module")
-def collected(tmp_path_factory):
+def collected(tmp_path_factory, small):
     """Two one-lap episodes, the second with recovery noise, interrupted after the first."""
     out = tmp_path_factory.mktemp("data")
     real = collect_module.collect_episode
@@ -26,10 +23,10 @@ def collected(tmp_path_factory):
     collect_module.collect_episode = interrupted
     try:
         with pytest.raises(KeyboardInterrupt):
-            collect_module.collect(SMALL, 2, out, laps_per_shard=1, recovery_std=0.3,
+            collect_module.collect(small, 2, out, laps_per_shard=1, recovery_std=0.3,
                                    workers=1, progress=False)
         first = open_dataset(out).manifest["shards"][0]["sha256"]
-        collect_module.collect(SMALL, 2, out, laps_per_shard=1, recovery_std=0.3,
+        collect_module.collect(small, 2, out, laps_per_shard=1, recovery_std=0.3,
                                workers=1, progress=False)
     finally:
         collect_module.collect_episode = real
@@ -59,7 +56,7 @@ def test_frames_are_aligned_and_labelled(collected):
     assert not np.array_equal(data["left"], data["right"])
 
 
-def test_corrupt_shard_is_named_and_recollected(collected, tmp_path):
+def test_corrupt_shard_is_named_and_recollected(collected, small, tmp_path):
     out = collected[0]
     corrupt = tmp_path / "corrupt"
     corrupt.mkdir()
@@ -75,7 +72,7 @@ def test_corrupt_shard_is_named_and_recollected(collected, tmp_path):
     with pytest.raises(DatasetError, match="episode_00001.npz is missing"):
         open_dataset(corrupt).load(["label"])
     (corrupt / "episode_00000.npz").unlink()
-    collect_module.collect(SMALL, 2, corrupt, laps_per_shard=1, recovery_std=0.3,
+    collect_module.collect(small, 2, corrupt, laps_per_shard=1, recovery_std=0.3,
                            workers=2, progress=False)  # Both again, in parallel processes.
     again, original = open_dataset(corrupt).load(), open_dataset(out).load()
     for key in ("label", "gps", "left"):
@@ -92,11 +89,11 @@ def test_missing_dataset_says_what_to_do(tmp_path):
         open_dataset(tmp_path / "nothing")
 
 
-def test_random_start_spreads_the_episodes_over_the_lap(tmp_path):
+def test_random_start_spreads_the_episodes_over_the_lap(small, tmp_path):
     from ebnn_drake.track import OvalTrack
-    manifest = collect_module.collect(SMALL, 2, tmp_path, laps_per_shard=1, progress=False,
+    manifest = collect_module.collect(small, 2, tmp_path, laps_per_shard=1, progress=False,
                                       random_start=True)
-    track = OvalTrack(SMALL.track)
+    track = OvalTrack(small.track)
     starts = [s["start_progress_m"] for s in manifest["shards"]]
     assert manifest["settings"]["random_start"] and len(set(starts)) == 2
     for shard, start in zip(manifest["shards"], starts):

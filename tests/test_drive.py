@@ -11,15 +11,12 @@ from pydrake.systems.primitives import ConstantVectorSource
 
 from ebnn_drake import builder as b
 from ebnn_drake.cli import main
-from ebnn_drake.config import Config, TrackConfig
 from ebnn_drake.run import drive
 from ebnn_drake.simulation import DriveError, simulate
 
-SMALL = Config(track=TrackConfig(6.0, 5.0, 3.0))
 
-
-def test_expert_drive_writes_every_output(tmp_path):
-    summary = drive(SMALL, "expert", laps=1, out_dir=tmp_path, progress=False)
+def test_expert_drive_writes_every_output(small, tmp_path):
+    summary = drive(small, "expert", laps=1, out_dir=tmp_path, progress=False)
     assert summary["laps_completed"] == 1 and not summary["crashed"]
     assert summary["crash_time_s"] is None and len(summary["lap_times_s"]) == 1
     assert summary["rms_lateral_error_m"] < 0.25 and summary["realtime_factor"] > 0
@@ -37,9 +34,9 @@ def test_expert_drive_writes_every_output(tmp_path):
     assert "<html" in html.lower() and "meshcat" in html.lower()
 
 
-def test_non_finite_control_names_its_producer():
+def test_non_finite_control_names_its_producer(small):
     builder = DiagramBuilder()
-    world = b.add_world(builder, SMALL)
+    world = b.add_world(builder, small)
     bad = builder.AddNamedSystem("broken_controller", ConstantVectorSource([np.nan, 0.2]))
     b.connect_controller(builder, world, bad.get_output_port())
     with pytest.raises(DriveError, match="broken_controller"):

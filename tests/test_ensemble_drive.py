@@ -1,45 +1,36 @@
 """A short closed-loop ensemble run through the real path: checkpoints → BnnPolicy ×3 →
-MinVarianceSelector → plant, with a fault window, and the outputs it writes."""
+MinVarianceSelector → plant, with a fault window, the outputs it writes, and the errors a user
+can hit with the learners' checkpoints."""
 
 import json
 
 import numpy as np
 import pytest
-import torch
+from conftest import save_tiny_learner
 
 from ebnn_drake.cli import main
-from ebnn_drake.config import Config, TrackConfig
 from ebnn_drake.faults import FaultWindow, Scenario
-from ebnn_drake.learning.checkpoint import save_checkpoint
-from ebnn_drake.learning.models import build_model, model_spec
 from ebnn_drake.run import drive
 
-SMALL = Config(track=TrackConfig(6.0, 5.0, 3.0))
 
-
-@pytest.fixture(scope="module")
-def models_dir(tmp_path_factory):
-    """Untrained tiny learners: they do not drive well, but run the whole path."""
-    out = tmp_path_factory.mktemp("models")
-    torch.manual_seed(0)
-    for learner in ("gps", "left", "right"):
-        spec = model_spec(learner, "tiny")
-        save_checkpoint(out / learner / "checkpoint.pt", build_model(spec), spec, learner,
-                        epoch=0)
-    return out
-
-
-def test_ensemble_run_logs_usage_and_variances(models_dir, tmp_path):
+def test_ensemble_run_logs_usage_and_variances(small, tiny_models, tmp_path):
     scenario = Scenario("gps_now", 1, [FaultWindow("gps", "dropout", 0.0, 0.5, "seconds", 1.0)])
-    summary = drive(SMALL, "ensemble", 1, scenario, tmp_path, models_dir=models_dir,
+    summary = drive(small, "ensemble", 1, scenario, tmp_path, models_dir=tiny_models,
                     progress=False, replay=False, max_time_s=3.0)
     overall = summary["usage"]["overall"]
     assert sum(v for v in overall.values()) == pytest.approx(100.0, abs=0.1)
-    assert summary["switches"] >= 0 and summary["usage"]["blocks"]
+    assert summary["usage"]["blocks"]
     log = np.load(tmp_path / "log.npz")
+    selected = log["selected"][:-1, 0]
+    assert summary["switches"] == np.count_nonzero(selected[1:] != selected[:-1])
+    assert overall["gps"] == pytest.approx(100 * np.mean(selected == 0), abs=0.01)
     dropout_ticks = log["gps_fault_present"][:-1, 0] > 0
     assert dropout_ticks.any()
-    assert np.all(log["selected"][:-1, 0][dropout_ticks] != 0)  # NaN GPS: never selected.
+    assert np.all(selected[dropout_ticks] != 0)  # NaN GPS: never selected.
+    for learner in ("gps", "left", "right"):  # The selector drove with the one it selected.
+        driving = selected == ("gps", "left", "right").index(learner)
+        np.testing.assert_array_equal(log["control"][:-1][driving],
+                                      log[f"{learner}_control"][:-1][driving])
     np.testing.assert_allclose(log["left_variance"], log["left_epistemic"]
                                + log["left_aleatoric"], rtol=1e-5)
     for name in ("trajectory.png", "variance.png", "summary.json"):
@@ -47,28 +38,38 @@ def test_ensemble_run_logs_usage_and_variances(models_dir, tmp_path):
     assert json.loads((tmp_path / "summary.json").read_text())["controller"] == "ensemble"
 
 
-def test_missing_or_corrupt_checkpoint_is_exit_2(models_dir, tmp_path, capsys):
-    assert main(["drive", "--controller", "gps", "--models", str(tmp_path), "--out",
-                 str(tmp_path / "o")]) == 2
+def drive_args(models, tmp_path, controller="gps"):
+    return ["drive", "--controller", controller, "--models", str(models), "--laps", "1",
+            "--no-replay", "--out", str(tmp_path / "o")]
+
+
+def test_missing_or_corrupt_checkpoint_is_exit_2(tmp_path, capsys):
+    assert main(drive_args(tmp_path, tmp_path)) == 2
     assert "no checkpoint" in capsys.readouterr().err
     (tmp_path / "gps").mkdir()
     (tmp_path / "gps" / "checkpoint.pt").write_bytes(b"not a checkpoint")
-    assert main(["drive", "--controller", "gps", "--models", str(tmp_path), "--out",
-                 str(tmp_path / "o")]) == 2
+    assert main(drive_args(tmp_path, tmp_path)) == 2
     assert "corrupt" in capsys.readouterr().err
 
 
-def test_replay_trail_is_coloured_by_the_learner_driving():
-    from pydrake.geometry import StartMeshcat
+def test_a_learner_without_models_is_exit_2(tmp_path, capsys):
+    assert main(["drive", "--controller", "left", "--out", str(tmp_path / "o")]) == 2
+    err = capsys.readouterr().err.strip()
+    assert "--models" in err and len(err.splitlines()) == 1
 
-    from ebnn_drake.results import add_trail
-    meshcat = StartMeshcat()
-    ticks = 7
-    arrays = {"state": np.column_stack([np.arange(ticks), np.zeros((ticks, 6))]),
-              "selected": np.array([[0], [0], [2], [2], [-1], [0], [np.nan]]),
-              **{f"{n}_variance": np.ones((ticks, 2)) for n in ("gps", "left", "right")}}
-    add_trail(meshcat, arrays, "ensemble")
-    assert meshcat.HasPath("/trail/gps") and meshcat.HasPath("/trail/right")
-    assert meshcat.HasPath("/trail/fail_safe") and not meshcat.HasPath("/trail/left")
-    add_trail(meshcat, {"state": arrays["state"]}, "expert")
-    assert meshcat.HasPath("/trail/expert")
+
+@pytest.mark.parametrize("controller", ["left", "ensemble"])
+def test_a_learner_in_the_wrong_slot_is_a_one_line_exit_2(tiny_models, tmp_path, capsys,
+                                                          controller):
+    """A GPS checkpoint placed under left/: the error names the file and both learners."""
+    models = tmp_path / "models"
+    for learner in ("gps", "right"):
+        (models / learner).mkdir(parents=True)
+        (models / learner / "checkpoint.pt").write_bytes(
+            (tiny_models / learner / "checkpoint.pt").read_bytes())
+    save_tiny_learner(models / "left" / "checkpoint.pt", "gps")
+    assert main(drive_args(models, tmp_path, controller)) == 2
+    err = capsys.readouterr().err.strip()
+    assert len(err.splitlines()) == 1 and "Traceback" not in err
+    assert "left/checkpoint.pt holds the gps learner, not the left learner" in err
+    assert not (tmp_path / "o").exists()

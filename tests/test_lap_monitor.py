@@ -1,15 +1,15 @@
 import numpy as np
 import pytest
+from conftest import SMALL_TRACK
 from pydrake.systems.analysis import Simulator
 from pydrake.systems.framework import DiagramBuilder, EventStatus
 from pydrake.systems.primitives import ConstantVectorSource
 
-from ebnn_drake.config import TrackConfig
 from ebnn_drake.systems.lap_monitor import LapMonitor
 from ebnn_drake.systems.vehicle_plant import VehiclePlant
 from ebnn_drake.track import OvalTrack
 
-TRACK = OvalTrack(TrackConfig(6.0, 5.0, 3.0))
+TRACK = OvalTrack(SMALL_TRACK)
 
 
 def test_frenet_output():

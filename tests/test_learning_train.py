@@ -8,7 +8,9 @@ import torch
 from ebnn_drake.config import Config
 from ebnn_drake.learning.checkpoint import (
     CheckpointError,
+    checkpoint_sensor,
     load_checkpoint,
+    load_models,
     load_policy,
     save_checkpoint,
 )
@@ -70,11 +72,22 @@ def test_resumed_training_matches_an_uninterrupted_run(dataset_dir, tmp_path):
     a = load_checkpoint(tmp_path / "straight" / CHECKPOINT)
     b = load_checkpoint(tmp_path / "resumed" / CHECKPOINT)
     assert all(torch.equal(a["model"][k], b["model"][k]) for k in a["model"])
+    assert b["sensor"] == "gps"
     metrics = json.loads((tmp_path / "resumed" / "metrics.json").read_text())
-    for key in ("val_rmse", "val_nll", "within_1sigma", "within_2sigma", "dropout_p",
-                "parameter_count", "samples_per_s", "wall_time_s", "variance_ratio", "val_laps"):
-        assert key in metrics
-    assert metrics["variance_ratio"]["fault"] == "gps_jump"
+    model = load_policy(tmp_path / "resumed" / CHECKPOINT)
+    assert metrics["parameter_count"] == sum(p.numel() for p in model.parameters())
+    assert len(metrics["dropout_p"]) == 3 and all(0 < p < 1 for p in metrics["dropout_p"])
+    for output in ("steer", "throttle"):
+        assert 0 <= metrics["within_1sigma"][output] <= metrics["within_2sigma"][output] <= 1
+        assert metrics["val_rmse"][output] > 0 and np.isfinite(metrics["val_nll"][output])
+    assert metrics["samples_per_s"] == pytest.approx(
+        2 * metrics["train_frames"] / metrics["train_seconds"])
+    assert metrics["train_frames"] + metrics["val_frames"] == 2 * 3 * FRAMES_PER_LAP
+    assert len(metrics["val_laps"]) == 2  # Of 6 laps, whole laps held out (val_fraction 0.34).
+    ratio = metrics["variance_ratio"]
+    assert ratio["fault"] == "gps_jump" and ratio["frames"] == 20
+    assert ratio["ratio"] == pytest.approx(
+        ratio["variance"]["fault_median"] / ratio["variance"]["clean_median"])
     assert (tmp_path / "resumed" / "loss.png").stat().st_size > 0
     with pytest.raises(CheckpointError, match="other settings"):
         train(dataset_dir, "gps", "tiny", tmp_path / "resumed", epochs=3, batch_size=8,
@@ -102,6 +115,54 @@ def test_checkpoint_round_trip_and_errors(tmp_path):
         load_policy(path)
     with pytest.raises(CheckpointError, match="no checkpoint"):
         load_policy(tmp_path / "missing.pt")
+
+
+def test_prediction_metrics_on_known_errors():
+    from ebnn_drake.learning.evaluate import prediction_metrics
+    from ebnn_drake.learning.inference import Prediction
+    mean = np.array([[0.5, 0.1], [-0.5, 0.1], [1.5, 0.1], [-1.5, 0.1]])
+    variance = np.array([[1.0, 0.01]] * 4)
+    metrics = prediction_metrics(Prediction(mean, variance, variance / 2, variance / 2),
+                                 np.zeros((4, 2)))
+    assert metrics["val_rmse"]["steer"] == pytest.approx(np.sqrt(1.25))
+    assert metrics["val_rmse"]["throttle"] == pytest.approx(0.1)
+    assert metrics["within_1sigma"] == {"steer": 0.5, "throttle": 0.0}  # Throttle: z = 1.
+    assert metrics["within_2sigma"] == {"steer": 1.0, "throttle": 1.0}
+    assert metrics["val_nll"]["steer"] == pytest.approx(0.5 * np.log(2 * np.pi) + 0.5 * 1.25)
+
+
+def test_a_checkpoint_records_its_sensor_and_loads_only_for_it(tmp_path):
+    for learner in ("gps", "left"):
+        spec = model_spec(learner, "tiny")
+        save_checkpoint(tmp_path / learner / CHECKPOINT, build_model(spec), spec, learner,
+                        epoch=1)
+        assert load_checkpoint(tmp_path / learner / CHECKPOINT)["sensor"] == learner
+    with pytest.raises(ValueError, match="camera network cannot be trained on sensor 'gps'"):
+        save_checkpoint(tmp_path / "x.pt", build_model(spec), spec, "gps", epoch=1)
+    load_models(tmp_path, ["gps", "left"])
+    with pytest.raises(CheckpointError, match="gps/checkpoint.pt holds the gps learner, not "
+                                              "the right learner"):
+        load_models({"right": tmp_path / "gps"}, ["right"])
+    with pytest.raises(CheckpointError, match="holds the left learner, not the right"):
+        load_models({"right": tmp_path / "left"}, ["right"])
+
+
+def test_an_old_checkpoint_tells_gps_from_camera_but_not_the_side(tmp_path):
+    for learner in ("gps", "left"):
+        spec = model_spec(learner, "tiny")
+        path = tmp_path / f"{learner}.pt"
+        save_checkpoint(path, build_model(spec), spec, learner, epoch=1)
+        state = torch.load(path, weights_only=True)
+        del state["sensor"]  # As written before checkpoints recorded it.
+        torch.save(state, path)
+        assert checkpoint_sensor(load_checkpoint(path)) == ("gps" if learner == "gps" else None)
+    load_policy(tmp_path / "gps.pt", "gps")
+    load_policy(tmp_path / "left.pt", "left")
+    load_policy(tmp_path / "left.pt", "right")  # Either camera: the side was not recorded.
+    with pytest.raises(CheckpointError, match="holds a camera learner, not the gps learner"):
+        load_policy(tmp_path / "left.pt", "gps")
+    with pytest.raises(CheckpointError, match="holds the gps learner, not the left learner"):
+        load_policy(tmp_path / "gps.pt", "left")
 
 
 def test_cosine_learning_rate_runs_from_lr_to_the_final_fraction():

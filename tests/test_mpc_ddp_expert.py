@@ -2,17 +2,18 @@
 
 import numpy as np
 import pytest
+from conftest import SMALL_TRACK
 from pydrake.systems.analysis import Simulator
 from pydrake.systems.framework import DiagramBuilder
 from pydrake.systems.primitives import LogVectorOutput
 
-from ebnn_drake.config import TICK_S, Config, TrackConfig
+from ebnn_drake.config import TICK_S, Config
 from ebnn_drake.ddp import DdpSolver
 from ebnn_drake.systems.mpc_ddp_expert import MpcDdpExpert
 from ebnn_drake.systems.vehicle_plant import VehiclePlant
 from ebnn_drake.track import OvalTrack, unwrap_progress
 
-SMALL_OVAL = Config(track=TrackConfig(straight_length_m=6.0, radius_m=5.0, width_m=3.0))
+SMALL_OVAL = Config(track=SMALL_TRACK)
 
 
 def test_ports_and_discrete_update():

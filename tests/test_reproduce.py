@@ -1,18 +1,17 @@
 """ebnn-drake reproduce end to end on a tiny study (real collect, train, drives, report), its
-resume, the Table I arithmetic, and shipping the learners it trained."""
+resume, the pass rules and the Table I arithmetic, and shipping the learners it trained."""
 
 import json
+import re
 
 import pytest
 
 from ebnn_drake.cli import main
-from ebnn_drake.config import Config, TrackConfig
+from ebnn_drake.files import write_json
 from ebnn_drake.learning.checkpoint import load_checkpoint, load_policy
 from ebnn_drake.reproduce import reproduce
-from ebnn_drake.study import StudyConfig, planned_runs, usage_drops, usage_table
+from ebnn_drake.study import StudyConfig, evaluate, planned_runs, usage_drops, usage_table
 from ebnn_drake.weights import ship
-
-SMALL = Config(track=TrackConfig(6.0, 5.0, 3.0))
 
 
 def tiny_study(**overrides):
@@ -22,12 +21,13 @@ def tiny_study(**overrides):
 
 
 @pytest.fixture(scope="module")
-def study_dir(tmp_path_factory):
+def study_dir(tmp_path_factory, small):
     out = tmp_path_factory.mktemp("study")
-    reproduce(out, tiny_study(), SMALL, progress=False)
+    reproduce(out, tiny_study(), small, progress=False)
     return out
 
 
+@pytest.mark.slow
 def test_study_writes_every_stage_and_the_report(study_dir):
     assert (study_dir / "data" / "manifest.json").exists()
     for learner in ("gps", "left", "right"):
@@ -38,32 +38,39 @@ def test_study_writes_every_stage_and_the_report(study_dir):
         assert json.loads((study_dir / "runs" / name / "summary.json").read_text())
     results = json.loads((study_dir / "results.json").read_text())
     assert set(results["experiments"]) == {"1", "2", "3", "4"}
-    assert all(isinstance(e["pass"], bool) for e in results["experiments"].values())
     report = (study_dir / "report.md").read_text()
-    for heading in ("Experiment 1", "Experiment 2", "Experiment 3", "Experiment 4", "Table I"):
-        assert heading in report
+    headings = dict(re.findall(r"## Experiment (\d): .* pass: \*\*(yes|no)\*\*", report))
+    assert headings == {k: "yes" if e["pass"] else "no"
+                        for k, e in results["experiments"].items()}
+    assert "Table I" in report
+    # The pass rules hold of these runs (the rules themselves: test_pass_rules below).
+    assert results["experiments"]["1"]["pass"] == all(
+        not row["crashed"] and row["laps"] == 1
+        for row in results["experiments"]["1"]["rows"].values())
     assert (study_dir / "usage.png").stat().st_size > 0
     assert (study_dir / "runs" / "ensemble_paper_0" / "replay.html").stat().st_size > 0
 
 
-def test_rerun_resumes_without_driving_again(study_dir):
+@pytest.mark.slow
+def test_rerun_resumes_without_driving_again(study_dir, small):
     summary = study_dir / "runs" / "alone_clean_gps" / "summary.json"
     before = summary.stat().st_mtime_ns
     checkpoint = study_dir / "models" / "left" / "checkpoint.pt"
     checkpoint_before = checkpoint.stat().st_mtime_ns
-    reproduce(study_dir, tiny_study(), SMALL, progress=False)
+    reproduce(study_dir, tiny_study(), small, progress=False)
     assert summary.stat().st_mtime_ns == before
     assert checkpoint.stat().st_mtime_ns == checkpoint_before
     # A run without its summary (interrupted) is driven again.
     summary.unlink()
-    reproduce(study_dir, tiny_study(), SMALL, progress=False)
+    reproduce(study_dir, tiny_study(), small, progress=False)
     assert summary.exists()
 
 
+@pytest.mark.slow
 def test_ship_keeps_weights_and_provenance_only(study_dir, tmp_path):
     ship(study_dir, tmp_path)
     state = load_checkpoint(tmp_path / "gps" / "checkpoint.pt")
-    assert "optimizer" not in state and state["epoch"] == 1
+    assert "optimizer" not in state and state["epoch"] == 1 and state["sensor"] == "gps"
     load_policy(tmp_path / "left" / "checkpoint.pt")
     provenance = json.loads((tmp_path / "provenance.json").read_text())
     assert len(provenance["dataset_manifest_sha256"]) == 64
@@ -72,9 +79,81 @@ def test_ship_keeps_weights_and_provenance_only(study_dir, tmp_path):
     assert "Table I" in (tmp_path / "study_report.md").read_text()
 
 
+def drive_summary(laps, crashed=False, lap_time=10.0, rms=0.02, usage=None):
+    return {"laps_completed": laps, "laps_target": laps + crashed, "crashed": crashed,
+            "lap_times_s": [lap_time] * laps, "rms_lateral_error_m": rms,
+            "mean_speed_mps": 5.0, "realtime_factor": 2.0, "switches": 3,
+            "usage": usage or {"overall": {"gps": 100.0}, "blocks": []}}
+
+
 def block(faulted, ticks, gps, left, right):
     return {"faulted": faulted, "ticks": ticks,
             "usage": {"gps": gps, "left": left, "right": right, "fail_safe": 0.0}}
+
+
+PAPER_BLOCKS = {"overall": {}, "blocks": [
+    block([], 100, 80.0, 10.0, 10.0), block(["gps"], 50, 10.0, 50.0, 40.0),
+    block(["left"], 50, 90.0, 2.0, 8.0), block(["left", "right"], 50, 96.0, 2.0, 2.0)]}
+
+
+def passing_runs(study):
+    """Summaries of every run of ``study`` that pass their experiment, by run name."""
+    runs = {}
+    for run in planned_runs(study):
+        if run.experiment == 2:  # A crash in the lap after the corruption (laps 4 done).
+            runs[run.name] = drive_summary(4, crashed=True)
+        elif run.experiment == 4:
+            runs[run.name] = drive_summary(17, usage=PAPER_BLOCKS)
+        else:
+            runs[run.name] = drive_summary(study.laps)
+    return runs
+
+
+def with_trials(runs, learner, crash_laps):
+    """Experiment 2 for ``learner``: its trials crash with these laps completed (None: no
+    crash, all 6 laps)."""
+    for t, laps in enumerate(crash_laps):
+        runs[f"alone_corrupted_{learner}_{t}"] = (drive_summary(6) if laps is None
+                                                  else drive_summary(laps, crashed=True))
+
+
+CHANGES = {  # A change to the passing runs -> the experiment that fails.
+    "a learner one lap short": ("1", lambda r: r.update(alone_clean_left=drive_summary(2))),
+    "a learner crashing clean": ("1", lambda r: r.update(
+        alone_clean_gps=drive_summary(3, crashed=True))),
+    "8 of 10 prompt crashes": ("2", lambda r: with_trials(r, "right", [4] * 8 + [None] * 2)),
+    "crashes before the corruption": ("2", lambda r: with_trials(r, "gps", [3] * 2 + [4] * 8)),
+    "crashes two laps late": ("2", lambda r: with_trials(r, "left", [6] * 2 + [5] * 8)),
+    "laps 12% slower than the expert": ("3", lambda r: r.update(
+        ensemble_clean=drive_summary(3, lap_time=11.2))),
+    "2.1x the expert's lateral error": ("3", lambda r: r.update(
+        ensemble_clean=drive_summary(3, rms=0.042))),
+    "a crash on the paper schedule": ("4", lambda r: r.update(
+        ensemble_paper_1=drive_summary(16, crashed=True, usage=PAPER_BLOCKS))),
+    "the GPS used as much under its fault": ("4", lambda r: r.update(
+        ensemble_paper_0=drive_summary(17, usage={"overall": {}, "blocks": [
+            block(["gps"], 500, 95.0, 5.0, 0.0)]}))),
+}
+
+
+@pytest.mark.parametrize("change", [None, *CHANGES])
+def test_pass_rules(tmp_path, change):
+    """Each experiment passes on runs at the edge of its rules (9 of 10 prompt crashes, laps
+    9% slower, 2x the lateral error) and fails on the change that breaks one."""
+    study = StudyConfig(laps=3, corrupted_trials=10, ensemble_trials=2)
+    runs = passing_runs(study)
+    with_trials(runs, "gps", [4] * 8 + [5] + [None])  # 9 prompt crashes of 10: a pass.
+    runs["ensemble_clean"] = drive_summary(3, lap_time=10.9, rms=0.04)
+    failing = None
+    if change is not None:
+        failing, apply = CHANGES[change]
+        apply(runs)
+    for name, summary in runs.items():
+        (tmp_path / "runs" / name).mkdir(parents=True)
+        write_json(tmp_path / "runs" / name / "summary.json", summary)
+    results = evaluate(tmp_path, planned_runs(study), tmp_path / "models", study)
+    assert {k: e["pass"] for k, e in results["experiments"].items()} == {
+        k: k != failing for k in ("1", "2", "3", "4")}
 
 
 def test_usage_table_weights_blocks_by_ticks_and_checks_the_drops():

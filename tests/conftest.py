@@ -1,0 +1,34 @@
+"""What several test files share: a small oval and untrained tiny learners on disk."""
+
+import pytest
+import torch
+
+from ebnn_drake.config import LEARNERS, Config, TrackConfig
+from ebnn_drake.learning.checkpoint import save_checkpoint
+from ebnn_drake.learning.models import build_model, model_spec
+
+# A 43 m lap (two 6 m straights, 5 m turns, 3 m wide): closed-loop tests stay short.
+SMALL_TRACK = TrackConfig(6.0, 5.0, 3.0)
+
+
+@pytest.fixture(scope="session")
+def small():
+    """The run Config on the small oval."""
+    return Config(track=SMALL_TRACK)
+
+
+def save_tiny_learner(path, learner, seed=0):
+    """An untrained tiny-profile learner's checkpoint at ``path``, recorded for ``learner``."""
+    torch.manual_seed(seed)
+    spec = model_spec(learner, "tiny")
+    save_checkpoint(path, build_model(spec), spec, learner, epoch=0)
+
+
+@pytest.fixture(scope="session")
+def tiny_models(tmp_path_factory):
+    """A models directory of untrained tiny learners (``<learner>/checkpoint.pt``): they do
+    not drive well, but run every path a trained one does."""
+    out = tmp_path_factory.mktemp("tiny_models")
+    for learner in LEARNERS:
+        save_tiny_learner(out / learner / "checkpoint.pt", learner)
+    return out

@@ -1,0 +1,80 @@
+"""The builder helpers wire each component to the right ports (read off the built diagram)."""
+
+import pytest
+from pydrake.systems.framework import DiagramBuilder
+
+from ebnn_drake import builder as b
+from ebnn_drake.config import LEARNERS, ConfigError
+from ebnn_drake.learning.checkpoint import load_models
+from ebnn_drake.simulation import producer_of
+
+
+def source(name, port):
+    """What producer_of says of output `port` of the system `name`."""
+    return f"{name!r} (output {port!r})"
+
+
+@pytest.fixture
+def world_builder(small):
+    builder = DiagramBuilder()
+    return builder, b.add_world(builder, small)
+
+
+def test_world_sensors_read_the_plant_and_their_own_fault(world_builder):
+    builder, world = world_builder
+    diagram = builder.Build()
+    state = source("vehicle", "state")
+    for system in (world.gps, world.lap_monitor, world.geometry):
+        assert producer_of(diagram, system, "state") == state
+    assert producer_of(diagram, world.faults, "lap_progress") == source("lap_monitor", "progress")
+    assert producer_of(diagram, world.gps, "fault") == source("fault_schedule", "gps_fault")
+    for side, camera in world.cameras.items():
+        assert camera.get_name() == f"{side}_camera"
+        assert producer_of(diagram, camera, "fault") == source("fault_schedule", f"{side}_fault")
+    assert producer_of(diagram, world.plant, "control") == "an unconnected port"
+
+
+def test_each_policy_reads_its_own_sensor_and_feeds_its_own_selector_inputs(
+        world_builder, tiny_models):
+    builder, world = world_builder
+    policies, selector = b.add_ensemble(builder, world, load_models(tiny_models, LEARNERS))
+    diagram = builder.Build()
+    assert producer_of(diagram, policies["gps"], "observation") == source("gps", "gps")
+    for side in ("left", "right"):
+        assert producer_of(diagram, policies[side], "observation") == source(f"{side}_camera", "image")
+    for learner in LEARNERS:
+        for port in ("control", "variance"):
+            assert producer_of(diagram, selector, f"{learner}_{port}") == source(
+                f"{learner}_policy", port)
+
+
+@pytest.mark.parametrize("controller, driver, logged", [
+    ("expert", source("expert", "control"), {"control"}),
+    ("left", source("left_policy", "control"),
+     {"control", "left_control", "left_variance", "left_epistemic", "left_aleatoric"}),
+    ("ensemble", source("selector", "control"),
+     {"control", "selected"} | {f"{n}_{o}" for n in LEARNERS
+                                for o in ("control", "variance", "epistemic", "aleatoric")}),
+])
+def test_add_controller_drives_the_plant_and_names_what_to_log(
+        world_builder, tiny_models, controller, driver, logged):
+    builder, world = world_builder
+    ports, _ = b.add_controller(builder, world, controller, tiny_models)
+    logs = b.add_logs(builder, world, ports)
+    diagram = builder.Build()
+    assert producer_of(diagram, world.plant, "control") == driver
+    assert set(ports) == logged
+    assert logs.controls == tuple(ports)
+    assert set(logs.vectors) == logged | {
+        "state", "gps", "progress", "frenet", "gps_fault_present", "left_fault_present",
+        "right_fault_present", "gps_fault", "left_fault", "right_fault"}
+    for side, camera in world.cameras.items():  # The image sink keeps both cameras rendering.
+        assert producer_of(diagram, logs.images, side) == source(camera.get_name(), "image")
+
+
+def test_add_controller_errors(world_builder):
+    builder, world = world_builder
+    with pytest.raises(ConfigError, match="unknown controller 'autopilot'"):
+        b.add_controller(builder, world, "autopilot")
+    with pytest.raises(ConfigError, match="no models directory"):
+        b.add_controller(builder, world, "gps")
