@@ -1,7 +1,7 @@
 """The expert on several ovals, cameras rendering: ``python benchmarks/ovals.py [laps]``.
 
-Prints one JSON line per oval (the done-criteria of the world/expert issue: no crash, mean
-speed within 5% of the target, RMS lateral error <= 0.25 m, realtime factor >= 5).
+Prints one JSON line per oval; the expert should not crash, keep its mean speed within 5% of
+the target and its RMS lateral error under 0.25 m, at a realtime factor of 5 or more.
 """
 
 import json

@@ -1,13 +1,16 @@
 """Builder helpers: each adds one component to a DiagramBuilder and wires it.
 
 The diagram scripts in ``diagrams/`` and the CLI compose these, so the wiring of the picture in
-DESIGN.md §1 lives here once::
+docs/design.md §1 lives here once::
 
     builder = DiagramBuilder()
     world = add_world(builder, config, scenario)          # plant, sensors, faults, monitor
     expert = add_expert(builder, world)                   # or a learner / the ensemble
     connect_controller(builder, world, expert.GetOutputPort("control"))
     logs = add_logs(builder, world, {"control": expert.GetOutputPort("control")})
+
+``add_controller`` adds and connects any controller by name (the expert, one learner or the
+ensemble, the learners loaded from a models directory), as ``ebnn-drake drive`` does.
 """
 
 from dataclasses import dataclass
@@ -110,7 +113,7 @@ def add_world(builder, config, scenario="clean"):
 
 
 def add_expert(builder, world):
-    """The MPC-DDP expert, reading the clean state (DESIGN §1)."""
+    """The MPC-DDP expert, reading the clean state (docs/design.md §2)."""
     expert = builder.AddNamedSystem("expert", MpcDdpExpert(world.config))
     builder.Connect(world.plant.GetOutputPort("state"), expert.GetInputPort("state"))
     return expert
@@ -129,7 +132,7 @@ def add_meshcat(builder, world, meshcat):
 @dataclass
 class Logs:
     """The 20 Hz logs of a run: VectorLogSinks by name, the names that log a controller's
-    held output (see run.tick_logs), and the ImageLogSink of the cameras."""
+    held output (see simulation.tick_logs), and the ImageLogSink of the cameras."""
 
     vectors: dict
     controls: tuple

@@ -154,7 +154,7 @@ def make_parser():
                          help="start each episode at a seeded random place on the lap "
                               "(not the start line; what reproduce does)")
     collect.add_argument("--workers", type=_positive_int, default=1,
-                         help="parallel collection processes (measured slower on 2 cores)")
+                         help="parallel collection processes (slower than one on 2 cores)")
     collect.set_defaults(run=_collect)
 
     train = commands.add_parser("train", help="train learners on a dataset (resumable)")

@@ -1,7 +1,8 @@
 """Expert demonstrations: ``ebnn-drake collect`` drives the expert and writes a dataset.
 
-Each episode drives ``laps_per_shard`` laps from the start line with its own seed
-(config.seed + episode) and becomes one shard (see ebnn_drake.learning.dataset); rerunning
+Each episode drives ``laps_per_shard`` laps with its own seed (config.seed + episode), from
+rest at the start line or (``random_start``) at a seeded random place on the lap, and becomes
+one shard (see ebnn_drake.learning.dataset); rerunning
 with the same output directory and settings resumes with the episodes still missing (and
 re-collects any whose shard went missing or corrupt).
 """
@@ -87,15 +88,12 @@ def collect(config, laps, out_dir, laps_per_shard=5, scenario="clean", recovery_
 
     ``recovery_std`` is the steering noise (std of the OU process) on the executed action,
     applied on odd episodes only, so half the data is the expert's own line. Episodes are
-    independent, so ``workers`` > 1 processes may collect them in parallel; measured on 2
-    cores that is slower (10 laps: 34 s with 2 workers, 23 s with 1), so the default is 1
-    and everything runs in this process.
+    independent, so ``workers`` > 1 processes may collect them in parallel; the default, 1,
+    runs everything in this process (faster on 2 cores: docs/design.md §9).
 
     ``random_start`` starts each episode from rest at a seeded random place on the lap instead
-    of the start line. Measured: with every episode launching from the start line, the camera
-    nets learned "full throttle" from the start line's images (the launch is 1 lap in 5 there),
-    drove the car to 5.4 m/s into the first turn, and the GPS net, off its training states,
-    grew uncertain there, so the ensemble leaned on the cameras at that turn.
+    of the start line: launches from the start line alone taught the camera nets the start
+    line's images as "full throttle" (docs/design.md §8).
     """
     episodes = math.ceil(laps / laps_per_shard)
     settings = {"config": dataclasses.asdict(config), "laps": laps,

@@ -67,11 +67,9 @@ class VehicleConfig:
 class GpsConfig:
     """GPS noise (std per state component, seeded) and the off-track jump geometry.
 
-    The paper's "GPS" is a fused GPS/INS state estimate, so the default noise is small. It
-    matters more than it looks: the expert's feedback gain is about 2.3 steer per metre of
-    lateral offset and 5.9 per radian of heading, so per-tick noise of 2 cm and 5 mrad alone
-    left the GPS net a steering error of ~0.057 it cannot learn away (aleatoric variance
-    ~4e-3, as large as a corrupted camera's), and the ensemble preferred corrupted cameras.
+    The paper's "GPS" is a fused GPS/INS state estimate, so the default noise is small: the
+    expert's feedback gains turn larger noise into steering the GPS net cannot learn
+    (docs/design.md §8).
     """
 
     position_noise_m: float = 0.005

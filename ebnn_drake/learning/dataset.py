@@ -1,7 +1,7 @@
 """Expert demonstrations on disk: chunked shards plus a manifest.
 
 A dataset directory holds ``manifest.json`` and one ``episode_NNNNN.npz`` shard per episode
-(an episode is ``laps_per_shard`` laps of the expert from the start line). Each shard has, per
+(an episode is ``laps_per_shard`` laps of the expert, see ebnn_drake.collect). Each shard has, per
 20 Hz tick: ``time``, ``lap`` (global lap index), ``episode``, ``gps`` (measured, float32, 7),
 ``left``/``right`` (uint8, 64x128x3), ``label`` (the expert's action [steer, throttle]),
 ``executed`` (the action applied, = label unless recovery noise was on), ``state`` (true),
@@ -82,7 +82,7 @@ def write_shard(directory, episode, arrays, **info):
     name = shard_name(episode)
     tmp = directory / (name + ".tmp")
     with open(tmp, "wb") as f:
-        np.savez(f, **{k: arrays[k] for k in FRAME_KEYS})  # Uncompressed: 10x faster.
+        np.savez(f, **{k: arrays[k] for k in FRAME_KEYS})  # Uncompressed: much faster to write.
     os.replace(tmp, directory / name)
     return {"file": name, "episode": episode, "frames": len(arrays["time"]),
             "sha256": _sha256(directory / name), **info}

@@ -8,7 +8,7 @@ ensemble (models.DeepEnsemble) sends copy j to member j % M instead, so that the
 are the ensemble's.
 
 The two camera networks are called one after the other: one vmapped call over stacked
-parameters (torch.func) was measured slower on 2 CPU cores (benchmarks/learning.py compares).
+parameters (torch.func) was slower on 2 CPU cores (benchmarks/learning.py prints both).
 """
 
 import os
@@ -20,8 +20,8 @@ import torch
 from ebnn_drake.learning.models import members_of
 
 DEFAULT_N_MC = 10
-# Torch threads for in-the-loop inference: 2 where there are 2 cores (docs/design.md,
-# "Performance", has the measurements). EBNN_DRAKE_THREADS overrides it (see set_threads).
+# Torch threads for in-the-loop inference: 2 where there are 2 cores (docs/design.md §9 has
+# the measurements). EBNN_DRAKE_THREADS overrides it (see set_threads).
 INFERENCE_THREADS = min(2, os.cpu_count() or 1)
 
 
@@ -42,7 +42,7 @@ class Prediction:
 def set_threads(n=None):
     """Uses ``n`` intra-op threads (default: all cores) and one inter-op thread. The
     environment variable EBNN_DRAKE_THREADS overrides ``n``: set it to 1 while another job
-    keeps a core busy (two jobs with 2 threads each on 2 cores run 10x slower)."""
+    keeps a core busy (two jobs with 2 threads each on 2 cores are much slower)."""
     override = int(os.environ.get("EBNN_DRAKE_THREADS", "0") or 0)
     torch.set_num_threads(override or n or os.cpu_count() or 1)
     try:

@@ -26,7 +26,7 @@ VGG16_WIDTHS = (64, 128, 256, 512, 512)
 IMAGE_SHAPE = (64, 128, 3)
 
 # Camera width multiplier and FC width per profile; "cpu" is sized so that all three learners
-# at n_MC = 10 fit 25 ms per 20 Hz tick on 2 cores (benchmarks/learning.py); "tiny" is for tests.
+# at n_MC = 10 fit a 20 Hz tick on 2 cores (benchmarks/learning.py); "tiny" is for tests.
 PROFILES = {
     "paper": {"camera_width": 1.0, "camera_fc": 4096, "gps_hidden": (1024, 512, 256, 128)},
     "cpu": {"camera_width": 1 / 16, "camera_fc": 256, "gps_hidden": (1024, 512, 256, 128)},
@@ -102,9 +102,8 @@ def parameter_count(model):
 
 def he_init(model):
     """He (Kaiming-normal, fan-in) weights and zero biases for every conv/linear layer. With
-    the PyTorch default the image-dependent part of the activations shrinks at every layer
-    (~50x through the 13 convolutions of this unnormalised VGG, measured) and training stalls
-    at a constant prediction."""
+    the PyTorch default the image-dependent part of the activations shrinks at every layer of
+    this unnormalised VGG and training stalls at a constant prediction (docs/design.md §8)."""
     for m in model.modules():
         if isinstance(m, (nn.Conv2d, nn.Linear)):
             nn.init.kaiming_normal_(m.weight, nonlinearity="relu")

@@ -37,11 +37,9 @@ from ebnn_drake.learning.loss import DEFAULT_LENGTH_SCALE, heteroscedastic_nll, 
 from ebnn_drake.learning.models import build_model, model_spec, parameter_count
 
 CHECKPOINT = "checkpoint.pt"
-# Per-learner training defaults (ebnn-drake train and reproduce), measured on 100 expert laps
-# on 2 cores. The GPS net is cheap per sample but slow to fit the expert off its line: 150
-# epochs at batch 256 (5.4 min) reached val RMSE 0.039 and clean variance 1.1e-3, against
-# 0.050 and 2.3e-3 after 40 epochs at batch 64. Each camera epoch is ~35 s; their validation
-# NLL settles by ~15.
+# Per-learner training defaults (ebnn-drake train and reproduce): the GPS net is cheap per
+# sample but slow to fit the expert off its line; the camera nets' validation NLL settles by
+# 15 epochs (docs/design.md §8 has the measurements).
 LEARNER_DEFAULTS = {"gps": {"epochs": 150, "batch_size": 256, "lr": 2e-3},
                     "left": {"epochs": 15}, "right": {"epochs": 15}}
 VAL_SPLIT_SEED = 0
@@ -64,14 +62,12 @@ class TrainConfig:
     check_frames: int = 2000
     # GpsNet also gets track-relative features (lateral and heading error; see GpsNet).
     gps_track_features: bool = True
-    # Floor of the learned dropout probability of every layer but the first (ConcreteDropout).
-    # Measured on 100 expert laps: without it the hidden layers' p falls below 1e-3 and the
-    # GPS-jump variance ratio from > 100 to ~5 as training goes on; 0.01 left the gray-bar
-    # ratio at ~2.0, 0.05 gives ~3 at the same accuracy.
+    # Floor of the learned dropout probability of every layer but the first (ConcreteDropout):
+    # without it the hidden layers' p collapses and the epistemic variance with it
+    # (docs/design.md §8).
     min_p: float = 0.05
-    # The first layer sees the observation itself; its p does not collapse, and a 0.05 floor
-    # there (one of the 11 GPS features dropped in ~40% of samples) raised the GpsNet's clean
-    # steering variance 1.7x (0.0040 -> 0.0067).
+    # The first layer sees the observation itself; its p does not collapse, and a floor there
+    # drops GPS features in many samples and raises the clean variance (docs/design.md §8).
     input_min_p: float = 0.0
     # The learning rate follows a cosine from lr (first epoch) to lr * lr_final_fraction (last
     # epoch of ``epochs``; resuming with more epochs stretches the rest of the curve).

@@ -20,7 +20,7 @@ def drivers(names):
 
 @dataclass
 class SelectorConfig:
-    """How the ensemble's control is chosen (DESIGN §6)."""
+    """How the ensemble's control is chosen (docs/design.md §6)."""
 
     strategy: str = "min_variance"
     # Which variance ranks the learners: "steer" (the paper), "throttle" or "sum".
