@@ -120,13 +120,13 @@ def test_checkpoint_round_trip_and_errors(tmp_path):
 def test_prediction_metrics_on_known_errors():
     from ebnn_drake.learning.evaluate import prediction_metrics
     from ebnn_drake.learning.inference import Prediction
-    mean = np.array([[0.5, 0.1], [-0.5, 0.1], [1.5, 0.1], [-1.5, 0.1]])
+    mean = np.array([[0.5, 0.15], [-0.5, 0.15], [1.5, 0.15], [-1.5, 0.15]])
     variance = np.array([[1.0, 0.01]] * 4)
     metrics = prediction_metrics(Prediction(mean, variance, variance / 2, variance / 2),
                                  np.zeros((4, 2)))
     assert metrics["val_rmse"]["steer"] == pytest.approx(np.sqrt(1.25))
-    assert metrics["val_rmse"]["throttle"] == pytest.approx(0.1)
-    assert metrics["within_1sigma"] == {"steer": 0.5, "throttle": 0.0}  # Throttle: z = 1.
+    assert metrics["val_rmse"]["throttle"] == pytest.approx(0.15)
+    assert metrics["within_1sigma"] == {"steer": 0.5, "throttle": 0.0}  # Throttle: z = 1.5.
     assert metrics["within_2sigma"] == {"steer": 1.0, "throttle": 1.0}
     assert metrics["val_nll"]["steer"] == pytest.approx(0.5 * np.log(2 * np.pi) + 0.5 * 1.25)
 
