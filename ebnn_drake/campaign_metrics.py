@@ -26,7 +26,7 @@ import numpy as np
 from sklearn.metrics import roc_auc_score, roc_curve
 
 from ebnn_drake.faults import SENSORS, fault_name
-from ebnn_drake.results import logged_learners
+from ebnn_drake.results import logged_learners, mean_lap_time_s
 from ebnn_drake.study import usage_table
 from ebnn_drake.systems.min_variance_selector import ranking
 
@@ -51,12 +51,11 @@ def detection_ticks(arrays, rank_by):
 def drive_metrics(arrays, summary, selector):
     """The JSON-able metrics of one drive (see the module docstring)."""
     n = len(arrays["time"]) - 1
-    lap_times = summary["lap_times_s"]
     result = {"rank_by": selector.rank_by,
               "laps_completed": summary["laps_completed"], "laps_target": summary["laps_target"],
               "crashed": summary["crashed"], "crash_time_s": summary["crash_time_s"],
               "rms_lateral_error_m": summary["rms_lateral_error_m"],
-              "mean_lap_time_s": float(np.mean(lap_times)) if lap_times else None,
+              "mean_lap_time_s": mean_lap_time_s(summary),
               "realtime_factor": summary["realtime_factor"], "ticks": n}
     if "selected" not in arrays:
         return result

@@ -48,6 +48,12 @@ def summarize(arrays, world, outcome, controller, wall_s, timed_s):
     }
 
 
+def mean_lap_time_s(summary):
+    """The mean of a summary's lap times; None before the first lap."""
+    lap_times = summary["lap_times_s"]
+    return float(np.mean(lap_times)) if lap_times else None
+
+
 def logged_learners(arrays):
     """The learners whose outputs a run logged, in LEARNERS order."""
     return [n for n in LEARNERS if f"{n}_variance" in arrays]

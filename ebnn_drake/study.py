@@ -28,6 +28,7 @@ from ebnn_drake.config import LEARNERS, YAML_ERRORS, ConfigError
 from ebnn_drake.faults import load_scenario
 from ebnn_drake.files import read_json
 from ebnn_drake.learning.train import LEARNER_DEFAULTS
+from ebnn_drake.results import mean_lap_time_s
 
 # Paper Table I (usage %, GPS / left / right) by the sensors faulted in the lap block.
 PAPER_TABLE_I = {(): (73.4, 13.9, 12.7), ("gps",): (22.7, 42.7, 34.6),
@@ -189,9 +190,8 @@ def _ratio(a, b):
 
 
 def _drive_row(summary):
-    lap_times = summary["lap_times_s"]
     return {"laps": summary["laps_completed"], "crashed": summary["crashed"],
-            "mean_lap_time_s": float(np.mean(lap_times)) if lap_times else None,
+            "mean_lap_time_s": mean_lap_time_s(summary),
             "rms_lateral_error_m": summary["rms_lateral_error_m"],
             "mean_speed_mps": summary["mean_speed_mps"],
             "realtime_factor": summary["realtime_factor"]}

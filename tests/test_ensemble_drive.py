@@ -9,6 +9,7 @@ import pytest
 from conftest import save_tiny_learner
 
 from ebnn_drake.cli import main
+from ebnn_drake.config import LEARNERS
 from ebnn_drake.faults import FaultWindow, Scenario
 from ebnn_drake.run import drive
 
@@ -27,8 +28,8 @@ def test_ensemble_run_logs_usage_and_variances(small, tiny_models, tmp_path):
     dropout_ticks = log["gps_fault_present"][:-1, 0] > 0
     assert dropout_ticks.any()
     assert np.all(selected[dropout_ticks] != 0)  # NaN GPS: never selected.
-    for learner in ("gps", "left", "right"):  # The selector drove with the one it selected.
-        driving = selected == ("gps", "left", "right").index(learner)
+    for index, learner in enumerate(LEARNERS):  # It drove with the learner it selected.
+        driving = selected == index
         np.testing.assert_array_equal(log["control"][:-1][driving],
                                       log[f"{learner}_control"][:-1][driving])
     np.testing.assert_allclose(log["left_variance"], log["left_epistemic"]

@@ -19,12 +19,13 @@ from pathlib import Path
 
 import numpy as np
 
+from ebnn_drake.config import LEARNERS
 from ebnn_drake.files import write_json
 
 MANIFEST = "manifest.json"
 FORMAT_VERSION = 1
-FRAME_KEYS = ("time", "lap", "episode", "gps", "left", "right", "label", "executed", "state",
-              "gps_fault_present", "left_fault_present", "right_fault_present")
+FRAME_KEYS = ("time", "lap", "episode", *LEARNERS, "label", "executed", "state",
+              *(f"{sensor}_fault_present" for sensor in LEARNERS))
 
 
 class DatasetError(RuntimeError):
