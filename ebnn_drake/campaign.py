@@ -161,12 +161,13 @@ def _models_dir(models):
     if models == SHIPPED:
         from ebnn_drake.weights import shipped_models
         return shipped_models()
-    return Path(models)
+    return Path(models).resolve()
 
 
 def plan(spec, out):
-    """Every task of ``spec`` (Plan); raises ConfigError / ScenarioError on a bad spec."""
-    out = Path(out)
+    """Every task of ``spec`` (Plan); raises ConfigError on a bad spec. Paths in the tasks are
+    absolute: a worker on another node may start in another working directory."""
+    out = Path(out).resolve()
     the_plan = Plan()
     if not spec.learner_sets:
         raise ConfigError("campaign spec: learner_sets is empty")
@@ -207,7 +208,7 @@ def _add_learner_set(entry, out, the_plan):
         raise ConfigError(f"{where}: trains only {entry.learners}; the others ({kept}) need "
                           "a models directory with their checkpoints")
     overrides = {k: v for k, v in dataclasses.asdict(entry.train).items() if v is not None}
-    dataset = entry.dataset
+    dataset = dataclasses.replace(entry.dataset, path=str(Path(entry.dataset.path).resolve()))
     tasks = the_plan.tasks
     data_key = f"collect {dataset.path}"
     if data_key not in tasks:
