@@ -23,7 +23,8 @@ seed (a two-stage cluster bootstrap; Davison & Hinkley 1997, §3.8), as percenti
 """
 
 import numpy as np
-from sklearn.metrics import roc_auc_score, roc_curve
+from scipy.stats import mannwhitneyu
+from sklearn.metrics import roc_curve
 
 from ebnn_drake.faults import SENSORS, fault_name
 from ebnn_drake.run import logged_learners
@@ -162,16 +163,26 @@ def weighted_median(values, drive_of):
 
 
 def pooled_auroc(labels, scores, drive_of):
-    """AUROC of ``scores`` for ``labels`` pooled over ticks, each tick weighted by its drive's
-    multiplicity (sklearn.metrics.roc_auc_score with sample weights)."""
+    """AUROC of ``scores`` for ``labels`` pooled over the ticks of weighted drives.
+
+    With the Mann-Whitney counts U[i, j] (scipy.stats.mannwhitneyu: pairs of a positive tick
+    of drive i above a negative tick of drive j, ties halved) the pooled AUROC of drive weights
+    w is w U w / ((w P)(w N)) for P, N the drives' positive and negative counts: exact, and a
+    resample costs a matrix product instead of a sort of every tick. With every weight 1 it is
+    sklearn's roc_auc_score of all ticks."""
     labels, scores = np.asarray(labels, bool), np.asarray(scores, float)
     drive_of = np.asarray(drive_of, int)
+    drives = range(drive_of.max() + 1 if drive_of.size else 0)
+    pos = [scores[labels & (drive_of == d)] for d in drives]
+    neg = [scores[~labels & (drive_of == d)] for d in drives]
+    counts = np.array([[mannwhitneyu(p, q, method="asymptotic").statistic
+                        if p.size and q.size else 0.0 for q in neg] for p in pos])
+    n_pos, n_neg = np.array([len(p) for p in pos]), np.array([len(q) for q in neg])
 
     def statistic(w):
-        weight = w[drive_of]
-        if weight[labels].sum() == 0 or weight[~labels].sum() == 0:
-            return np.nan
-        return float(roc_auc_score(labels, scores, sample_weight=weight))
+        w = w[:len(n_pos)]
+        pairs = (w @ n_pos) * (w @ n_neg)
+        return float(w @ counts @ w / pairs) if pairs > 0 else np.nan
     return statistic
 
 

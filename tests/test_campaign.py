@@ -12,6 +12,7 @@ from pathlib import Path
 
 import numpy as np
 import pytest
+from sklearn.metrics import roc_auc_score
 
 from ebnn_drake.campaign import load_spec, plan, run_campaign
 from ebnn_drake.campaign_metrics import (
@@ -258,6 +259,14 @@ def test_statistics_on_known_answers():
     labels, scores = [0, 0, 1, 1], [0.1, 0.2, 0.3, 0.9]
     assert pooled_auroc(labels, scores, [0, 1, 0, 1])(np.ones(2)) == 1.0
     assert np.isnan(pooled_auroc(labels, scores, [0, 0, 0, 0])(np.array([0.0, 1.0])))
+    rng = np.random.default_rng(0)
+    labels, drive_of = rng.random(400) < 0.3, rng.integers(4, size=400)
+    scores = np.round(rng.random(400) + labels, 1)  # With ties.
+    assert pooled_auroc(labels, scores, drive_of)(np.ones(4)) == pytest.approx(
+        roc_auc_score(labels, scores))
+    weights = np.array([2.0, 0.0, 1.0, 1.0])
+    assert pooled_auroc(labels, scores, drive_of)(weights) == pytest.approx(
+        roc_auc_score(labels, scores, sample_weight=weights[drive_of]))
     e = estimate(pooled_ratio([1, 2], [1, 2]), bootstrap_weights([2], 200), 0.95)
     assert e == {"mean": 1.0, "low": 1.0, "high": 1.0, "n": 2}
     assert int(CameraFault.BARS) == 1
