@@ -1,0 +1,19 @@
+"""`ebnn-drake bench --quick` as a smoke test: it runs and prints its JSON (no timing limits)."""
+
+import json
+import math
+
+import pytest
+
+from ebnn_drake.cli import main
+
+
+@pytest.mark.parametrize("flags, keys", [
+    ([], ("ddp_solve_ms_p50", "render_ms_p50", "expert_realtime_factor")),
+    (["--ensemble"], ("ensemble_tick_ms_p50", "ensemble_realtime_factor")),
+])
+def test_quick_bench_prints_its_figures(capsys, flags, keys):
+    assert main(["bench", "--quick", *flags]) == 0
+    result = json.loads(capsys.readouterr().out)
+    for key in keys:
+        assert math.isfinite(result[key]) and result[key] > 0, key
