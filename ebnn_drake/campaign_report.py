@@ -255,7 +255,8 @@ def _table_i(out, add, c, pct):
     track = OvalTrack(TrackConfig(**summary["track"]))
     blocks = load_scenario_blocks(summary)
     plot_trajectory_blocks(out / f"trajectory_{name}.png", track, dict(np.load(first / "log.npz")),
-                           blocks, LEARNERS, f"{c['done'][0]}: path by lap block")
+                           blocks, LEARNERS,
+                           f"{c['group']}, first drive: the path per lap block")
     add(f"![trajectory per lap block](trajectory_{name}.png)\n")
     if (first / "replay.html").exists():
         add(f"Replay: [{c['done'][0]}/replay.html]({c['done'][0]}/replay.html)\n")

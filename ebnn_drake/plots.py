@@ -156,7 +156,8 @@ def plot_trajectory_blocks(path, track, arrays, blocks, names, title):
                    / track.lap_length) + 1
     cols = min(4, len(blocks))
     rows = -(-len(blocks) // cols)
-    fig, axes = plt.subplots(rows, cols, figsize=(4.5 * cols, 3 * rows), dpi=110, squeeze=False)
+    fig, axes = plt.subplots(rows, cols, figsize=(max(4.5 * cols, 6), 3 * rows + 0.4), dpi=110,
+                             squeeze=False)
     for ax, (first, last, faulted) in zip(axes.flat, blocks):
         draw_track(ax, track)
         in_block = (lap >= first) & (lap <= last)
