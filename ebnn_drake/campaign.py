@@ -62,7 +62,7 @@ class DatasetSpec:
 @dataclass
 class LearnerSet:
     """One set of the three learners: an existing models directory (``models``; ``shipped``
-    is the package's), or trained by the campaign, one set per training seed (named
+    is the package's, ``shipped/cpu_s1`` another shipped set), or trained by the campaign, one set per training seed (named
     ``<name>_s<seed>``). With both, the learners in ``learners`` are trained and the others
     come from ``models`` (e.g. a GPS-only variant beside the shipped cameras)."""
 
@@ -158,9 +158,11 @@ class Plan:
 
 
 def _models_dir(models):
-    if models == SHIPPED:
+    """``shipped`` (the package's default learners), ``shipped/NAME`` (another shipped set,
+    e.g. shipped/cpu_s1) or a directory."""
+    if models == SHIPPED or models.startswith(f"{SHIPPED}/"):
         from ebnn_drake.weights import shipped_models
-        return shipped_models()
+        return shipped_models(models.partition("/")[2] or "cpu")
     return Path(models).resolve()
 
 

@@ -11,15 +11,19 @@ from ebnn_drake.config import ConfigError
 WEIGHTS_DIR = Path(__file__).parent / "cpu"
 
 
-def shipped_models():
-    """The directory of the shipped learners (the layout ``ebnn-drake train`` writes)."""
+def shipped_models(name="cpu"):
+    """The directory of a shipped learner set (the layout ``ebnn-drake train`` writes):
+    ``cpu`` (training seed 0, the default everywhere), ``cpu_s1``, ``cpu_s2`` (seeds 1 and 2,
+    trained by the paper campaign)."""
+    directory = WEIGHTS_DIR.parent / name
     missing = [n for n in ("gps", "left", "right")
-               if not (WEIGHTS_DIR / n / "checkpoint.pt").exists()]
+               if not (directory / n / "checkpoint.pt").exists()]
     if missing:
-        raise ConfigError(f"shipped weights missing for {missing} under {WEIGHTS_DIR}; "
-                          "reinstall the package, or run `ebnn-drake reproduce` and pass "
-                          "--models to `ebnn-drake drive`")
-    return WEIGHTS_DIR
+        shipped = sorted(p.parent.name for p in WEIGHTS_DIR.parent.glob("*/provenance.json"))
+        raise ConfigError(f"shipped weights {name!r} missing for {missing} under {directory} "
+                          f"(shipped: {shipped}); reinstall the package, or run `ebnn-drake "
+                          "reproduce` and pass --models to `ebnn-drake drive`")
+    return directory
 
 
 def ship(study_dir, dest=WEIGHTS_DIR):
@@ -27,23 +31,61 @@ def ship(study_dir, dest=WEIGHTS_DIR):
     weights without optimizer state, the metrics, and provenance.json (the study's settings,
     training seeds and the SHA-256 of its dataset manifest). ``python -m ebnn_drake.weights
     STUDY_DIR`` runs it. The study's report.md and results.json are copied beside them."""
-    import hashlib
     import json
     import shutil
 
     from ebnn_drake.files import write_json
+
+    study_dir, dest = Path(study_dir), Path(dest)
+    results = json.loads((study_dir / "results.json").read_text())
+    provenance = {
+        "command": f"ebnn-drake reproduce --profile {results['study']['profile']} "
+                   f"--out {study_dir}",
+        "study": results["study"], "learners": _copy_learners(study_dir / "models", dest),
+        **_dataset_provenance(study_dir / "data"),
+        "experiments_pass": {k: v["pass"] for k, v in results["experiments"].items()}}
+    write_json(dest / "provenance.json", provenance)
+    # The study's numbers travel with the weights (its figures stay in STUDY_DIR).
+    shutil.copy(study_dir / "results.json", dest / "study_results.json")
+    shutil.copy(study_dir / "report.md", dest / "study_report.md")
+    return dest
+
+
+def ship_campaign_set(campaign_dir, set_name, dest):
+    """Copies one learner set trained by ``ebnn-drake campaign --out CAMPAIGN_DIR`` into
+    ``dest`` (weights only, metrics, provenance.json naming the campaign, its spec entry and
+    the dataset manifest's SHA-256)."""
+    import json
+
+    from ebnn_drake.files import write_json
+
+    campaign_dir, dest = Path(campaign_dir), Path(dest)
+    spec = json.loads((campaign_dir / "campaign.json").read_text())["spec"]
+    entry = next(e for e in spec["learner_sets"]
+                 if any(set_name == f"{e['name']}_s{seed}" for seed in e["seeds"]))
+    provenance = {
+        "command": f"ebnn-drake campaign --spec {spec['name']} --out {campaign_dir}",
+        "learner_set": set_name, "spec_entry": entry,
+        "learners": _copy_learners(campaign_dir / "models" / set_name, dest),
+        **_dataset_provenance(Path(entry["dataset"]["path"]))}
+    write_json(dest / "provenance.json", provenance)
+    return dest
+
+
+def _copy_learners(models_dir, dest):
+    """Weights-only copies of ``models_dir/<learner>`` (checkpoint and metrics) in ``dest``;
+    returns {learner: epochs, seed, train_config}."""
+    import shutil
+
     from ebnn_drake.learning.checkpoint import (
         load_checkpoint,
         model_from_checkpoint,
         save_checkpoint,
     )
 
-    study_dir, dest = Path(study_dir), Path(dest)
-    results = json.loads((study_dir / "results.json").read_text())
-    manifest = study_dir / "data" / "manifest.json"
     learners = {}
     for learner in ("gps", "left", "right"):
-        source = study_dir / "models" / learner
+        source = Path(models_dir) / learner
         state = load_checkpoint(source / "checkpoint.pt")
         (dest / learner).mkdir(parents=True, exist_ok=True)
         save_checkpoint(dest / learner / "checkpoint.pt", model_from_checkpoint(state),
@@ -51,15 +93,13 @@ def ship(study_dir, dest=WEIGHTS_DIR):
         shutil.copy(source / "metrics.json", dest / learner / "metrics.json")
         learners[learner] = {"epochs": state["epoch"], "seed": state["train_config"]["seed"],
                              "train_config": state["train_config"]}
-    provenance = {
-        "command": f"ebnn-drake reproduce --profile {results['study']['profile']} "
-                   f"--out {study_dir}",
-        "study": results["study"], "learners": learners,
-        "dataset_manifest_sha256": hashlib.sha256(manifest.read_bytes()).hexdigest(),
-        "dataset_frames": sum(s["frames"] for s in json.loads(manifest.read_text())["shards"]),
-        "experiments_pass": {k: v["pass"] for k, v in results["experiments"].items()}}
-    write_json(dest / "provenance.json", provenance)
-    # The study's numbers travel with the weights (its figures stay in STUDY_DIR).
-    shutil.copy(study_dir / "results.json", dest / "study_results.json")
-    shutil.copy(study_dir / "report.md", dest / "study_report.md")
-    return dest
+    return learners
+
+
+def _dataset_provenance(dataset_dir):
+    import hashlib
+    import json
+
+    manifest = Path(dataset_dir) / "manifest.json"
+    return {"dataset_manifest_sha256": hashlib.sha256(manifest.read_bytes()).hexdigest(),
+            "dataset_frames": sum(s["frames"] for s in json.loads(manifest.read_text())["shards"])}
