@@ -364,11 +364,13 @@ def _drive(args):
 
 
 def _from_dict(schema, data):
-    """A dataclass (nested) from its asdict() form."""
+    """A dataclass (nested) from its asdict() form; a field missing there keeps its default."""
     kwargs = {}
     for f in dataclasses.fields(schema):
-        value = data[f.name]
-        kwargs[f.name] = _from_dict(f.type, value) if dataclasses.is_dataclass(f.type) else value
+        if f.name in data:
+            value = data[f.name]
+            kwargs[f.name] = (_from_dict(f.type, value) if dataclasses.is_dataclass(f.type)
+                              else value)
     return schema(**kwargs)
 
 
