@@ -57,6 +57,7 @@ class DatasetSpec:
     laps_per_shard: int = 5
     recovery_std: float = 0.15
     random_start: bool = True
+    config: Config = field(default_factory=Config)  # The world the expert drives in.
 
 
 @dataclass
@@ -318,7 +319,8 @@ def _runs(grid, where):
 
 def is_done(task, out):
     if task.kind == "collect":
-        return _dataset_complete(DatasetSpec(**task.args))
+        return _dataset_complete(DatasetSpec(path=task.args["path"], laps=task.args["laps"],
+                                             laps_per_shard=task.args["laps_per_shard"]))
     if task.kind == "train":
         epochs = task.args["options"].get("epochs")
         metrics = read_json(Path(task.args["out"]) / "metrics.json")
@@ -330,7 +332,8 @@ def execute(kind, args, *dependencies):
     """Runs one task in this process (a Ray worker); ``dependencies`` only order it."""
     if kind == "collect":
         from ebnn_drake.collect import collect
-        collect(Config(), args["laps"], args["path"], args["laps_per_shard"],
+        collect(_from_dict(Config, args["config"]), args["laps"], args["path"],
+                args["laps_per_shard"],
                 recovery_std=args["recovery_std"], random_start=args["random_start"],
                 progress=False)
     elif kind == "train":
