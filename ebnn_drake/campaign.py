@@ -57,12 +57,13 @@ class DatasetSpec:
     laps_per_shard: int = 5
     recovery_std: float = 0.15
     random_start: bool = True
+    config: Config = field(default_factory=Config)  # The world the expert drives in.
 
 
 @dataclass
 class LearnerSet:
     """One set of the three learners: an existing models directory (``models``; ``shipped``
-    is the package's), or trained by the campaign, one set per training seed (named
+    is the package's, ``shipped/cpu_s1`` another shipped set), or trained by the campaign, one set per training seed (named
     ``<name>_s<seed>``). With both, the learners in ``learners`` are trained and the others
     come from ``models`` (e.g. a GPS-only variant beside the shipped cameras)."""
 
@@ -158,15 +159,18 @@ class Plan:
 
 
 def _models_dir(models):
-    if models == SHIPPED:
+    """``shipped`` (the package's default learners), ``shipped/NAME`` (another shipped set,
+    e.g. shipped/cpu_s1) or a directory."""
+    if models == SHIPPED or models.startswith(f"{SHIPPED}/"):
         from ebnn_drake.weights import shipped_models
-        return shipped_models()
-    return Path(models)
+        return shipped_models(models.partition("/")[2] or "cpu")
+    return Path(models).resolve()
 
 
 def plan(spec, out):
-    """Every task of ``spec`` (Plan); raises ConfigError / ScenarioError on a bad spec."""
-    out = Path(out)
+    """Every task of ``spec`` (Plan); raises ConfigError on a bad spec. Paths in the tasks are
+    absolute: a worker on another node may start in another working directory."""
+    out = Path(out).resolve()
     the_plan = Plan()
     if not spec.learner_sets:
         raise ConfigError("campaign spec: learner_sets is empty")
@@ -207,7 +211,7 @@ def _add_learner_set(entry, out, the_plan):
         raise ConfigError(f"{where}: trains only {entry.learners}; the others ({kept}) need "
                           "a models directory with their checkpoints")
     overrides = {k: v for k, v in dataclasses.asdict(entry.train).items() if v is not None}
-    dataset = entry.dataset
+    dataset = dataclasses.replace(entry.dataset, path=str(Path(entry.dataset.path).resolve()))
     tasks = the_plan.tasks
     data_key = f"collect {dataset.path}"
     if data_key not in tasks:
@@ -315,7 +319,8 @@ def _runs(grid, where):
 
 def is_done(task, out):
     if task.kind == "collect":
-        return _dataset_complete(DatasetSpec(**task.args))
+        return _dataset_complete(DatasetSpec(path=task.args["path"], laps=task.args["laps"],
+                                             laps_per_shard=task.args["laps_per_shard"]))
     if task.kind == "train":
         epochs = task.args["options"].get("epochs")
         metrics = read_json(Path(task.args["out"]) / "metrics.json")
@@ -327,7 +332,8 @@ def execute(kind, args, *dependencies):
     """Runs one task in this process (a Ray worker); ``dependencies`` only order it."""
     if kind == "collect":
         from ebnn_drake.collect import collect
-        collect(Config(), args["laps"], args["path"], args["laps_per_shard"],
+        collect(_from_dict(Config, args["config"]), args["laps"], args["path"],
+                args["laps_per_shard"],
                 recovery_std=args["recovery_std"], random_start=args["random_start"],
                 progress=False)
     elif kind == "train":
@@ -361,11 +367,13 @@ def _drive(args):
 
 
 def _from_dict(schema, data):
-    """A dataclass (nested) from its asdict() form."""
+    """A dataclass (nested) from its asdict() form; a field missing there keeps its default."""
     kwargs = {}
     for f in dataclasses.fields(schema):
-        value = data[f.name]
-        kwargs[f.name] = _from_dict(f.type, value) if dataclasses.is_dataclass(f.type) else value
+        if f.name in data:
+            value = data[f.name]
+            kwargs[f.name] = (_from_dict(f.type, value) if dataclasses.is_dataclass(f.type)
+                              else value)
     return schema(**kwargs)
 
 
