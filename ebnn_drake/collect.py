@@ -16,6 +16,7 @@ from pydrake.systems.framework import DiagramBuilder
 from tqdm import tqdm
 
 from ebnn_drake import builder as b
+from ebnn_drake.config import Config
 from ebnn_drake.learning.dataset import DatasetWriter, forget_missing_shards, write_shard
 from ebnn_drake.run import simulate, tick_logs
 from ebnn_drake.systems.action_perturbation import ActionPerturbation
@@ -101,10 +102,12 @@ def collect(config, laps, out_dir, laps_per_shard=5, scenario="clean", recovery_
                 "laps_per_shard": laps_per_shard, "scenario": scenario,
                 "recovery_steer_std": recovery_std, "recovery_episodes": "odd",
                 "random_start": random_start}
-    writer = DatasetWriter(out_dir, settings)
+    # Config fields added since a dataset was collected had their defaults then.
+    defaults = {"config": dataclasses.asdict(Config())}
+    writer = DatasetWriter(out_dir, settings, defaults)
     if writer.manifest["shards"]:
         forget_missing_shards(out_dir)
-        writer = DatasetWriter(out_dir, settings)
+        writer = DatasetWriter(out_dir, settings, defaults)
     todo = [e for e in range(episodes) if e not in writer.done_episodes()]
     frames = sum(s["frames"] for s in writer.manifest["shards"])
     workers = min(workers, max(len(todo), 1))

@@ -87,6 +87,15 @@ def test_other_settings_do_not_mix(collected):
         DatasetWriter(collected[0], {"laps": 7})
 
 
+def test_a_setting_added_since_resumes_at_its_default(tmp_path):
+    DatasetWriter(tmp_path, {"laps": 7, "config": {"gps": {"position_noise_m": 0.005}}})
+    defaults = {"config": {"gps": {"position_noise_m": 0.005, "drift_rate_mps": 0.2}}}
+    DatasetWriter(tmp_path, {"laps": 7, "config": defaults["config"]}, defaults)
+    changed = {"config": {"gps": {"position_noise_m": 0.005, "drift_rate_mps": 0.5}}}
+    with pytest.raises(DatasetError, match="other settings"):
+        DatasetWriter(tmp_path, {"laps": 7, **changed}, defaults)
+
+
 def test_missing_dataset_says_what_to_do(tmp_path):
     with pytest.raises(DatasetError, match="ebnn-drake collect"):
         open_dataset(tmp_path / "nothing")

@@ -44,18 +44,20 @@ def shard_name(episode):
 
 
 class DatasetWriter:
-    """Creates a dataset directory or reopens one to resume (same settings required)."""
+    """Creates a dataset directory or reopens one to resume (same settings required; a key
+    an older manifest's settings lack, at any depth, counts as its value in ``defaults``)."""
 
-    def __init__(self, directory, settings):
+    def __init__(self, directory, settings, defaults=None):
         self.directory = Path(directory)
         self.directory.mkdir(parents=True, exist_ok=True)
         path = self.directory / MANIFEST
         if path.exists():
             manifest = _read_manifest(path)
-            if manifest["settings"] != settings:
+            saved = _with_defaults(manifest["settings"], defaults or {})
+            if saved != settings:
                 raise DatasetError(
                     f"{self.directory} holds a dataset collected with other settings "
-                    f"({_diff(manifest['settings'], settings)}); use another --out, or the same "
+                    f"({_diff(saved, settings)}); use another --out, or the same "
                     "settings to resume it")
         else:
             manifest = {"version": FORMAT_VERSION, "settings": settings, "shards": []}
@@ -86,6 +88,12 @@ def write_shard(directory, episode, arrays, **info):
     os.replace(tmp, directory / name)
     return {"file": name, "episode": episode, "frames": len(arrays["time"]),
             "sha256": _sha256(directory / name), **info}
+
+
+def _with_defaults(saved, defaults):
+    if not (isinstance(saved, dict) and isinstance(defaults, dict)):
+        return saved
+    return {**defaults, **{k: _with_defaults(v, defaults.get(k)) for k, v in saved.items()}}
 
 
 def _diff(old, new):
