@@ -17,8 +17,9 @@ from ebnn_drake.config import load_config
 from ebnn_drake.faults import CameraFault
 from ebnn_drake.track import OvalTrack
 
-FAULTS = {"clean": [0.0, 0.0], "bars": [float(CameraFault.BARS), 1.0],
-          "blackout": [float(CameraFault.BLACKOUT), 1.0]}
+# FROZEN is left out: a single render shows the live frame.
+FAULTS = {"clean": [0.0, 0.0], **{f.name.lower(): [float(f), 1.0] for f in CameraFault
+                                  if f not in (CameraFault.NONE, CameraFault.FROZEN)}}
 
 
 def poses(track):

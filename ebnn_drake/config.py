@@ -62,7 +62,7 @@ class VehicleConfig:
 
 @dataclass
 class GpsConfig:
-    """GPS noise (std per state component, seeded) and the off-track jump geometry.
+    """GPS noise (std per state component, seeded) and the severity of each GPS fault.
 
     The paper's "GPS" is a fused GPS/INS state estimate, so the default noise is small. It
     matters more than it looks: the expert's feedback gain is about 2.3 steer per metre of
@@ -75,14 +75,19 @@ class GpsConfig:
     yaw_noise_rad: float = 0.001
     velocity_noise_mps: float = 0.01
     yaw_rate_noise_radps: float = 0.005
-    # A jump lands uniformly this far beyond the track edge (metres, min..max).
+    # JUMP: lands uniformly this far beyond the track edge (metres, min..max).
     jump_min_offset_m: float = 1.0
     jump_max_offset_m: float = 6.0
+    # DRIFT: the position bias grows at this rate (m/s) from the window's onset.
+    drift_rate_mps: float = 0.2
+    # NOISE: std of the white noise added to the position (m) and the yaw (rad).
+    noise_position_std_m: float = 1.0
+    noise_yaw_std_rad: float = 0.3
 
 
 @dataclass
 class CameraConfig:
-    """Two forward cameras on the car, rendered by RenderEngineVtk."""
+    """Two forward cameras on the car, rendered by RenderEngineVtk, and their faults."""
 
     width_px: int = 128
     height_px: int = 64
@@ -97,6 +102,12 @@ class CameraConfig:
     bar_period_px: int = 8
     bar_thickness_px: int = 3
     bar_gray: int = 128
+    # BLUR: side of the box-blur kernel (pixels).
+    blur_kernel_px: int = 9
+    # OVEREXPOSURE: pixel values are multiplied by this gain and clipped at 255.
+    overexposure_gain: float = 3.0
+    # NOISE: std of the additive Gaussian pixel noise (in 0-255 levels).
+    noise_std: float = 40.0
 
 
 @dataclass
@@ -148,6 +159,7 @@ class Config:
             "vehicle.yaw_inertia_kgm2": self.vehicle.yaw_inertia_kgm2,
             "cameras.width_px": self.cameras.width_px,
             "cameras.height_px": self.cameras.height_px,
+            "cameras.blur_kernel_px": self.cameras.blur_kernel_px,
             "expert.horizon_steps": self.expert.horizon_steps,
             "expert.substeps": self.expert.substeps,
             "expert.max_iterations": self.expert.max_iterations,

@@ -21,12 +21,18 @@ class GpsFault(IntEnum):
     JUMP = 1      # Position replaced by a uniform sample off the track (the paper's fault).
     FREEZE = 2    # The fix stops updating (stale position and velocity).
     DROPOUT = 3   # The receiver outputs NaN.
+    DRIFT = 4     # A position bias growing linearly from the window's onset.
+    NOISE = 5     # Large white noise on the position and yaw.
 
 
 class CameraFault(IntEnum):
     NONE = 0
     BARS = 1      # Rows of gray bars (periodic electromagnetic interference; the paper's).
     BLACKOUT = 2  # All-black frame.
+    FROZEN = 3    # The frame stops updating.
+    BLUR = 4      # Box-blurred frame.
+    OVEREXPOSURE = 5  # Pixel values multiplied by a gain, clipped at 255.
+    NOISE = 6     # Additive Gaussian pixel noise.
 
 
 FAULT_PORT_SIZE = 2  # [code, probability]

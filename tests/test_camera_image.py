@@ -3,6 +3,7 @@
 import numpy as np
 import pytest
 from pydrake.common.value import AbstractValue
+from pydrake.systems.analysis import Simulator
 from pydrake.systems.sensors import ImageRgba8U
 
 from ebnn_drake.config import TICK_S, CameraConfig
@@ -94,3 +95,81 @@ def test_same_tick_same_draw():
 def test_unknown_fault_code_raises():
     with pytest.raises(ValueError, match="unknown camera fault"):
         evaluate((9.0, 1.0))
+
+
+def test_bar_phases_are_those_of_main():
+    """Bar phase per tick (-1: no bars) for seed 3, stream 101, p = 0.5, computed once with the
+    code on main at 4f5688c (before the new camera faults)."""
+    main = [1, 1, 1, 6, -1, -1, -1, -1, -1, 0, -1, -1, -1, -1, 3, 4, -1, 7, 1, -1]
+    zeros = np.zeros(SHAPE, np.uint8)
+    masks = [bar_rows(add_bars(zeros, CONFIG, p)) for p in range(CONFIG.bar_period_px)]
+    phases = []
+    for k in range(len(main)):
+        rows = bar_rows(evaluate((BARS, 0.5), rgba(value=10), k * TICK_S, stream=101))
+        phases.append(next(p for p, m in enumerate(masks) if np.array_equal(rows, m))
+                      if rows.any() else -1)
+    assert phases == main
+
+
+def high_frequency_energy(image):
+    return np.mean(np.diff(image.astype(float), axis=1) ** 2)
+
+
+def test_blur_lowers_high_frequency_energy_and_keeps_the_mean():
+    clean, blurred = evaluate(), evaluate((CameraFault.BLUR, 1.0))
+    assert blurred.shape == SHAPE and blurred.dtype == np.uint8
+    assert high_frequency_energy(blurred) < 0.05 * high_frequency_energy(clean)
+    assert blurred.mean() == pytest.approx(clean.mean(), abs=1.0)
+
+
+def test_overexposure_raises_the_mean_and_clips_at_255():
+    clean, bright = evaluate(), evaluate((CameraFault.OVEREXPOSURE, 1.0))
+    expected = np.minimum(clean * CONFIG.overexposure_gain, 255).astype(np.uint8)
+    np.testing.assert_array_equal(bright, expected)
+    saturated = clean * CONFIG.overexposure_gain >= 255
+    assert saturated.any() and np.all(bright[saturated] == 255)  # Clipped, not wrapped.
+    assert bright.mean() > clean.mean() + 50
+
+
+def test_noise_has_the_configured_std_and_is_seeded_per_tick():
+    gray = rgba(value=128)
+    noisy = [evaluate((CameraFault.NOISE, 1.0), gray, time=t) for t in (0.0, 0.0, TICK_S)]
+    error = noisy[0].astype(float) - 128
+    assert error.std() == pytest.approx(CONFIG.noise_std, rel=0.05)
+    assert abs(error.mean()) < 1.0
+    np.testing.assert_array_equal(noisy[0], noisy[1])
+    assert not np.array_equal(noisy[0], noisy[2])
+    assert not np.array_equal(noisy[0], evaluate((CameraFault.NOISE, 1.0), gray, stream=1))
+
+
+def simulate(faults):
+    """(images, fault_present) of a CameraImage under a Simulator over ticks 0, 1, ... with
+    ``faults[k]`` on tick k and a new frame each tick (uniform, value 2 k)."""
+    system = CameraImage(CONFIG, seed=3, stream=101)
+    context = system.CreateDefaultContext()
+    simulator = Simulator(system, context)
+    images, present = [], []
+    for k, fault in enumerate(faults):
+        system.GetInputPort("rgba").FixValue(context, AbstractValue.Make(rgba(value=2 * k)))
+        system.GetInputPort("fault").FixValue(context, np.asarray(fault, dtype=float))
+        images.append(int(system.GetOutputPort("image").Eval(context)[0, 0, 0]) // 2)
+        present.append(system.GetOutputPort("fault_present").Eval(context)[0] == 1.0)
+        simulator.AdvanceTo((k + 1) * TICK_S)  # The 20 Hz update of tick k.
+    return images, present
+
+
+def test_frozen_repeats_the_first_faulted_frame_and_updates_after_the_window():
+    frozen = (float(CameraFault.FROZEN), 1.0)
+    images, present = simulate([(0, 0)] * 3 + [frozen] * 4 + [(0, 0)] * 2 + [frozen] * 2)
+    assert images == [0, 1, 2, 3, 3, 3, 3, 7, 8, 9, 9]  # Frame index shown on each tick.
+    assert present == [False] * 3 + [True] * 4 + [False] * 2 + [True] * 2
+
+
+def test_intermittent_frozen_holds_each_run_of_faulted_ticks():
+    images, present = simulate([(float(CameraFault.FROZEN), 0.5)] * 60)
+    assert 0.3 < np.mean(present) < 0.7
+    for k, image in enumerate(images):
+        run_start = k
+        while present[run_start] and run_start > 0 and present[run_start - 1]:
+            run_start -= 1
+        assert image == run_start

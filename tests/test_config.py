@@ -23,6 +23,7 @@ def test_yaml_overrides_only_what_it_names(tmp_path):
     ("track: {radius_m: 8.0, colour: red}\n", "colour"),
     ("track: {width_m: -1.0}\n", "track.width_m"),
     ("track: {radius_m: 1.0}\n", "twice"),
+    ("cameras: {blur_kernel_px: 0}\n", "cameras.blur_kernel_px"),
     ("target_speed_mps: [1, 2\n", "invalid config"),
 ])
 def test_bad_config_names_the_problem(tmp_path, text, match):

@@ -1,3 +1,5 @@
+import re
+
 import numpy as np
 import pytest
 
@@ -8,6 +10,7 @@ from ebnn_drake.faults import (
     GpsFault,
     Scenario,
     ScenarioError,
+    fault_name,
     load_scenario,
 )
 from ebnn_drake.systems.fault_schedule import FaultSchedule
@@ -70,3 +73,20 @@ def test_unknown_scenario_lists_the_known_ones():
         load_scenario("no_such_scenario")
     assert set(BUILTIN_SCENARIOS) >= {"clean", "paper", "gps_after_4"}
     np.testing.assert_array_equal(load_scenario("clean").windows, [])
+
+
+def test_every_fault_is_selectable_by_name_and_listed_when_wrong(tmp_path):
+    gps = ["jump", "freeze", "dropout", "drift", "noise"]
+    camera = ["bars", "blackout", "frozen", "blur", "overexposure", "noise"]
+    names = {"gps": gps, "left": camera}
+    path = tmp_path / "all.yaml"
+    path.write_text("name: all\nwindows:\n" + "".join(
+        f"  - {{sensor: {sensor}, fault: {name}, start: {i}, end: {i + 1}}}\n"
+        for sensor, faults in names.items() for i, name in enumerate(faults)))
+    windows = load_scenario(str(path)).windows
+    assert [fault_name(w.sensor, w.code()) for w in windows] == gps + camera
+    for sensor, faults in names.items():
+        path.write_text(f"name: x\nwindows:\n  - {{sensor: {sensor}, fault: smoke, "
+                        "start: 0, end: 1}\n")
+        with pytest.raises(ScenarioError, match=re.escape(str(faults))):
+            load_scenario(str(path))

@@ -6,7 +6,7 @@ from pydrake.common.value import AbstractValue
 from pydrake.systems.framework import LeafSystem
 from pydrake.systems.sensors import ImageRgba8U
 
-from ebnn_drake.config import CameraConfig
+from ebnn_drake.config import TICK_S, CameraConfig
 from ebnn_drake.faults import FAULT_PORT_SIZE, CameraFault, fault_present, tick_rng
 
 
@@ -18,6 +18,33 @@ def add_bars(image, camera_config, phase):
     out = image.copy()
     out[rows] = c.bar_gray
     return out
+
+
+def blur(image, camera_config):
+    """``image`` box-blurred with a ``blur_kernel_px`` square kernel (defocus, a dirty lens)."""
+    k = camera_config.blur_kernel_px
+    return cv2.blur(image, (k, k))
+
+
+def overexpose(image, camera_config):
+    """``image`` times ``overexposure_gain``, clipped at 255 (a saturated sensor)."""
+    return np.clip(image * camera_config.overexposure_gain, 0, 255).astype(np.uint8)
+
+
+def add_noise(image, camera_config, rng):
+    """``image`` plus Gaussian noise of std ``noise_std`` levels drawn from ``rng``, clipped."""
+    noisy = image + rng.normal(0.0, camera_config.noise_std, image.shape)
+    return np.clip(np.rint(noisy), 0, 255).astype(np.uint8)
+
+
+# The stateless faults: (image, config, this tick's rng) -> image. FROZEN needs the state.
+_TRANSFORMS = {
+    CameraFault.BARS: lambda image, c, rng: add_bars(image, c, rng.integers(c.bar_period_px)),
+    CameraFault.BLACKOUT: lambda image, c, rng: np.zeros_like(image),
+    CameraFault.BLUR: lambda image, c, rng: blur(image, c),
+    CameraFault.OVEREXPOSURE: lambda image, c, rng: overexpose(image, c),
+    CameraFault.NOISE: add_noise,
+}
 
 
 class CameraImage(LeafSystem):
@@ -38,11 +65,19 @@ class CameraImage(LeafSystem):
     output ``image`` is an abstract value holding a uint8 numpy array of shape
     (height_px, width_px, 3); treat it as read-only.
 
-    ``fault`` is [code, probability] (ebnn_drake.faults). CameraFault.BARS overlays gray rows
-    (period, thickness, gray from CameraConfig) at a phase drawn per tick; CameraFault.BLACKOUT
-    outputs zeros. Each is present on a 20 Hz tick with the given probability, drawn from
-    ``tick_rng(seed, stream, t)``, so re-evaluating within a tick gives the same image.
-    ``fault_present`` is 1.0 on the ticks where the fault was applied.
+    ``fault`` is [code, probability] (ebnn_drake.faults). Each fault is present on a 20 Hz
+    tick with the given probability, drawn from ``tick_rng(seed, stream, t)``, so
+    re-evaluating within a tick gives the same image; ``fault_present`` is 1.0 on the ticks
+    where the fault was applied. Severities are CameraConfig's:
+
+    - BARS: gray rows (period, thickness, gray) at a phase drawn per tick;
+    - BLACKOUT: zeros;
+    - FROZEN: the frame of the first tick of a run of consecutive FROZEN ticks, repeated
+      until the run ends (held in an abstract state by a 20 Hz unrestricted update, which
+      reads the frame only on a run's first tick);
+    - BLUR: a box blur of ``blur_kernel_px``;
+    - OVEREXPOSURE: pixel values times ``overexposure_gain``, clipped at 255;
+    - NOISE: Gaussian noise of std ``noise_std``, drawn per tick.
     """
 
     def __init__(self, camera_config=None, seed=0, stream=0):
@@ -52,6 +87,9 @@ class CameraImage(LeafSystem):
         self._seed, self._stream = int(seed), int(stream)
         self.DeclareAbstractInputPort("rgba", AbstractValue.Make(ImageRgba8U()))
         self.DeclareVectorInputPort("fault", FAULT_PORT_SIZE)
+        # The FROZEN frame while a run of FROZEN ticks lasts, else None.
+        self._frozen = self.DeclareAbstractState(AbstractValue.Make(None))
+        self.DeclarePeriodicUnrestrictedUpdateEvent(TICK_S, 0.0, self._hold_frame)
         self.DeclareAbstractOutputPort(
             "image", lambda: AbstractValue.Make(np.zeros(self._shape, np.uint8)), self._calc)
         self.DeclareVectorOutputPort(
@@ -65,13 +103,22 @@ class CameraImage(LeafSystem):
     def _calc(self, context, output):
         image = self.clean_image(self.get_input_port(0).Eval(context))
         code, present, rng = self._fault(context)
-        if present and code == CameraFault.BARS:
-            image = add_bars(image, self._config, rng.integers(self._config.bar_period_px))
-        elif present and code == CameraFault.BLACKOUT:
-            image = np.zeros_like(image)
+        if present and code == CameraFault.FROZEN:
+            frozen = context.get_abstract_state(self._frozen).get_value()
+            image = image if frozen is None else frozen
+        elif present and code in _TRANSFORMS:
+            image = _TRANSFORMS[code](image, self._config, rng)
         elif present:
             raise ValueError(f"{self.get_name()}: unknown camera fault code {code}")
         output.set_value(image)
+
+    def _hold_frame(self, context, state):
+        code, present, _ = self._fault(context)
+        frozen = state.get_mutable_abstract_state(self._frozen)
+        if not (present and code == CameraFault.FROZEN):
+            frozen.set_value(None)
+        elif frozen.get_value() is None:
+            frozen.set_value(self.clean_image(self.get_input_port(0).Eval(context)))
 
     def clean_image(self, rgba):
         """The (H, W, 3) uint8 array of an ImageRgba8U, resized if needed."""

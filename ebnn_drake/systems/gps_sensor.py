@@ -8,6 +8,7 @@ from ebnn_drake.dynamics import NUM_STATES
 from ebnn_drake.faults import FAULT_PORT_SIZE, GpsFault, fault_present, tick_rng
 
 _STREAM = 0  # tick_rng stream of the GPS (cameras use others).
+_DRIFT_STREAM = 1  # Draws the drift direction at the onset tick.
 
 
 def off_track_position(track, gps_config, u):
@@ -41,7 +42,11 @@ class GpsSensor(LeafSystem):
     - JUMP: the position is replaced by a uniform sample off the track (beyond either edge by
       ``jump_min_offset_m``..``jump_max_offset_m``, anywhere along the lap);
     - FREEZE: the output holds the last fix taken while no freeze was present;
-    - DROPOUT: the output is NaN (the consumer must cope).
+    - DROPOUT: the output is NaN (the consumer must cope);
+    - DRIFT: the position is offset by ``drift_rate_mps`` times the time since the window's
+      onset (the first tick the fault input had this code), in a direction drawn per onset;
+    - NOISE: white noise of std ``noise_position_std_m`` / ``noise_yaw_std_rad`` is added to
+      the position and yaw.
 
     All draws depend only on (seed, tick), so a port evaluated twice in a tick agrees with
     itself and runs are reproducible. ``gps`` is direct feedthrough of ``state`` (sampled by
@@ -60,7 +65,8 @@ class GpsSensor(LeafSystem):
             velocity, velocity, config.yaw_rate_noise_radps]) * float(noise)
         self._state_port = self.DeclareVectorInputPort("state", NUM_STATES)
         self._fault_port = self.DeclareVectorInputPort("fault", FAULT_PORT_SIZE)
-        self._held = self.DeclareDiscreteState(NUM_STATES)
+        # The last fix for FREEZE, then the onset time of a DRIFT window (NaN outside one).
+        self._held = self.DeclareDiscreteState(np.r_[np.zeros(NUM_STATES), np.nan])
         self.DeclarePeriodicDiscreteUpdateEvent(TICK_S, 0.0, self._hold_fix)
         self.DeclareVectorOutputPort("gps", NUM_STATES, self._calc_gps)
         self.DeclareVectorOutputPort("fault_present", 1, self._calc_fault_present)
@@ -77,12 +83,27 @@ class GpsSensor(LeafSystem):
             noisy[:2] = off_track_position(self._track, self._config, jump)
         elif present and code == GpsFault.DROPOUT:
             noisy[:] = np.nan
+        elif present and code == GpsFault.DRIFT:
+            noisy[:2] += self._drift(context)
+        elif present and code == GpsFault.NOISE:
+            c = self._config
+            noisy[:3] += np.array([c.noise_position_std_m, c.noise_position_std_m,
+                                   c.noise_yaw_std_rad]) * rng.standard_normal(3)
         return code, present, noisy
+
+    def _drift(self, context):
+        """The (x, y) drift bias now: zero at the window's onset, growing linearly."""
+        now = context.get_time()
+        onset = context.get_discrete_state(self._held).GetAtIndex(NUM_STATES)
+        onset = now if np.isnan(onset) else onset  # NaN: this is the window's first tick.
+        angle = 2 * np.pi * tick_rng(self._seed, _DRIFT_STREAM, onset).random()
+        return self._config.drift_rate_mps * (now - onset) * np.array(
+            [np.cos(angle), np.sin(angle)])
 
     def _calc_gps(self, context, output):
         code, present, measurement = self._measure(context)
         if present and code == GpsFault.FREEZE:
-            measurement = context.get_discrete_state(self._held).get_value()
+            measurement = context.get_discrete_state(self._held).get_value()[:NUM_STATES]
         output.SetFromVector(measurement)
 
     def _calc_fault_present(self, context, output):
@@ -90,5 +111,10 @@ class GpsSensor(LeafSystem):
 
     def _hold_fix(self, context, discrete_state):
         code, present, measurement = self._measure(context)
+        held = discrete_state.get_mutable_value(self._held)
         if not (present and code == GpsFault.FREEZE):
-            discrete_state.set_value(self._held, measurement)
+            held[:NUM_STATES] = measurement
+        if code != GpsFault.DRIFT:
+            held[NUM_STATES] = np.nan
+        elif np.isnan(held[NUM_STATES]):
+            held[NUM_STATES] = context.get_time()
