@@ -21,12 +21,18 @@ class GpsFault(IntEnum):
     JUMP = 1      # Position replaced by a uniform sample off the track (the paper's fault).
     FREEZE = 2    # The fix stops updating (stale position and velocity).
     DROPOUT = 3   # The receiver outputs NaN.
+    DRIFT = 4     # A position bias growing linearly from the window's onset.
+    NOISE = 5     # Large white noise on the position and yaw.
 
 
 class CameraFault(IntEnum):
     NONE = 0
     BARS = 1      # Rows of gray bars (periodic electromagnetic interference; the paper's).
     BLACKOUT = 2  # All-black frame.
+    FROZEN = 3    # The frame stops updating.
+    BLUR = 4      # Box-blurred frame.
+    OVEREXPOSURE = 5  # Pixel values multiplied by a gain, clipped at 255.
+    NOISE = 6     # Additive Gaussian pixel noise.
 
 
 FAULT_PORT_SIZE = 2  # [code, probability]
@@ -38,7 +44,7 @@ def tick_index(time_s):
 
 
 # The tick_rng stream of each system that draws per tick, so that no two draw alike.
-STREAMS = {"gps": 0, "left": 101, "right": 102, "action_perturbation": 200}
+STREAMS = {"gps": 0, "gps_drift": 1, "left": 101, "right": 102, "action_perturbation": 200}
 
 
 def tick_rng(seed, stream, time_s):
