@@ -421,7 +421,10 @@ def _run_on_ray(ray, pending, out, bar):
     waiting = {ref: key for key, ref in refs.items()}
     by_key = {t.key: t for t in pending}
     while waiting:
-        ready, _ = ray.wait(list(waiting), num_returns=1)
+        # A timeout, so that Ctrl-C (KeyboardInterrupt) stops the campaign within a second.
+        ready, _ = ray.wait(list(waiting), num_returns=1, timeout=1.0)
+        if not ready:
+            continue
         key = waiting.pop(ready[0])
         try:
             ray.get(ready[0])
