@@ -187,18 +187,14 @@ def test_the_shipped_specs_plan(tmp_path, monkeypatch):
     assert {c["group"] for c in paper.conditions} == {"paper"}
     order = paper.submission_order(paper.tasks.values())
     assert order[0].kind == "collect" and order[-1].set == "trained_s2"
-    # The ablations' baseline is the paper campaign's learners: named when missing.
+    # The ablations' baseline: the shipped training seeds 0, 1 and 2.
     monkeypatch.chdir(tmp_path)
-    with pytest.raises(ConfigError, match="trained_s1"):
-        plan(load_spec("ablations"), "out")
-    for seed in (1, 2):
-        for learner in ("gps", "left", "right"):
-            directory = tmp_path / f"runs/campaigns/paper/models/trained_s{seed}/{learner}"
-            directory.mkdir(parents=True)
-            (directory / "checkpoint.pt").touch()
     ablations = plan(load_spec("ablations"), "out")
     groups = {c["group"] for c in ablations.conditions}
     assert {"baseline", "gps_deep_ensemble", "cam_bounded_log_var"} <= groups
+    assert [n for n, g in ablations.group_of.items() if g == "baseline"] == [
+        "baseline_s0", "baseline_s1", "baseline_s2"]
+    assert ablations.sets["baseline_s2"]["gps"].parent.name == "cpu_s2"
     trains = [t for t in ablations.tasks.values() if t.kind == "train"]
     assert len(trains) == 6 * 3 + 4 * 2 + 3
     with pytest.raises(ConfigError, match="no campaign spec"):

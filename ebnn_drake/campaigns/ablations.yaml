@@ -1,14 +1,14 @@
 # The departures from the paper that the shipped learners use, each switched off in turn.
-#   ebnn-drake campaign --spec paper --out runs/campaigns/paper          # first: the baseline
 #   ebnn-drake campaign --spec ablations --out runs/campaigns/ablations
-# The baseline is the paper campaign's three training seeds. A GPS variant is trained with 3
+# The baseline is the paper campaign's three training seeds, shipped (cpu = seed 0; cpu_s1 and
+# cpu_s2 trained by `ebnn-drake campaign --spec paper`, see their provenance.json). A GPS variant is trained with 3
 # seeds and drives beside the shipped cameras; a camera variant (both cameras) with 1 seed
 # beside the shipped GPS net. Settings fixed before measuring: nothing here is tuned.
 name: ablations
 learner_sets:
   - {name: baseline_s0, group: baseline, models: shipped}
-  - {name: baseline_s1, group: baseline, models: runs/campaigns/paper/models/trained_s1}
-  - {name: baseline_s2, group: baseline, models: runs/campaigns/paper/models/trained_s2}
+  - {name: baseline_s1, group: baseline, models: shipped/cpu_s1}
+  - {name: baseline_s2, group: baseline, models: shipped/cpu_s2}
   # The paper's GPS input: the raw state vector, without the track-relative features.
   - {name: gps_raw_state, learners: [gps], models: shipped, seeds: [0, 1, 2],
      train: {gps_track_features: false}}
