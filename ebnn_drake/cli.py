@@ -20,11 +20,12 @@ def _drive(args):
         selector = SelectorConfig(strategy=args.selector).validate()
     except ValueError as e:
         raise ConfigError(str(e)) from None
-    if args.controller in (*LEARNERS, "ensemble") and args.models is None:
-        raise ConfigError(f"--controller {args.controller} needs --models DIR (the output of "
-                          "`ebnn-drake train --learner all --out DIR`)")
+    models = args.models
+    if args.controller in (*LEARNERS, "ensemble") and models is None:
+        from ebnn_drake.weights import shipped_models
+        models = shipped_models()
     summary = drive(config, args.controller, args.laps, args.scenario, args.out,
-                    models_dir=args.models, selector_config=selector, live=args.meshcat,
+                    models_dir=models, selector_config=selector, live=args.meshcat,
                     replay=not args.no_replay)
     keys = ("laps_completed", "crashed", "mean_speed_mps", "rms_lateral_error_m",
             "realtime_factor")
@@ -128,7 +129,8 @@ def make_parser():
     drive = commands.add_parser("drive", help="drive laps with a controller and write results")
     drive.add_argument("--controller", default="expert",
                        help="expert, gps, left, right or ensemble")
-    drive.add_argument("--models", help="trained learners (ebnn-drake train --out DIR)")
+    drive.add_argument("--models", help="trained learners (ebnn-drake train --out DIR; "
+                                        "default: the shipped ones)")
     drive.add_argument("--selector", default="min_variance",
                        help="ensemble rule: min_variance, inverse_variance or hysteresis")
     drive.add_argument("--laps", type=_positive_int, default=10)

@@ -66,3 +66,10 @@ def test_console_script_error_has_no_traceback(tmp_path):
          str(tmp_path)], check=False, capture_output=True, text=True)
     assert result.returncode == 2
     assert "Traceback" not in result.stderr and "unknown scenario" in result.stderr
+
+
+def test_a_learner_drives_with_the_shipped_weights_when_no_models_are_given(tmp_path):
+    assert main(["drive", "--controller", "gps", "--laps", "1", "--out", str(tmp_path),
+                 "--no-replay"]) == 0
+    summary = json.loads((tmp_path / "summary.json").read_text())
+    assert summary["controller"] == "gps" and summary["laps_completed"] == 1
