@@ -150,12 +150,13 @@ class Plan:
             self.members.setdefault(label, []).append(name)
 
     def submission_order(self, tasks):
-        """Collection first, then set after set (its trainings, then its drives), so that
-        finished drives come early and from every set in turn."""
-        order = list(self.sets)
-        rank = {"collect": 0, "train": 1, "drive": 2}
-        return sorted(tasks, key=lambda t: (t.kind != "collect",
-                                            order.index(t.set) if t.set else -1, rank[t.kind]))
+        """Collections, then trainings set after set, then drives grid after grid (set after
+        set within a grid), so that a grid's conditions complete across their sets early."""
+        sets, grids = list(self.sets), list(dict.fromkeys(c["grid"] for c in self.conditions))
+        kinds = ("collect", "train", "drive")
+        return sorted(tasks, key=lambda t: (
+            kinds.index(t.kind), grids.index(t.args["grid"]) if t.kind == "drive" else -1,
+            sets.index(t.set) if t.set else -1))
 
 
 def _models_dir(models):
@@ -377,10 +378,11 @@ def _from_dict(schema, data):
     return schema(**kwargs)
 
 
-def run_campaign(spec, out, address=None, workers=None, progress=True):
-    """Plans ``spec``, runs the tasks not done yet on Ray and writes the report; returns the
-    campaign dict (also in ``out/campaign.json``). Without ``address`` a local Ray with
-    ``workers`` CPUs (default: all) is started and shut down at the end."""
+def run_campaign(spec, out, address=None, workers=None, progress=True, run=True):
+    """Plans ``spec``, runs the tasks not done yet on Ray (unless ``run`` is False: the report
+    of what is done so far) and writes the report; returns the campaign dict (also in
+    ``out/campaign.json``). Without ``address`` a local Ray with ``workers`` CPUs (default:
+    all) is started and shut down at the end."""
     import ray
     from tqdm import tqdm
 
@@ -390,7 +392,7 @@ def run_campaign(spec, out, address=None, workers=None, progress=True):
     the_plan = plan(spec, out)  # Raises before anything starts.
     out.mkdir(parents=True, exist_ok=True)
     pending = the_plan.submission_order(
-        [t for t in the_plan.tasks.values() if not is_done(t, out)])
+        [t for t in the_plan.tasks.values() if run and not is_done(t, out)])
     started = time.perf_counter()
     errors = {}
     if pending:

@@ -97,7 +97,8 @@ def _study(out, results):
 
 def _campaign(args):
     from ebnn_drake.campaign import load_spec, run_campaign
-    campaign = run_campaign(load_spec(args.spec), args.out, args.address, args.workers)
+    campaign = run_campaign(load_spec(args.spec), args.out, args.address, args.workers,
+                            run=not args.report_only)
     print(json.dumps({"tasks": campaign["tasks"], "wall_time_s": campaign["wall_time_s"]}))
     print(f"wrote {args.out}/campaign.md and campaign.json")
     return 1 if campaign["errors"] else 0
@@ -196,6 +197,8 @@ def make_parser():
                                             "default: a local Ray started and stopped here")
     campaign.add_argument("--workers", type=_positive_int,
                           help="CPUs of the local Ray (default: all cores)")
+    campaign.add_argument("--report-only", action="store_true",
+                          help="write the report of the tasks done so far; run nothing")
     campaign.set_defaults(run=_campaign)
 
     bench = commands.add_parser("bench", help="print timing benchmarks as JSON")

@@ -187,6 +187,8 @@ def test_the_shipped_specs_plan(tmp_path, monkeypatch):
     assert {c["group"] for c in paper.conditions} == {"paper"}
     order = paper.submission_order(paper.tasks.values())
     assert order[0].kind == "collect" and order[-1].set == "trained_s2"
+    grids = [t.args["grid"] for t in order if t.kind == "drive"]
+    assert grids == sorted(grids, key=["paper", "alone_clean", "alone_corrupted"].index)
     # The ablations' baseline: the shipped training seeds 0, 1 and 2.
     monkeypatch.chdir(tmp_path)
     ablations = plan(load_spec("ablations"), "out")
