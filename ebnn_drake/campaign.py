@@ -21,6 +21,7 @@ themselves: on a multi-node cluster ``DIR`` must be on a file system that every 
 import dataclasses
 import math
 import os
+import signal
 import time
 import traceback
 from dataclasses import dataclass, field
@@ -401,16 +402,24 @@ def run_campaign(spec, out, address=None, workers=None, progress=True, run=True)
                  num_cpus=None if address else (workers or os.cpu_count()),
                  include_dashboard=False, log_to_driver=False, configure_logging=False,
                  runtime_env={"env_vars": {"EBNN_DRAKE_THREADS": "1"}})
+        # SIGTERM (a scheduler, `kill`; a background job ignores Ctrl-C) stops it like Ctrl-C:
+        # Ray is shut down and nothing is left running.
+        previous = signal.signal(signal.SIGTERM, _interrupt)
         try:
             errors = _run_on_ray(ray, pending, out, tqdm(total=len(the_plan.tasks),
                                  initial=len(the_plan.tasks) - len(pending), unit="task",
                                  desc=f"campaign {spec.name}", disable=not progress))
         finally:
             ray.shutdown()
+            signal.signal(signal.SIGTERM, previous)
     for task in the_plan.tasks.values():
         if task.key not in errors:
             errors.update(_read_error(task, out))
     return write_campaign(out, spec, the_plan, errors, time.perf_counter() - started)
+
+
+def _interrupt(signum, frame):
+    raise KeyboardInterrupt
 
 
 def _run_on_ray(ray, pending, out, bar):
