@@ -11,6 +11,7 @@ from pathlib import Path
 
 import cv2
 import numpy as np
+from pydrake.systems.analysis import Simulator
 
 from ebnn_drake.camera_scene import SIDES, build_camera_scene, render
 from ebnn_drake.config import load_config
@@ -47,10 +48,14 @@ def main():
     config = load_config(args.config)
     args.out.mkdir(parents=True, exist_ok=True)
     diagram = build_camera_scene(config)
-    context = diagram.CreateDefaultContext()
+    simulator = Simulator(diagram)
+    context = simulator.get_mutable_context()
     rows = []
     for pose_name, state in poses(OvalTrack(config.track)).items():
         for fault_name, fault in FAULTS.items():
+            # A still pose: the inputs fixed, the Simulator initialised (no time passes).
+            render(diagram, context, state, {side: fault for side in SIDES})
+            simulator.Initialize()
             images = render(diagram, context, state, {side: fault for side in SIDES})
             for side, image in images.items():
                 cv2.imwrite(str(args.out / f"{pose_name}_{side}_{fault_name}.png"),
