@@ -53,10 +53,12 @@ def test_missing_or_corrupt_checkpoint_is_exit_2(tmp_path, capsys):
     assert "corrupt" in capsys.readouterr().err
 
 
-def test_a_learner_without_models_is_exit_2(tmp_path, capsys):
-    assert main(["drive", "--controller", "left", "--out", str(tmp_path / "o")]) == 2
+def test_a_learner_from_a_missing_models_directory_is_exit_2(tmp_path, capsys):
+    missing = tmp_path / "no_models"
+    assert main(["drive", "--controller", "left", "--models", str(missing),
+                 "--out", str(tmp_path / "o")]) == 2
     err = capsys.readouterr().err.strip()
-    assert "--models" in err and len(err.splitlines()) == 1
+    assert str(missing) in err and len(err.splitlines()) == 1
 
 
 @pytest.mark.parametrize("controller", ["left", "ensemble"])
