@@ -13,7 +13,7 @@ import cv2
 import numpy as np
 from pydrake.systems.analysis import Simulator
 
-from ebnn_drake.camera_scene import SIDES, build_camera_scene, render
+from ebnn_drake.camera_scene import SIDES, build_camera_scene, pose, render
 from ebnn_drake.config import load_config
 from ebnn_drake.faults import CameraFault
 from ebnn_drake.track import OvalTrack
@@ -54,9 +54,9 @@ def main():
     for pose_name, state in poses(OvalTrack(config.track)).items():
         for fault_name, fault in FAULTS.items():
             # A still pose: the inputs fixed, the Simulator initialised (no time passes).
-            render(diagram, context, state, {side: fault for side in SIDES})
+            pose(diagram, context, state, {side: fault for side in SIDES})
             simulator.Initialize()
-            images = render(diagram, context, state, {side: fault for side in SIDES})
+            images = render(diagram, context)
             for side, image in images.items():
                 cv2.imwrite(str(args.out / f"{pose_name}_{side}_{fault_name}.png"),
                             cv2.cvtColor(image, cv2.COLOR_RGB2BGR))

@@ -28,12 +28,19 @@ def build_camera_scene(config=None, supersample=1):
     return builder.Build()
 
 
-def render(diagram, context, state, faults=None):
-    """{side: image} for the car at ``state`` with ``faults`` {side: [code, probability]}."""
+def pose(diagram, context, state, faults=None):
+    """Fixes the inputs: the car at ``state``, ``faults`` {side: [code, probability]}."""
     faults = faults or {}
     diagram.GetInputPort("state").FixValue(context, np.asarray(state, dtype=float))
     for side in SIDES:
         diagram.GetInputPort(f"{side}_fault").FixValue(context, faults.get(side, [0.0, 0.0]))
+
+
+def render(diagram, context, state=None, faults=None):
+    """{side: image} for the car at ``state`` with ``faults`` (see pose(); None: the inputs
+    as they are fixed)."""
+    if state is not None:
+        pose(diagram, context, state, faults)
     return {side: diagram.GetOutputPort(f"{side}_image").Eval(context) for side in SIDES}
 
 
