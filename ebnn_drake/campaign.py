@@ -236,12 +236,6 @@ def _add_learner_set(entry, out, the_plan):
         the_plan.add_set(entry, name, learners)
 
 
-def _dataset_complete(dataset):
-    manifest = read_json(Path(dataset.path) / "manifest.json")
-    return manifest is not None and len(manifest.get("shards", [])) >= math.ceil(
-        dataset.laps / dataset.laps_per_shard)
-
-
 def _add_grid(grid, out, the_plan):
     """Adds a grid's drive tasks and its conditions (one per group x controller x scenario x
     selector: the drives over the group's learner sets and the seeds, pooled in the report)."""
@@ -321,8 +315,10 @@ def _runs(grid, where):
 
 def is_done(task, out):
     if task.kind == "collect":
-        return _dataset_complete(DatasetSpec(path=task.args["path"], laps=task.args["laps"],
-                                             laps_per_shard=task.args["laps_per_shard"]))
+        args = task.args  # A DatasetSpec as a dict.
+        manifest = read_json(Path(args["path"]) / "manifest.json")
+        return manifest is not None and len(manifest.get("shards", [])) >= math.ceil(
+            args["laps"] / args["laps_per_shard"])
     if task.kind == "train":
         epochs = task.args["options"].get("epochs")
         metrics = read_json(Path(task.args["out"]) / "metrics.json")
