@@ -151,13 +151,14 @@ class Plan:
             self.members.setdefault(label, []).append(name)
 
     def submission_order(self, tasks):
-        """Collections, then trainings set after set, then drives grid after grid (set after
-        set within a grid), so that a grid's conditions complete across their sets early."""
+        """Collections first, then set after set: a set's trainings, then its drives grid
+        after grid. Tasks are handed to Ray in this order as CPUs free up, so the results of
+        one learner set (an ablation's variant, say) are complete before the next set starts."""
         sets, grids = list(self.sets), list(dict.fromkeys(c["grid"] for c in self.conditions))
         kinds = ("collect", "train", "drive")
         return sorted(tasks, key=lambda t: (
-            kinds.index(t.kind), grids.index(t.args["grid"]) if t.kind == "drive" else -1,
-            sets.index(t.set) if t.set else -1))
+            t.kind != "collect", sets.index(t.set) if t.set else -1, kinds.index(t.kind),
+            grids.index(t.args["grid"]) if t.kind == "drive" else -1))
 
 
 def _models_dir(models):
@@ -314,20 +315,24 @@ def _runs(grid, where):
 # --- Doing the tasks -----------------------------------------------------------------------
 
 def is_done(task, out):
-    if task.kind == "collect":
-        args = task.args  # A DatasetSpec as a dict.
-        manifest = read_json(Path(args["path"]) / "manifest.json")
-        return manifest is not None and len(manifest.get("shards", [])) >= math.ceil(
-            args["laps"] / args["laps_per_shard"])
-    if task.kind == "train":
-        epochs = task.args["options"].get("epochs")
-        metrics = read_json(Path(task.args["out"]) / "metrics.json")
-        return metrics is not None and metrics.get("epochs") == epochs
-    return (Path(out) / task.key / "result.json").exists()
+    """Whether ``task``'s results are complete (an unreadable record is not: the task runs
+    and says what is wrong with it)."""
+    if task.kind == "drive":
+        return (Path(out) / task.key / "result.json").exists()
+    args = task.args
+    try:
+        if task.kind == "collect":  # args: a DatasetSpec as a dict.
+            manifest = read_json(Path(args["path"]) / "manifest.json")
+            return manifest is not None and len(manifest.get("shards", [])) >= math.ceil(
+                args["laps"] / args["laps_per_shard"])
+        metrics = read_json(Path(args["out"]) / "metrics.json")
+        return metrics is not None and metrics.get("epochs") == args["options"].get("epochs")
+    except (ValueError, AttributeError, TypeError):
+        return False
 
 
-def execute(kind, args, *dependencies):
-    """Runs one task in this process (a Ray worker); ``dependencies`` only order it."""
+def execute(kind, args):
+    """Runs one task in this process (a Ray worker)."""
     if kind == "collect":
         from ebnn_drake.collect import collect
         collect(_from_dict(Config, args["config"]), args["laps"], args["path"],
@@ -419,24 +424,40 @@ def _interrupt(signum, frame):
 
 
 def _run_on_ray(ray, pending, out, bar):
+    """Runs ``pending`` (in submission order) with at most one task per CPU in flight; a task
+    starts once its dependencies have finished, and one whose dependency failed is recorded as
+    failed without running."""
     remote = ray.remote(num_cpus=1, max_retries=0)(execute)
-    refs, errors = {}, {}
-    for task in pending:
-        deps = [refs[k] for k in task.deps if k in refs]
-        _clear_error(task, out)
-        refs[task.key] = remote.remote(task.kind, task.args, *deps)
-    waiting = {ref: key for key, ref in refs.items()}
-    by_key = {t.key: t for t in pending}
-    while waiting:
+    capacity = max(1, int(ray.cluster_resources().get("CPU", 1)))
+    waiting, running, errors = list(pending), {}, {}
+    unfinished = {t.key for t in pending}
+    while waiting or running:
+        for task in list(waiting):
+            if len(running) >= capacity:
+                break
+            failed = [k for k in task.deps if k in errors]
+            if failed:
+                waiting.remove(task)
+                unfinished.discard(task.key)
+                errors[task.key] = _record_error(
+                    task, out, RuntimeError(f"not run: its dependency {failed[0]} failed"))
+                bar.update(1)
+            elif not unfinished.intersection(task.deps):
+                waiting.remove(task)
+                _clear_error(task, out)
+                running[remote.remote(task.kind, task.args)] = task
+        if not running:
+            continue
         # A timeout, so that Ctrl-C (KeyboardInterrupt) stops the campaign within a second.
-        ready, _ = ray.wait(list(waiting), num_returns=1, timeout=1.0)
+        ready, _ = ray.wait(list(running), num_returns=1, timeout=1.0)
         if not ready:
             continue
-        key = waiting.pop(ready[0])
+        task = running.pop(ready[0])
+        unfinished.discard(task.key)
         try:
             ray.get(ready[0])
-        except ray.exceptions.RayError as e:  # The task raised, its worker died, or a dependency.
-            errors[key] = _record_error(by_key[key], out, e)
+        except ray.exceptions.RayError as e:  # The task raised or its worker died.
+            errors[task.key] = _record_error(task, out, e)
         bar.update(1)
         bar.set_postfix(failed=len(errors))
     bar.close()

@@ -131,7 +131,14 @@ def free_port():
 
 
 def test_campaign_on_a_loopback_ray_cluster_by_address(tmp_path):
-    spec = write_spec(tmp_path, sets="\n  - {name: shipped, models: shipped}", drives="""
+    # A set whose dataset has a corrupt manifest: the collection fails, its training and drive
+    # are recorded as not run, and the shipped set's drive still runs.
+    (tmp_path / "data").mkdir()
+    (tmp_path / "data" / "manifest.json").write_text("{not json")
+    spec = write_spec(tmp_path, sets=f"""
+  - {{name: shipped, models: shipped}}
+  - {{name: broken, seeds: [0], profile: tiny, learners: [gps], models: shipped,
+     dataset: {{path: {tmp_path}/data, laps: 1}}}}""", drives="""
   - {name: one, scenarios: [clean], seeds: [3], laps: 1, replay: false}""")
     before = ray_processes()
     port = free_port()
@@ -148,8 +155,14 @@ def test_campaign_on_a_loopback_ray_cluster_by_address(tmp_path):
                     break
             time.sleep(0.5)
         assert main(["campaign", "--spec", str(spec), "--out", str(tmp_path / "out"),
-                     "--address", f"127.0.0.1:{port}"]) == 0
+                     "--address", f"127.0.0.1:{port}"]) == 1
         result = json.loads(next((tmp_path / "out").glob("drives/**/result.json")).read_text())
+        errors = json.loads((tmp_path / "out" / "campaign.json").read_text())["errors"]
+        assert sorted(e["task"] for e in errors) == [
+            f"collect {tmp_path}/data", "drives/one/broken_s0/ensemble_clean_min_variance_s3",
+            "models/broken_s0/gps"]
+        assert "dependency" in next(e for e in errors if e["task"] == "models/broken_s0/gps")[
+            "error"]
         assert result["seed"] == 3 and result["laps_completed"] == 1
         assert head.poll() is None, "the campaign must not stop a cluster it did not start"
     finally:
@@ -187,8 +200,15 @@ def test_the_shipped_specs_plan(tmp_path, monkeypatch):
     assert {c["group"] for c in paper.conditions} == {"paper"}
     order = paper.submission_order(paper.tasks.values())
     assert order[0].kind == "collect" and order[-1].set == "trained_s2"
-    grids = [t.args["grid"] for t in order if t.kind == "drive"]
-    assert grids == sorted(grids, key=["paper", "alone_clean", "alone_corrupted"].index)
+    # Set after set (trainings, then drives grid after grid), so each set completes early.
+    sets = [t.set for t in order[1:]]
+    assert sets == sorted(sets, key=list(paper.sets).index)
+    for name in paper.sets:
+        mine = [t for t in order if t.set == name]
+        kinds = [t.kind for t in mine]
+        assert kinds == sorted(kinds, key=["train", "drive"].index)
+        grids = [t.args["grid"] for t in mine if t.kind == "drive"]
+        assert grids == sorted(grids, key=["paper", "alone_clean", "alone_corrupted"].index)
     # The ablations' baseline: the shipped training seeds 0, 1 and 2.
     monkeypatch.chdir(tmp_path)
     ablations = plan(load_spec("ablations"), "out")

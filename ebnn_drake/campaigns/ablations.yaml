@@ -42,7 +42,8 @@ learner_sets:
     dataset: {path: runs/datasets/expert100_no_recovery, laps: 100, recovery_std: 0.0,
               random_start: true}
 drives:
-  - {name: paper, controllers: [ensemble], scenarios: [paper], seeds: [0, 1]}
+  # One drive seed per trained set: the spread that matters here is over training seeds.
+  - {name: paper, controllers: [ensemble], scenarios: [paper], seeds: [0]}
   - name: gps_after_4
     learner_sets: [baseline, gps_raw_state, gps_learned_p, gps_fixed_p005, gps_fixed_p01,
                    gps_bounded_log_var, gps_deep_ensemble, no_recovery_data]
