@@ -38,15 +38,18 @@ def main():
     parser.add_argument("--out", default="runs/ensemble_drive")
     args = parser.parse_args()
     config = load_config(args.config)
-    models = load_models(args.models or shipped_models(), LEARNERS)
+    models_dir = args.models or shipped_models()
+    models = load_models(models_dir, LEARNERS)
+    selector_config = SelectorConfig(strategy=args.selector).validate()
 
     set_threads(INFERENCE_THREADS)  # Torch threads for the inference in the loop.
     torch.manual_seed(config.seed)  # The dropout masks: a seeded run repeats.
 
     builder = DiagramBuilder()
     world = b.add_world(builder, config, args.scenario)   # plant, geometry, sensors, faults
-    policies, selector = b.add_ensemble(builder, world, models,   # a policy per sensor
-                                        SelectorConfig(strategy=args.selector).validate())
+    policies, selector = b.add_ensemble(  # a policy per sensor; the fail-safe's thresholds
+        builder, world, models, selector_config,
+        calibrated=b.calibrated_thresholds(models_dir, selector_config))
     b.connect_controller(builder, world, selector.GetOutputPort("control"))
     # 20 Hz logs of the selection and every policy; their image sink keeps the cameras rendering.
     logs = b.add_logs(builder, world, {"control": selector.GetOutputPort("control"),

@@ -85,14 +85,15 @@ def run_ensemble_benchmark(config, models_dir, quick=False, n_mc=10):
         state = track.start_state(config.target_speed_mps, s)
         observations.append({"gps": state, **{k: v.copy() for k, v in
                                               render(diagram, context, state).items()}})
-    selector, memory, tick = SelectorConfig(), INITIAL_MEMORY, [0]
+    selector, memory, tick = SelectorConfig(fail_safe="off"), INITIAL_MEMORY, [0]
+    thresholds = selector.thresholds(LEARNERS)
 
     def one_tick():
         obs = observations[tick[0] % len(observations)]
         tick[0] += 1
         out = [policies[n].predict(obs[n]) for n in LEARNERS]
         select(np.array([o["control"] for o in out]), np.array([o["variance"] for o in out]), memory,
-               selector)
+               selector, thresholds)
 
     latency = timings_ms(one_tick, 50 if quick else 300)
     flops = sum(conv_linear_flops(policies[n].model, np.shape(observations[0][n])) * n_mc

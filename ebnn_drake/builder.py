@@ -21,7 +21,8 @@ from pydrake.systems.primitives import LogVectorOutput
 
 from ebnn_drake.config import LEARNERS, TICK_S, ConfigError
 from ebnn_drake.faults import SENSORS, load_scenario
-from ebnn_drake.learning.checkpoint import load_models
+from ebnn_drake.learning.calibration import fail_safe_thresholds
+from ebnn_drake.learning.checkpoint import learner_directories, load_models
 from ebnn_drake.learning.inference import DEFAULT_N_MC, INFERENCE_THREADS, set_threads
 from ebnn_drake.systems.bnn_policy import OUTPUTS, BnnPolicy
 from ebnn_drake.systems.camera_sensor import CAMERA_SIDES, CameraSensor
@@ -29,7 +30,7 @@ from ebnn_drake.systems.fault_schedule import FaultSchedule
 from ebnn_drake.systems.gps_sensor import GpsSensor
 from ebnn_drake.systems.image_log_sink import ImageLogSink
 from ebnn_drake.systems.lap_monitor import LapMonitor
-from ebnn_drake.systems.min_variance_selector import MinVarianceSelector
+from ebnn_drake.systems.min_variance_selector import MinVarianceSelector, SelectorConfig
 from ebnn_drake.systems.mpc_ddp_expert import MpcDdpExpert
 from ebnn_drake.systems.vehicle_geometry import VehicleGeometry
 from ebnn_drake.systems.vehicle_plant import VehiclePlant
@@ -140,18 +141,18 @@ class Logs:
 
 
 def add_logs(builder, world, controls, keep_images=False, on_images=None):
-    """20 Hz logs of the state, GPS, faults, progress and `controls` (dict name -> held output
-    port of a controller; usually {"control": the port driving the plant}), plus the
-    ImageLogSink that keeps both cameras rendering every tick."""
+    """20 Hz logs of the state, GPS, faults (scheduled, present, deviation), progress and
+    `controls` (dict name -> held output port of a controller; usually {"control": the port
+    driving the plant}), plus the ImageLogSink that keeps both cameras rendering every tick."""
     ports = {
         "state": world.plant.GetOutputPort("state"),
         "gps": world.gps.GetOutputPort("gps"),
         **controls,
         "progress": world.lap_monitor.GetOutputPort("progress"),
         "frenet": world.lap_monitor.GetOutputPort("frenet"),
-        "gps_fault_present": world.gps.GetOutputPort("fault_present"),
-        **{f"{side}_fault_present": camera.GetOutputPort("fault_present")
-           for side, camera in world.cameras.items()},
+        **{f"{name}_{output}": sensor.GetOutputPort(output)
+           for name, sensor in {"gps": world.gps, **world.cameras}.items()
+           for output in ("fault_present", "fault_deviation")},
         **{f"{sensor}_fault": world.faults.GetOutputPort(f"{sensor}_fault")
            for sensor in SENSORS},
     }
@@ -176,18 +177,29 @@ def add_policy(builder, world, learner, model, n_mc=DEFAULT_N_MC):
     return policy
 
 
-def add_ensemble(builder, world, models, selector_config=None, n_mc=DEFAULT_N_MC):
+def add_ensemble(builder, world, models, selector_config=None, n_mc=DEFAULT_N_MC,
+                 calibrated=None):
     """One BnnPolicy per learner in `models` (dict learner -> model) feeding a
-    MinVarianceSelector; returns (policies dict, selector)."""
+    MinVarianceSelector (with the learners' `calibrated` fail-safe thresholds, dict learner
+    -> variance); returns (policies dict, selector)."""
     policies = {learner: add_policy(builder, world, learner, model, n_mc)
                 for learner, model in models.items()}
     selector = builder.AddNamedSystem(
-        "selector", MinVarianceSelector(list(policies), selector_config))
+        "selector", MinVarianceSelector(list(policies), selector_config, calibrated))
     for learner, policy in policies.items():
         for name in ("control", "variance"):
             builder.Connect(policy.GetOutputPort(name),
                             selector.GetInputPort(f"{learner}_{name}"))
     return policies, selector
+
+
+def calibrated_thresholds(models_dir, selector_config):
+    """The fail-safe thresholds {learner: variance} stored with the learners of ``models_dir``
+    (see load_models) that ``selector_config`` ranks by; None unless it asks for them."""
+    if selector_config.fail_safe != "calibrated":
+        return None
+    return fail_safe_thresholds(learner_directories(models_dir, LEARNERS),
+                                selector_config.rank_by)
 
 
 def policy_logs(policies):
@@ -213,7 +225,9 @@ def add_controller(builder, world, controller, models_dir=None, selector_config=
         torch.manual_seed(world.config.seed)  # The dropout masks: a seeded run repeats.
         models = load_models(models_dir, LEARNERS if controller == "ensemble" else [controller])
         if controller == "ensemble":
-            policies, system = add_ensemble(builder, world, models, selector_config, n_mc)
+            selector_config = selector_config or SelectorConfig()
+            policies, system = add_ensemble(builder, world, models, selector_config, n_mc,
+                                            calibrated_thresholds(models_dir, selector_config))
             logged = {"control": system.GetOutputPort("control"),
                       "selected": system.GetOutputPort("selected")}
         else:

@@ -5,16 +5,22 @@ row, whose control was never computed, left out):
 
 - the learners' scores per tick: the variance the selector ranks by (``SelectorConfig.
   rank_by``), and the same part of its epistemic and aleatoric variance, beside which fault
-  is present on the learner's own sensor (``detection_ticks``);
+  materially changes the reading of the learner's own sensor (``detection_ticks``);
 - ``windows``: each fault window (a run of ticks whose scheduled fault code is non-zero) on a
-  learner's sensor, whether that learner was driving on the tick before the onset, and if so
-  the latency: ticks from the onset to the first tick it no longer drives (None: it drove to
-  the window's end);
-- ``corrupted``: per learner and fault type, ticks with the fault present, and how many of
-  them the learner drove;
+  learner's sensor, from its first material tick (the onset): whether that learner was
+  driving on the tick before, and if so the latency: ticks from the onset to the first tick
+  it no longer drives (None: it drove to the window's end);
+- ``corrupted``: per learner and fault type, the material ticks and how many of them the
+  learner drove (and the faulted ticks that were not material);
+
+A fault is *material* on a tick when the sensor's ``fault_deviation`` exceeds
+MATERIAL_DEVIATION (docs/design.md §7): a fix frozen a tick ago, or a drift still inside the
+GPS noise, changes nothing a detector could see, and is counted neither as a fault nor as
+clean. Logs from before ``fault_deviation`` count every faulted tick as material.
 - ``clean_ticks`` and ``clean_switches``: ticks with no fault scheduled on any sensor, and the
   selection changes between two such ticks in a row (false switches);
-- the summary's laps, crash, lateral error and, for the ensemble, Table I usage.
+- the summary's laps, crash, lateral error and, for the ensemble, Table I usage, the ticks
+  in the fail-safe stop and whether (and how long after the first fault) the car stood still.
 
 Across drives the statistics are weighted by drive: a bootstrap resample is a weight vector
 (how often each drive was drawn), so one function per metric serves the estimate (all weights
@@ -34,14 +40,31 @@ from ebnn_drake.systems.min_variance_selector import ranking
 SCORES = ("variance", "epistemic", "aleatoric")
 
 
+# The fault_deviation beyond which a fault materially changes a reading: GPS, 4 standard
+# deviations of the healthy receiver's noise (in position or yaw); a camera, a mean change of
+# 2 gray levels (of 255) over the frame. Fixed before any method was compared.
+MATERIAL_DEVIATION = {"gps": 4.0, "left": 2.0, "right": 2.0}
+IMMATERIAL = -1  # detection_ticks' code of a faulted tick that is not material.
+
+
+def fault_codes(arrays, sensor, n):
+    """(ticks,) per tick: the fault code where a fault materially changes ``sensor``'s
+    reading, IMMATERIAL where one is present but not material, 0 where none is present."""
+    present = arrays[f"{sensor}_fault_present"][:n, 0] > 0
+    deviation = arrays.get(f"{sensor}_fault_deviation")
+    material = present if deviation is None else present & (
+        deviation[:n, 0] > MATERIAL_DEVIATION[sensor])
+    codes = arrays[f"{sensor}_fault"][:n, 0].astype(int)
+    return np.where(material, codes, np.where(present, IMMATERIAL, 0))
+
+
 def detection_ticks(arrays, rank_by):
-    """{learner: {"fault": (ticks,) code present on its sensor (0: none), score: (ticks,)}}.
-    A non-finite score (NaN input) counts as the largest: the selector never picks it."""
+    """{learner: {"fault": (ticks,) fault_codes of its sensor, score: (ticks,)}}. A
+    non-finite score (NaN input) counts as the largest: the selector never picks it."""
     n = len(arrays["time"]) - 1
     ticks = {}
     for learner in logged_learners(arrays):
-        present = arrays[f"{learner}_fault_present"][:n, 0] > 0
-        entry = {"fault": np.where(present, arrays[f"{learner}_fault"][:n, 0], 0).astype(int)}
+        entry = {"fault": fault_codes(arrays, learner, n)}
         for score in SCORES:
             values = ranking(arrays[f"{learner}_{score}"][:n], rank_by)
             entry[score] = np.nan_to_num(values, nan=np.finfo(float).max)
@@ -66,42 +89,53 @@ def drive_metrics(arrays, summary, selector):
     clean = np.all([codes == 0 for codes in scheduled.values()], axis=0)
     # Only the lap blocks the drive reached (a crash or a short drive ends early).
     reached = {"usage": {"blocks": [b for b in summary["usage"]["blocks"] if b["ticks"]]}}
+    faulted = np.flatnonzero(~clean)
+    stopped_at = summary.get("stopped_at_s")
     result.update(
         table_i=usage_table([reached]),
         fail_safe_ticks=int(np.count_nonzero(selected < 0)),
+        stopped_safely=bool(summary.get("stopped_safely", False)),
+        # From the first tick with a fault scheduled to the car standing in the fail-safe.
+        stop_after_onset_s=None if stopped_at is None or not faulted.size
+        else float(stopped_at - arrays["time"][faulted[0]]),
         clean_ticks=int(clean.sum()),
         clean_switches=int(np.count_nonzero(clean[1:] & clean[:-1]
                                             & (selected[1:] != selected[:-1]))),
         corrupted=_corrupted(arrays, selected, learners, n),
-        windows=[w for i, learner in enumerate(learners)
-                 for w in _windows(learner, i, scheduled[learner], selected)])
+        windows=[w for i, learner in enumerate(learners) for w in _windows(
+            learner, i, scheduled[learner], fault_codes(arrays, learner, n) > 0, selected)])
     return result
 
 
 def _corrupted(arrays, selected, learners, n):
     table = {}
     for index, learner in enumerate(learners):
-        present = arrays[f"{learner}_fault_present"][:n, 0] > 0
-        codes = arrays[f"{learner}_fault"][:n, 0]
-        for code in np.unique(codes[present]):
-            ticks = present & (codes == code)
+        codes = fault_codes(arrays, learner, n)
+        scheduled = arrays[f"{learner}_fault"][:n, 0].astype(int)
+        for code in np.unique(scheduled[codes != 0]):
+            ticks = codes == code
             table.setdefault(learner, {})[fault_name(learner, code)] = {
-                "faulted": int(ticks.sum()), "driven": int((ticks & (selected == index)).sum())}
+                "faulted": int(ticks.sum()), "driven": int((ticks & (selected == index)).sum()),
+                "immaterial": int(((codes == IMMATERIAL) & (scheduled == code)).sum())}
     return table
 
 
-def _windows(learner, index, codes, selected):
+def _windows(learner, index, codes, material, selected):
     active = codes != 0
-    onsets = np.flatnonzero(active & ~np.concatenate([[False], active[:-1]]))
-    for onset in onsets:
-        end = onset + (np.argmin(active[onset:]) if not active[onset:].all()
-                       else len(active) - onset)
+    starts = np.flatnonzero(active & ~np.concatenate([[False], active[:-1]]))
+    for start in starts:
+        end = start + (np.argmin(active[start:]) if not active[start:].all()
+                       else len(active) - start)
+        hits = np.flatnonzero(material[start:end])
+        if not hits.size:
+            continue  # The fault never changed the reading materially.
+        onset = start + hits[0]
         driving = onset > 0 and selected[onset - 1] == index
         latency = None
         if driving:
             left = np.flatnonzero(selected[onset:end] != index)
             latency = int(left[0]) if left.size else None
-        yield {"learner": learner, "fault": fault_name(learner, codes[onset]),
+        yield {"learner": learner, "fault": fault_name(learner, codes[start]),
                "onset_tick": int(onset), "ticks": int(end - onset),
                "driving_at_onset": bool(driving), "latency_ticks": latency}
 

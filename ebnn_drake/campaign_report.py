@@ -102,6 +102,9 @@ def _condition(out, condition, spec):
         row["false_switches_per_min"] = ci(pooled_ratio(
             column("clean_switches"), column("clean_ticks"), SWITCHES_PER_MINUTE))
         row["fail_safe_pct"] = ci(pooled_ratio(column("fail_safe_ticks"), column("ticks"), 100))
+        stops = [d["stop_after_onset_s"] for d in drives if d.get("stopped_safely")]
+        row["stopped_safely"] = len(stops)
+        row["stop_after_onset_s_max"] = max(stops, default=None)
         blocks = list(dict.fromkeys(b for d in drives for b in d["table_i"]))
         row["table_i"] = {b: {n: ci(weighted_mean([d["table_i"].get(b, {}).get(n, np.nan)
                                                    for d in drives]))
@@ -114,7 +117,7 @@ def _detection(drives, ticks, ci):
     each fault type present on its own sensor in these drives."""
     rows = []
     pairs = sorted({(learner, code) for t in ticks for learner, e in t.items()
-                    for code in np.unique(e["fault"]) if code})
+                    for code in np.unique(e["fault"]) if code > 0})
     for learner, code in pairs:
         fault = fault_name(learner, code)
         kept = [(i, t[learner]) for i, t in enumerate(ticks) if learner in t]
@@ -150,6 +153,13 @@ def _detection(drives, ticks, ci):
 
 # --- campaign.md ------------------------------------------------------------------------------
 
+def _stops(condition):
+    if "stopped_safely" not in condition:
+        return "–"
+    slowest = condition["stop_after_onset_s_max"]
+    return f"{condition['stopped_safely']}" + ("" if slowest is None else f" ({slowest:.2f})")
+
+
 def _ci(e, digits=2, scale=1.0):
     if not e or e["mean"] is None:
         return "–"
@@ -182,18 +192,19 @@ def _write_markdown(out, campaign, conditions):
                 f"{m['val_rmse_steer']:.3f} | {m['variance_ratio']:.1f} |")
     add("\n## Drives\n")
     add("| grid | learner sets | controller | scenario | selector | drives | crashes | crash rate "
-        "| laps completed | RMS lateral m | false switches / min | fail-safe % |")
-    add("|---|---|---|---|---|---|---|---|---|---|---|---|")
+        "| laps completed | RMS lateral m | false switches / min | fail-safe % | stopped "
+        "(slowest, s after the first fault) |")
+    add("|---|---|---|---|---|---|---|---|---|---|---|---|---|")
     for c in conditions:
         if not c["drives"]:
             add(f"| {c['grid']} | {c['group']} | {c['controller']} | {c['scenario']} | "
-                f"{c['selector']} | 0/{c['planned']} | | | | | | |")
+                f"{c['selector']} | 0/{c['planned']} | | | | | | | |")
             continue
         add(f"| {c['grid']} | {c['group']} | {c['controller']} | {c['scenario']} | "
             f"{c['selector']} | {c['drives']}/{c['planned']} | {c['crashes']} | {_ci(c['crash_rate'])} | "
             f"{_ci(c['laps_completed'], 1)} of {c['laps_target']} | "
             f"{_ci(c['rms_lateral_error_m'], 3)} | {_ci(c.get('false_switches_per_min'), 1)} | "
-            f"{_ci(c.get('fail_safe_pct'), 1)} |")
+            f"{_ci(c.get('fail_safe_pct'), 1)} | {_stops(c)} |")
     add("\nCrash laps (alone drives, lap in which the car left the track): " + "; ".join(
         f"{c['group']} {c['controller']} on {c['scenario']}: {c['crash_laps']}"
         for c in conditions
@@ -201,10 +212,12 @@ def _write_markdown(out, campaign, conditions):
     add("## Fault detection\n")
     add("AUROC of each learner's score (the selector's ranking variance, and its epistemic and "
         "aleatoric parts) as a detector of its own sensor's fault on a tick (positives: the "
-        "fault present; negatives: no fault on that sensor). Latency: ticks from a window's "
-        "onset until the selector stops using the faulted learner, over the windows it was "
-        "driving at the onset (∞: it drove to the window's end). Time on corrupted: % of the "
-        "learner's faulted ticks on which it drove.\n")
+        "fault present and material, i.e. changing the reading beyond "
+        "campaign_metrics.MATERIAL_DEVIATION; negatives: no fault on that sensor; faulted "
+        "ticks that are not material are left out). Latency: ticks from a window's first "
+        "material tick until the selector stops using the faulted learner, over the windows "
+        "it was driving then (∞: it drove to the window's end). Time on corrupted: % of the "
+        "learner's material faulted ticks on which it drove.\n")
     add("| grid | learner sets | controller | learner | fault | AUROC variance | AUROC epistemic "
         "| AUROC aleatoric | latency ticks (median) | windows driving / all | time on "
         "corrupted % |")

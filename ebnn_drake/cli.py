@@ -17,7 +17,7 @@ def _drive(args):
 
     config = load_config(args.config)
     try:
-        selector = SelectorConfig(strategy=args.selector).validate()
+        selector = SelectorConfig(strategy=args.selector, fail_safe=args.fail_safe).validate()
     except ValueError as e:
         raise ConfigError(str(e)) from None
     models = args.models
@@ -65,7 +65,16 @@ def _train(args):
         print(json.dumps({"learner": learner, "val_rmse": metrics["val_rmse"],
                           "variance_ratio": ratio, "epochs": metrics["epochs"],
                           "wall_time_s": round(metrics["wall_time_s"], 1)}))
-        print(f"wrote {out}/checkpoint.pt, metrics.json, loss.png")
+        print(f"wrote {out}/checkpoint.pt, metrics.json, calibration.json, loss.png")
+    return 0
+
+
+def _calibrate(args):
+    from ebnn_drake.learning.calibration import calibrate
+    learners = LEARNERS if args.learner == "all" else (args.learner,)
+    records = calibrate(args.models, args.data, learners)
+    print(json.dumps({n: r["fail_safe_variance"] for n, r in records.items()}))
+    print(f"wrote calibration.json for {', '.join(records)} in {args.models}")
     return 0
 
 
@@ -134,6 +143,9 @@ def make_parser():
                                         "default: the shipped ones)")
     drive.add_argument("--selector", default="min_variance",
                        help="ensemble rule: min_variance, inverse_variance or hysteresis")
+    drive.add_argument("--fail-safe", default="calibrated",
+                       help="ensemble stop when no learner is below its threshold: calibrated "
+                            "(the learners' calibration.json) or off")
     drive.add_argument("--laps", type=_positive_int, default=10)
     drive.add_argument("--scenario", default="clean",
                        help="a built-in scenario name (clean, paper, gps_after_4, ...) or a YAML")
@@ -170,6 +182,13 @@ def make_parser():
                        help="default per learner: gps 150, left 15, right 15")
     train.add_argument("--seed", type=int, default=0)
     train.set_defaults(run=_train)
+
+    calibrate = commands.add_parser(
+        "calibrate", help="fail-safe thresholds of trained learners from held-out clean laps")
+    calibrate.add_argument("--models", required=True, help="directory with <learner>/checkpoint.pt")
+    calibrate.add_argument("--data", required=True, help="the dataset they were trained on")
+    calibrate.add_argument("--learner", choices=(*LEARNERS, "all"), default="all")
+    calibrate.set_defaults(run=_calibrate)
 
     reproduce = commands.add_parser(
         "reproduce", help="the paper's study from nothing: collect, train, 4 experiments, report")

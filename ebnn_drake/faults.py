@@ -159,15 +159,43 @@ BUILTIN_SCENARIOS = {
 }
 
 
+# A fault stretch (the fault_matrix campaign): a clean lap's worth of driving, faults on
+# the named sensors over [STRETCH_S), then clean driving to the end of STRETCH_LAPS laps.
+STRETCH_PREFIX = "stretch:"
+STRETCH_S = (15.0, 25.0)
+STRETCH_LAPS = 3
+
+
+def stretch_scenario(spec):
+    """The Scenario of a name ``stretch:<sensor>=<fault>[,<sensor>=<fault>...][@<p>]``, e.g.
+    ``stretch:gps=freeze,left=bars@0.7`` (p = 1 if not given)."""
+    body, _, probability = spec[len(STRETCH_PREFIX):].partition("@")
+    try:
+        pairs = [item.split("=") for item in body.split(",")]
+        windows = [FaultWindow(sensor, fault, *STRETCH_S, "seconds",
+                               float(probability) if probability else 1.0)
+                   for sensor, fault in pairs]
+    except ValueError:
+        raise ScenarioError(f"bad stretch scenario {spec!r}: write stretch:<sensor>=<fault>"
+                            "[,<sensor>=<fault>...][@<probability>], e.g. "
+                            "stretch:gps=freeze,left=bars@0.7") from None
+    name = "_".join(["stretch", *(f"{w.sensor}-{w.fault}" for w in windows),
+                     f"p{windows[0].probability:g}"])  # A file name, for the results.
+    return Scenario(name, STRETCH_LAPS, windows).validate()
+
+
 def load_scenario(name_or_path):
-    """A built-in scenario by name, or a Scenario from a YAML file."""
+    """A built-in scenario by name, a fault stretch (stretch_scenario), or a Scenario from a
+    YAML file."""
     if name_or_path in BUILTIN_SCENARIOS:
         return copy.deepcopy(BUILTIN_SCENARIOS[name_or_path])
+    if name_or_path.startswith(STRETCH_PREFIX):
+        return stretch_scenario(name_or_path)
     path = Path(name_or_path)
     if path.suffix not in (".yaml", ".yml") or not path.is_file():
         raise ScenarioError(
-            f"unknown scenario {name_or_path!r}: use one of {sorted(BUILTIN_SCENARIOS)} "
-            "or the path of a scenario YAML file")
+            f"unknown scenario {name_or_path!r}: use one of {sorted(BUILTIN_SCENARIOS)}, "
+            f"{STRETCH_PREFIX}<sensor>=<fault>[,...][@<p>] or the path of a scenario YAML file")
     try:
         scenario = yaml_load_typed(schema=Scenario, filename=str(path))
     except YAML_ERRORS as e:

@@ -12,7 +12,7 @@ from ebnn_drake.config import LEARNERS, TICK_S
 from ebnn_drake.files import write_json
 from ebnn_drake.plots import plot_trajectory, plot_trajectory_by_learner, plot_variances, rgba_of
 from ebnn_drake.simulation import tick_logs
-from ebnn_drake.systems.min_variance_selector import drivers
+from ebnn_drake.systems.min_variance_selector import FAIL_SAFE, drivers
 from ebnn_drake.track import lap_numbers, unwrap_progress
 
 
@@ -78,6 +78,21 @@ def learner_usage(arrays, world, names):
             "switches": int(np.count_nonzero(np.diff(selected)))}
 
 
+STOPPED_MPS = 0.1  # Below this speed the car counts as standing still.
+
+
+def fail_safe_record(arrays):
+    """From an ensemble run's log: ticks in the fail-safe stop, when it first engaged, and
+    whether (and when first) the car stood still in it, on the track (leaving the track
+    ends a run)."""
+    engaged = arrays["selected"][:-1, 0] == FAIL_SAFE
+    time = arrays["time"][:-1]
+    stopped = engaged & (np.hypot(*arrays["state"][:-1, 4:6].T) < STOPPED_MPS)
+    first = lambda mask: float(time[mask][0]) if mask.any() else None
+    return {"fail_safe_ticks": int(engaged.sum()), "fail_safe_engaged_s": first(engaged),
+            "stopped_safely": bool(stopped.any()), "stopped_at_s": first(stopped)}
+
+
 def write_results(out_dir, arrays, summary, world, meshcat=None):
     """Writes log.npz, trajectory.png, (with meshcat) replay.html and, last, summary.json: a
     directory with a summary.json is a finished run (ebnn-drake reproduce resumes on that)."""
@@ -131,6 +146,7 @@ def finish(out_dir, logs, simulator, outcome, world, controller, laps, wall_s, t
     summary = summarize(arrays, world, outcome, controller, wall_s, timed_s)
     summary.update(laps_target=laps, **extra)
     if "selected" in arrays:
-        summary.update(learner_usage(arrays, world, logged_learners(arrays)))
+        summary.update(learner_usage(arrays, world, logged_learners(arrays)),
+                       **fail_safe_record(arrays))
     write_results(out_dir, arrays, summary, world, meshcat)
     return summary

@@ -1,10 +1,14 @@
 """What several test files share: a small oval and untrained tiny learners on disk."""
 
+import numpy as np
 import pytest
 import torch
 
 from ebnn_drake.config import LEARNERS, Config, TrackConfig
+from ebnn_drake.files import write_json
+from ebnn_drake.learning.calibration import CALIBRATION, calibration
 from ebnn_drake.learning.checkpoint import save_checkpoint
+from ebnn_drake.learning.inference import mc_predict_batch
 from ebnn_drake.learning.models import build_model, model_spec
 
 # A 43 m lap (two 6 m straights, 5 m turns, 3 m wide): closed-loop tests stay short.
@@ -18,10 +22,17 @@ def small():
 
 
 def save_tiny_learner(path, learner, seed=0):
-    """An untrained tiny-profile learner's checkpoint at ``path``, recorded for ``learner``."""
+    """An untrained tiny-profile learner's checkpoint at ``path``, recorded for ``learner``,
+    with a fail-safe calibration from its variance on random inputs (it has no data)."""
     torch.manual_seed(seed)
     spec = model_spec(learner, "tiny")
-    save_checkpoint(path, build_model(spec), spec, learner, epoch=0)
+    model = build_model(spec)
+    save_checkpoint(path, model, spec, learner, epoch=0)
+    rng = np.random.default_rng(seed)
+    inputs = (rng.normal(size=(64, 7)).astype(np.float32) if learner == "gps"
+              else rng.integers(0, 256, (64, *spec["image_shape"]), dtype=np.uint8))
+    write_json(path.parent / CALIBRATION, calibration(
+        mc_predict_batch(model, inputs).variance, "random inputs (an untrained test learner)"))
 
 
 @pytest.fixture(scope="session")

@@ -7,6 +7,7 @@ from ebnn_drake import builder as b
 from ebnn_drake.config import LEARNERS, ConfigError
 from ebnn_drake.learning.checkpoint import load_models
 from ebnn_drake.simulation import producer_of
+from ebnn_drake.systems.min_variance_selector import SelectorConfig
 
 
 def source(name, port):
@@ -37,7 +38,9 @@ def test_world_sensors_read_the_plant_and_their_own_fault(world_builder):
 def test_each_policy_reads_its_own_sensor_and_feeds_its_own_selector_inputs(
         world_builder, tiny_models):
     builder, world = world_builder
-    policies, selector = b.add_ensemble(builder, world, load_models(tiny_models, LEARNERS))
+    policies, selector = b.add_ensemble(
+        builder, world, load_models(tiny_models, LEARNERS),
+        calibrated=b.calibrated_thresholds(tiny_models, SelectorConfig()))
     diagram = builder.Build()
     assert producer_of(diagram, policies["gps"], "observation") == source("gps", "gps")
     for side in ("left", "right"):
@@ -67,7 +70,8 @@ def test_add_controller_drives_the_plant_and_names_what_to_log(
     assert logs.controls == tuple(ports)
     assert set(logs.vectors) == logged | {
         "state", "gps", "progress", "frenet", "gps_fault_present", "left_fault_present",
-        "right_fault_present", "gps_fault", "left_fault", "right_fault"}
+        "right_fault_present", "gps_fault", "left_fault", "right_fault", "gps_fault_deviation",
+        "left_fault_deviation", "right_fault_deviation"}
     for side, camera in world.cameras.items():  # The image sink keeps both cameras rendering.
         assert producer_of(diagram, logs.images, side) == source(camera.get_name(), "image")
 

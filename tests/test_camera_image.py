@@ -142,9 +142,10 @@ def test_noise_has_the_configured_std_and_is_seeded_per_tick():
     assert not np.array_equal(noisy[0], evaluate((CameraFault.NOISE, 1.0), gray, stream=1))
 
 
-def simulate(faults):
+def simulate(faults, deviation=None):
     """(images, fault_present) of a CameraImage under a Simulator over ticks 0, 1, ... with
-    ``faults[k]`` on tick k and a new frame each tick (uniform, value 2 k)."""
+    ``faults[k]`` on tick k and a new frame each tick (uniform, value 2 k); ``deviation``, a
+    list, receives the fault_deviation of each tick."""
     system = CameraImage(CONFIG, seed=3, stream=101)
     context = system.CreateDefaultContext()
     simulator = Simulator(system, context)
@@ -154,8 +155,17 @@ def simulate(faults):
         system.GetInputPort("fault").FixValue(context, np.asarray(fault, dtype=float))
         images.append(int(system.GetOutputPort("image").Eval(context)[0, 0, 0]) // 2)
         present.append(system.GetOutputPort("fault_present").Eval(context)[0] == 1.0)
+        if deviation is not None:
+            deviation.append(system.GetOutputPort("fault_deviation").Eval(context)[0])
         simulator.AdvanceTo((k + 1) * TICK_S)  # The 20 Hz update of tick k.
     return images, present
+
+
+def test_fault_deviation_is_the_mean_gray_level_change():
+    deviation = []
+    simulate([(0, 0)] * 2 + [(float(CameraFault.FROZEN), 1.0)] * 4 + [(BLACKOUT, 1.0)], deviation)
+    # Frames are uniform at 2 k: frozen at tick 2, it is 0, 2, 4, 6 levels off; black, 12.
+    assert deviation == [0.0, 0.0, 0.0, 2.0, 4.0, 6.0, 12.0]
 
 
 def test_frozen_repeats_the_first_faulted_frame_and_updates_after_the_window():

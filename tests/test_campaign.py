@@ -17,6 +17,7 @@ from sklearn.metrics import roc_auc_score
 from ebnn_drake.campaign import load_spec, plan, run_campaign
 from ebnn_drake.campaign_metrics import (
     bootstrap_weights,
+    detection_ticks,
     drive_metrics,
     estimate,
     pooled_auroc,
@@ -255,9 +256,33 @@ def test_drive_metrics_latency_time_on_corrupted_and_false_switches():
     m = drive_metrics(fake_log(selected, codes, present), fake_summary(), SelectorConfig())
     assert m["windows"] == [{"learner": "gps", "fault": "jump", "onset_tick": 4, "ticks": 6,
                              "driving_at_onset": True, "latency_ticks": 2}]
-    assert m["corrupted"] == {"gps": {"jump": {"faulted": 5, "driven": 3}}}
+    assert m["corrupted"] == {"gps": {"jump": {"faulted": 5, "driven": 3, "immaterial": 0}}}
     assert m["clean_ticks"] == 6 and m["clean_switches"] == 2  # 0->1, 1->0; not across the window.
     assert m["ticks"] == 12 and m["fail_safe_ticks"] == 0
+
+
+def test_only_material_ticks_count_as_faulted():
+    freeze = int(GpsFault.FREEZE)
+    # A freeze over ticks 4-9 whose first two faulted ticks do not yet move the fix beyond
+    # the noise (deviation <= 4 sigmas): the onset is tick 6, where the GPS learner drives.
+    selected = [0, 0, 0, 0, 0, 0, 0, 1, 1, 1, 0, 0, 0]
+    codes = [0, 0, 0, 0, freeze, freeze, freeze, freeze, freeze, freeze, 0, 0, 0]
+    arrays = fake_log(selected, codes, [c > 0 for c in codes])
+    arrays["gps_fault_deviation"] = np.array([0, 0, 0, 0, 1, 4, 9, 50, 80, 99, 0, 0, 0],
+                                             float)[:, None]
+    arrays["gps_variance"][:, 0] = np.arange(13)  # Ranks the ticks: a perfect detector...
+    arrays["gps_variance"][5, 0] = 100.0  # ...but for an immaterial tick, which is left out.
+    m = drive_metrics(arrays, fake_summary(), SelectorConfig())
+    assert m["windows"] == [{"learner": "gps", "fault": "freeze", "onset_tick": 6, "ticks": 4,
+                             "driving_at_onset": True, "latency_ticks": 1}]
+    assert m["corrupted"]["gps"] == {"freeze": {"faulted": 4, "driven": 1, "immaterial": 2}}
+    ticks = detection_ticks(arrays, "steer")["gps"]
+    assert ticks["fault"][:10].tolist() == [0, 0, 0, 0, -1, -1, freeze, freeze, freeze, freeze]
+    keep = ticks["fault"] >= 0
+    labels = ticks["fault"][keep] > 0
+    auroc = pooled_auroc(labels, ticks["variance"][keep], np.zeros(keep.sum(), int))
+    assert auroc(np.ones(1)) < 1.0  # Ticks 10, 11 (clean) outrank the fault: not perfect...
+    assert roc_auc_score(labels, ticks["variance"][keep]) == pytest.approx(auroc(np.ones(1)))
 
 
 def test_bootstrap_weights_resample_sets_then_drives():

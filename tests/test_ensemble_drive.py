@@ -3,15 +3,19 @@ MinVarianceSelector → plant, with a fault window, the outputs it writes, and t
 can hit with the learners' checkpoints."""
 
 import json
+from pathlib import Path
 
 import numpy as np
 import pytest
 from conftest import save_tiny_learner
 
 from ebnn_drake.cli import main
-from ebnn_drake.config import LEARNERS
+from ebnn_drake.config import LEARNERS, load_config
 from ebnn_drake.faults import FaultWindow, Scenario
+from ebnn_drake.files import write_json
+from ebnn_drake.learning.calibration import CALIBRATION
 from ebnn_drake.run import drive
+from ebnn_drake.weights import shipped_models
 
 
 def test_ensemble_run_logs_usage_and_variances(small, tiny_models, tmp_path):
@@ -76,3 +80,45 @@ def test_a_learner_in_the_wrong_slot_is_a_one_line_exit_2(tiny_models, tmp_path,
     assert len(err.splitlines()) == 1 and "Traceback" not in err
     assert "left/checkpoint.pt holds the gps learner, not the left learner" in err
     assert not (tmp_path / "o").exists()
+
+
+def test_a_learner_without_calibration_is_a_one_line_exit_2(tiny_models, tmp_path, capsys):
+    models = tmp_path / "models"
+    for learner in LEARNERS:
+        (models / learner).mkdir(parents=True)
+        (models / learner / "checkpoint.pt").symlink_to(tiny_models / learner / "checkpoint.pt")
+        if learner != "right":
+            (models / learner / CALIBRATION).symlink_to(tiny_models / learner / CALIBRATION)
+    assert main(drive_args(models, tmp_path, "ensemble")) == 2
+    err = capsys.readouterr().err.strip()
+    assert len(err.splitlines()) == 1 and "ebnn-drake calibrate --models" in err
+    assert main([*drive_args(models, tmp_path, "ensemble"), "--fail-safe", "off"]) == 0
+
+
+def test_fail_safe_brakes_to_a_stop_on_the_arc_of_a_turn(tmp_path):
+    """The shipped learners from the middle of a turn at speed; GPS is the only learner below
+    its (here made-up) threshold until its fix drops out at 1 s: the car stops holding the
+    GPS net's last steering, on the track."""
+    config = load_config()
+    config.start_progress_m = config.track.straight_length_m + 3.0  # Into the first turn.
+    config.initial_speed_mps = config.target_speed_mps
+    models = tmp_path / "models"
+    for learner, threshold in (("gps", 1.0), ("left", 0.0), ("right", 0.0)):
+        (models / learner).mkdir(parents=True)
+        (models / learner / "checkpoint.pt").symlink_to(
+            Path(shipped_models()) / learner / "checkpoint.pt")
+        write_json(models / learner / CALIBRATION, {"fail_safe_variance": {"steer": threshold}})
+    scenario = Scenario("gps_lost", 1, [FaultWindow("gps", "dropout", 1.0, 1e3, "seconds")])
+    summary = drive(config, "ensemble", 1, scenario, tmp_path / "out", models_dir=models,
+                    progress=False, replay=False, max_time_s=6.0)
+    assert not summary["crashed"] and summary["stopped_safely"]
+    assert summary["fail_safe_engaged_s"] == pytest.approx(1.0)
+    assert summary["stopped_at_s"] < 1.0 + 3.0
+    log = np.load(tmp_path / "out" / "log.npz")
+    stopped = log["time"] > summary["stopped_at_s"]
+    assert np.abs(log["frenet"][stopped, 1]).max() < config.track.width_m / 2
+    assert np.all(log["selected"][:-1, 0][log["time"][:-1] >= 1.0] == -1)
+    steer = log["control"][:-1, 0]
+    engaged = np.flatnonzero(log["time"][:-1] >= 1.0)
+    assert abs(steer[engaged[0] - 1]) > 0.1  # Steering into the turn...
+    np.testing.assert_array_equal(steer[engaged], steer[engaged[0] - 1])  # ...held.

@@ -90,3 +90,17 @@ def test_every_fault_is_selectable_by_name_and_listed_when_wrong(tmp_path):
                         "start: 0, end: 1}\n")
         with pytest.raises(ScenarioError, match=re.escape(str(faults))):
             load_scenario(str(path))
+
+
+def test_a_stretch_scenario_is_named_by_its_faults():
+    scenario = load_scenario("stretch:gps=freeze,left=bars@0.7")
+    assert scenario.name == "stretch_gps-freeze_left-bars_p0.7" and scenario.laps == 3
+    assert [(w.sensor, w.fault, w.start, w.end, w.unit, w.probability)
+            for w in scenario.windows] == [("gps", "freeze", 15.0, 25.0, "seconds", 0.7),
+                                           ("left", "bars", 15.0, 25.0, "seconds", 0.7)]
+    assert load_scenario("stretch:right=blur").windows[0].probability == 1.0
+    for bad, match in [("stretch:gps", "stretch:<sensor>"), ("stretch:gps=smoke", "smoke"),
+                       ("stretch:gps=jump@often", "stretch:<sensor>"),
+                       ("stretch:lidar=jump", "sensor must be")]:
+        with pytest.raises(ScenarioError, match=match):
+            load_scenario(bad)

@@ -169,3 +169,28 @@ def test_noise_has_the_configured_std_and_only_on_faulted_ticks():
         assert error[:, i].std() == pytest.approx(std, rel=0.15)
         assert abs(error[:, i].mean()) < 0.2 * std
     assert not error[:, 3:].any()  # Roll and velocities keep the normal GPS noise.
+
+
+def deviations(gps, context, faults):
+    """fault_deviation over ticks 0, 1, ... (as ``drive``, with the state fixed)."""
+    out = []
+    for k, fault in enumerate(faults):
+        context.SetTime(k * TICK_S)
+        gps.GetInputPort("fault").FixValue(context, np.array(fault, dtype=float))
+        out.append(gps.GetOutputPort("fault_deviation").Eval(context)[0])
+        context.SetDiscreteState(gps.EvalUniquePeriodicDiscreteUpdate(context).value())
+    return np.array(out)
+
+
+def test_fault_deviation_is_the_error_in_units_of_the_healthy_noise():
+    c = GpsConfig()
+    # A drift: zero at the onset, then rate * t over the position noise; 0 on clean ticks.
+    drift = deviations(*make(noise=False), [(0, 0)] * 3 + [(GpsFault.DRIFT, 1.0)] * 20)
+    assert not drift[:4].any()
+    np.testing.assert_allclose(drift[3:], c.drift_rate_mps * TICK_S * np.arange(20)
+                               / c.position_noise_m, rtol=1e-9)
+    # A stale fix of a car that stands still equals the truth: not material.
+    assert not deviations(*make(noise=False), [(0, 0)] + [(GpsFault.FREEZE, 1.0)] * 10).any()
+    assert np.all(deviations(*make(), [(GpsFault.DROPOUT, 1.0)] * 3) == np.inf)
+    assert np.all(deviations(*make(), [(GpsFault.JUMP, 1.0)] * 20)
+                  > c.jump_min_offset_m / c.position_noise_m)

@@ -8,8 +8,10 @@ NAMES = ("gps", "left", "right")
 U = {"gps": [0.1, 0.3], "left": [0.2, 0.4], "right": [-0.3, 0.5]}
 
 
-def make(variances, u=U, **config):
-    selector = MinVarianceSelector(NAMES, SelectorConfig(**config))
+def make(variances, u=U, calibrated=None, **config):
+    config = SelectorConfig(**{"fail_safe": "off" if calibrated is None else "calibrated",
+                               **config})
+    selector = MinVarianceSelector(NAMES, config, calibrated)
     context = selector.CreateDefaultContext()
     set_inputs(selector, context, variances, u)
     return selector, context
@@ -60,8 +62,26 @@ def test_inverse_variance_is_the_weighted_mean():
 
 def test_fail_safe_stops_when_every_learner_is_unsure():
     selector, context = make({"gps": [5.0, 0], "left": [np.nan, 0], "right": [3.0, 0]},
-                             fail_safe_variance=1.0)
+                             fail_safe="fixed", fail_safe_variance=1.0)
     assert outputs(selector, context) == ([0.0, -0.5], FAIL_SAFE)
+
+
+def test_calibrated_fail_safe_holds_the_last_steering_and_drives_on():
+    calibrated = {"gps": 0.01, "left": 0.2, "right": 0.3}
+    selector, context = make({"gps": [0.05, 0], "left": [0.1, 0], "right": [0.4, 0]},
+                             calibrated=calibrated)
+    unsure = {"gps": [0.05, 0], "left": [0.25, 0], "right": [0.4, 0]}  # All above their own.
+    assert tick(selector, context, {"gps": [0.05, 0], "left": [0.1, 0], "right": [0.4, 0]}) == 0
+    assert tick(selector, context, unsure) == FAIL_SAFE
+    set_inputs(selector, context, unsure)
+    assert outputs(selector, context) == ([U["gps"][0], -0.5], FAIL_SAFE)  # GPS steered last.
+    assert tick(selector, context, unsure) == FAIL_SAFE
+    # Left is back below its threshold: driving on, by the least variance (GPS's).
+    assert tick(selector, context, {"gps": [0.05, 0], "left": [0.15, 0], "right": [0.4, 0]}) == 0
+    with pytest.raises(ValueError, match="calibrated thresholds of \\['right'\\]"):
+        MinVarianceSelector(NAMES, SelectorConfig(), {"gps": 1.0, "left": 1.0})
+    with pytest.raises(ValueError, match="fail_safe must be"):
+        SelectorConfig(fail_safe="sometimes").validate()
 
 
 def tick(selector, context, variances):
@@ -74,7 +94,7 @@ def tick(selector, context, variances):
 
 def test_hysteresis_needs_a_margin_or_a_dwell_time():
     selector = MinVarianceSelector(NAMES, SelectorConfig(strategy="hysteresis", margin=0.3,
-                                                         dwell_s=0.2))
+                                                         dwell_s=0.2, fail_safe="off"))
     context = selector.CreateDefaultContext()
     gps_best = {"gps": [0.10, 0], "left": [0.5, 0], "right": [0.5, 0]}
     left_slightly = {"gps": [0.10, 0], "left": [0.09, 0], "right": [0.5, 0]}
@@ -85,7 +105,7 @@ def test_hysteresis_needs_a_margin_or_a_dwell_time():
     assert tick(selector, context, gps_best) == 0  # GPS beats left by > 30%: switch back.
     assert tick(selector, context, left_much) == 1   # 50% better: switch at once.
     # Plain min_variance switches on the first tick.
-    plain = MinVarianceSelector(NAMES)
+    plain = MinVarianceSelector(NAMES, SelectorConfig(fail_safe="off"))
     plain_context = plain.CreateDefaultContext()
     assert [tick(plain, plain_context, v) for v in (gps_best, left_slightly)] == [0, 1]
 

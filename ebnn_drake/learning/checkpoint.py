@@ -113,10 +113,15 @@ def load_models(models_dir, learners):
     """{learner: model} from ``models_dir/<learner>/checkpoint.pt`` (the layout ``train``
     writes for all learners), or from ``models_dir[learner]/checkpoint.pt`` where
     ``models_dir`` maps learners to directories. Each checkpoint must be its learner's."""
+    return {learner: load_policy(directory / "checkpoint.pt", learner)
+            for learner, directory in learner_directories(models_dir, learners).items()}
+
+
+def learner_directories(models_dir, learners):
+    """{learner: its directory} of ``models_dir`` (a directory or a dict, see load_models)."""
     if models_dir is None:
         raise ConfigError("no models directory: a learner controller needs one, with "
                           "<learner>/checkpoint.pt for each learner it drives")
-    directory = models_dir.get if isinstance(models_dir, dict) else (
-        lambda learner: Path(models_dir) / learner)
-    return {learner: load_policy(Path(directory(learner)) / "checkpoint.pt", learner)
-            for learner in learners}
+    if isinstance(models_dir, dict):
+        return {learner: Path(models_dir[learner]) for learner in learners}
+    return {learner: Path(models_dir) / learner for learner in learners}

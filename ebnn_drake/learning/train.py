@@ -1,7 +1,8 @@
 """Batch imitation learning of one learner from a collected dataset, resumable.
 
 ``train(dataset_dir, "gps" | "left" | "right", profile, out_dir, ...)`` writes to ``out_dir``:
-``checkpoint.pt`` (after every epoch, atomically), ``metrics.json`` and ``loss.png``.
+``checkpoint.pt`` (after every epoch, atomically), ``metrics.json``, ``loss.png`` and the
+fail-safe threshold ``calibration.json`` (learning/calibration.py).
 Rerunning with the same ``out_dir`` continues after the last completed epoch; an interrupted
 epoch is redone from its start. Each epoch's shuffling and dropout masks come from a seed
 derived from (seed, epoch), so a resumed run gives the same weights as an uninterrupted one
@@ -23,6 +24,7 @@ from tqdm import tqdm
 
 from ebnn_drake.config import LEARNERS
 from ebnn_drake.files import write_json
+from ebnn_drake.learning.calibration import CALIBRATION, calibration
 from ebnn_drake.learning.checkpoint import (
     CheckpointError,
     load_checkpoint,
@@ -149,6 +151,13 @@ def _load_data(dataset, learner):
             int((~keep).sum()))
 
 
+def held_out_frames(dataset, learner, val_fraction):
+    """(inputs, held-out laps) of the clean validation frames ``train`` holds out."""
+    inputs, _, laps, _ = _load_data(dataset, learner)
+    _, val, val_laps, _ = split_by_lap(laps, val_fraction)
+    return inputs[val], val_laps
+
+
 def _plot_losses(history, path):
     import matplotlib
     matplotlib.use("Agg")
@@ -213,7 +222,9 @@ def train(dataset_dir, learner="gps", profile="cpu", out_dir="runs/learner", epo
         epoch_bar.set_postfix(val_nll=f"{history[-1]['val_nll']:.3f}")
     epoch_bar.close()
 
-    metrics = _final_metrics(model, run_config, cfg, x_val, y_val, spec)
+    metrics, val_variance = _final_metrics(model, run_config, cfg, x_val, y_val, spec)
+    write_json(out / CALIBRATION, calibration(
+        val_variance, f"{len(val_laps)} held-out laps {val_laps} of {dataset.directory}"))
     samples = len(x_train) * len(history)
     metrics.update({
         "train_frames": len(x_train), "val_frames": len(x_val), "dropped_frames": dropped,
@@ -291,4 +302,5 @@ def _final_metrics(model, run_config, cfg, x_val, y_val, spec):
                            clean=prediction[check])
     return {"learner": cfg.learner, "profile": cfg.profile, "spec": spec,
             "parameter_count": parameter_count(model), **prediction_metrics(prediction, y_val),
-            "dropout_p": dropout_probabilities(model), "variance_ratio": ratio}
+            "dropout_p": dropout_probabilities(model), "variance_ratio": ratio}, \
+        prediction.variance

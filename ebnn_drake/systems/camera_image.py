@@ -50,6 +50,7 @@ class CameraImage(LeafSystem):
         output_ports:
         - image
         - fault_present
+        - fault_deviation
 
     ``rgba`` is an ImageRgba8U (RgbdSensor's ``color_image``) with the output's aspect ratio;
     a different size is resized with cv2.INTER_AREA (so rendering larger anti-aliases). The
@@ -69,6 +70,10 @@ class CameraImage(LeafSystem):
     - BLUR: a box blur of ``blur_kernel_px``;
     - OVEREXPOSURE: pixel values times ``overexposure_gain``, clipped at 255;
     - NOISE: Gaussian noise of std ``noise_std``, drawn per tick.
+
+    ``fault_deviation`` is the mean absolute difference, in gray levels, between ``image``
+    and the clean frame of this tick (0 on ticks without a fault): how much the fault changes
+    what the learner sees (a frame frozen a tick ago hardly does yet; docs/design.md §7).
     """
 
     def __init__(self, camera_config=None, seed=0, stream=0):
@@ -85,6 +90,7 @@ class CameraImage(LeafSystem):
             "image", lambda: AbstractValue.Make(np.zeros(self._shape, np.uint8)), self._calc)
         self.DeclareVectorOutputPort(
             "fault_present", 1, lambda context, out: out.SetAtIndex(0, self._fault(context)[1]))
+        self.DeclareVectorOutputPort("fault_deviation", 1, self._calc_deviation)
 
     def _fault(self, context):
         """(code, present, rng) of this tick; rng continues the tick's draws."""
@@ -102,6 +108,14 @@ class CameraImage(LeafSystem):
         elif present:
             raise ValueError(f"{self.get_name()}: unknown camera fault code {code}")
         output.set_value(image)
+
+    def _calc_deviation(self, context, output):
+        deviation = 0.0
+        if self._fault(context)[1]:
+            image = self.GetOutputPort("image").Eval(context)
+            clean = self.clean_image(self._rgba.Eval(context))
+            deviation = float(np.abs(image.astype(np.int16) - clean).mean())
+        output.SetAtIndex(0, deviation)
 
     def _hold_frame(self, context, state):
         code, present, _ = self._fault(context)

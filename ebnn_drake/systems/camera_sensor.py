@@ -70,6 +70,7 @@ class CameraSensor(Diagram):
         output_ports:
         - image
         - fault_present
+        - fault_deviation
 
     ``query_object`` comes from SceneGraph, ``fault`` is [code, probability] (see CameraImage)
     and ``image`` is the (height_px, width_px, 3) uint8 array. The sensor renders at
@@ -98,7 +99,8 @@ class CameraSensor(Diagram):
         builder.ExportInput(sensor.query_object_input_port(), "query_object")
         builder.ExportInput(image.GetInputPort("fault"), "fault")
         builder.ExportOutput(image.GetOutputPort("image"), "image")
-        builder.ExportOutput(image.GetOutputPort("fault_present"), "fault_present")
+        for name in ("fault_present", "fault_deviation"):
+            builder.ExportOutput(image.GetOutputPort(name), name)
         builder.BuildInto(self)
         self.set_name(f"{side}_camera")
         self.side = side

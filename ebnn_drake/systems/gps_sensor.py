@@ -21,6 +21,7 @@ class GpsSensor(LeafSystem):
         output_ports:
         - gps
         - fault_present
+        - fault_deviation
 
     ``fault`` is [code, probability] (codes in ebnn_drake.faults.GpsFault); on each 20 Hz tick
     the fault is present with that probability:
@@ -37,6 +38,12 @@ class GpsSensor(LeafSystem):
     All draws depend only on (seed, tick), so a port evaluated twice in a tick agrees with
     itself and runs are reproducible. ``gps`` is direct feedthrough of ``state`` (sampled by
     the consumers at their 20 Hz ticks); ``fault_present`` is 1.0 on faulted ticks.
+
+    ``fault_deviation`` says how far a faulted reading is from the truth, in units of the
+    healthy sensor's own noise: max(|position error| / ``position_noise_m``, |yaw error| /
+    ``yaw_noise_rad``), inf for a non-finite reading, 0 on ticks without a fault. It tells
+    when a fault materially changes the reading (a fresh freeze or drift does not yet;
+    docs/design.md §7).
     """
 
     def __init__(self, track, gps_config=None, seed=0, noise=True):
@@ -56,6 +63,7 @@ class GpsSensor(LeafSystem):
         self.DeclarePeriodicDiscreteUpdateEvent(TICK_S, 0.0, self._hold_fix)
         self.DeclareVectorOutputPort("gps", NUM_STATES, self._calc_gps)
         self.DeclareVectorOutputPort("fault_present", 1, self._calc_fault_present)
+        self.DeclareVectorOutputPort("fault_deviation", 1, self._calc_fault_deviation)
 
     def _measure(self, context):
         """(code, present, measurement) of this tick."""
@@ -86,14 +94,29 @@ class GpsSensor(LeafSystem):
         return self._config.drift_rate_mps * (now - onset) * np.array(
             [np.cos(angle), np.sin(angle)])
 
-    def _calc_gps(self, context, output):
+    def _reading(self, context):
+        """(code, present, the reading output this tick)."""
         code, present, measurement = self._measure(context)
         if present and code == GpsFault.FREEZE:
             measurement = context.get_discrete_state(self._held).get_value()[:NUM_STATES]
-        output.SetFromVector(measurement)
+        return code, present, measurement
+
+    def _calc_gps(self, context, output):
+        output.SetFromVector(self._reading(context)[2])
 
     def _calc_fault_present(self, context, output):
         output.SetAtIndex(0, float(self._measure(context)[1]))
+
+    def _calc_fault_deviation(self, context, output):
+        _, present, reading = self._reading(context)
+        deviation = 0.0
+        if present:
+            error = reading[:3] - self._state_port.Eval(context)[:3]
+            error[2] = np.angle(np.exp(1j * error[2])) if np.isfinite(error[2]) else np.nan
+            c = self._config
+            scaled = [np.hypot(*error[:2]) / c.position_noise_m, abs(error[2]) / c.yaw_noise_rad]
+            deviation = max(scaled) if np.all(np.isfinite(scaled)) else np.inf
+        output.SetAtIndex(0, deviation)
 
     def _hold_fix(self, context, discrete_state):
         code, present, measurement = self._measure(context)

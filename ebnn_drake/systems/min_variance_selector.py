@@ -9,6 +9,7 @@ from ebnn_drake.config import TICK_S
 from ebnn_drake.dynamics import NUM_CONTROLS
 
 STRATEGIES = ("min_variance", "inverse_variance", "hysteresis")
+FAIL_SAFE_MODES = ("calibrated", "fixed", "off")
 FAIL_SAFE = -1  # The `selected` value while the fail-safe stop is engaged.
 
 
@@ -29,7 +30,11 @@ class SelectorConfig:
     # or when it has been lower for dwell_s seconds in a row.
     margin: float = 0.3
     dwell_s: float = 0.25
-    # Fail-safe: every learner's ranking variance above this (or non-finite) => stop.
+    # Fail-safe stop: when every learner's ranking variance is above its threshold (or is
+    # non-finite), brake with stop_throttle, holding the last steering command. Thresholds:
+    # "calibrated", each learner's own (learning/calibration.py, stored with its weights);
+    # "fixed", fail_safe_variance for every learner; "off", none.
+    fail_safe: str = "calibrated"
     fail_safe_variance: float = float("inf")
     stop_throttle: float = -0.5
 
@@ -38,7 +43,23 @@ class SelectorConfig:
             raise ValueError(f"unknown selector {self.strategy!r}; choose from {STRATEGIES}")
         if self.rank_by not in ("steer", "throttle", "sum"):
             raise ValueError(f"rank_by must be steer, throttle or sum, got {self.rank_by!r}")
+        if self.fail_safe not in FAIL_SAFE_MODES:
+            raise ValueError(f"fail_safe must be one of {FAIL_SAFE_MODES}, got "
+                             f"{self.fail_safe!r}")
         return self
+
+    def thresholds(self, names, calibrated=None):
+        """The fail-safe threshold of each learner of ``names`` (an array), ``calibrated``
+        being {learner: its calibrated threshold}."""
+        if self.fail_safe == "calibrated":
+            missing = [n for n in names if n not in (calibrated or {})]
+            if missing:
+                raise ValueError(f"fail_safe 'calibrated' needs the calibrated thresholds of "
+                                 f"{missing} (see learning/calibration.py), or use 'fixed' "
+                                 "or 'off'")
+            return np.array([calibrated[n] for n in names], dtype=float)
+        value = self.fail_safe_variance if self.fail_safe == "fixed" else np.inf
+        return np.full(len(names), value)
 
 
 class MinVarianceSelector(LeafSystem):
@@ -57,19 +78,24 @@ class MinVarianceSelector(LeafSystem):
 
     One (``<name>_control``, ``<name>_variance``) pair of 2-vectors per learner, in ``names`` order.
     ``selected`` is the index of the learner driving (for ``inverse_variance``, the one of
-    largest weight), or -1 while the fail-safe stop is engaged (every learner's variance above
-    ``fail_safe_variance`` or non-finite): then steer is held at 0 and the throttle brakes.
-    A learner whose mean or variance is NaN/inf is never selected; ties go to the lower index.
+    largest weight), or -1 while the fail-safe stop is engaged: every learner's variance is
+    above its threshold (``SelectorConfig.thresholds``; ``calibrated`` is {learner: its
+    calibrated threshold}) or non-finite. Then the throttle brakes and the steering holds the
+    last command a learner gave, so that a car stopping in a turn stays on its arc; the
+    ensemble drives on as soon as a learner is back below its threshold. A learner whose mean
+    or variance is NaN/inf is never selected; ties go to the lower index.
 
     ``control`` and ``selected`` are direct feedthrough of the learners' held outputs (no
     extra tick of latency). The discrete state, updated at 20 Hz, remembers the previous
-    tick's choice and for how long a challenger has been better (for ``hysteresis``).
+    tick's choice, for how long a challenger has been better (for ``hysteresis``) and the
+    last steering command.
     """
 
-    def __init__(self, names, config=None):
+    def __init__(self, names, config=None, calibrated=None):
         super().__init__()
         self.names = tuple(names)
         self.config = (config or SelectorConfig()).validate()
+        self.fail_safe_thresholds = self.config.thresholds(self.names, calibrated)
         self._inputs = [(self.DeclareVectorInputPort(f"{n}_control", NUM_CONTROLS),
                          self.DeclareVectorInputPort(f"{n}_variance", NUM_CONTROLS))
                         for n in self.names]
@@ -88,15 +114,15 @@ class MinVarianceSelector(LeafSystem):
     def _decide(self, context):
         """(control, selected, new memory) for the learners' current outputs."""
         memory = context.get_discrete_state(self._memory).get_value()
-        return select(*self._read(context), memory, self.config)
+        return select(*self._read(context), memory, self.config, self.fail_safe_thresholds)
 
     def _remember(self, context, discrete_state):
         discrete_state.set_value(self._memory, self._decide(context)[2])
 
 
 # The selector's memory: [previous selection, challenger index, seconds the challenger has been
-# better]; at the start, learner 0 and no challenger.
-INITIAL_MEMORY = np.array([0.0, -1.0, 0.0])
+# better, last steering command]; at the start, learner 0, no challenger, straight ahead.
+INITIAL_MEMORY = np.array([0.0, -1.0, 0.0, 0.0])
 
 
 def ranking(variance, rank_by):
@@ -105,20 +131,21 @@ def ranking(variance, rank_by):
             "sum": variance.sum(axis=-1)}[rank_by]
 
 
-def select(u, variance, memory, config):
-    """The selection rule on arrays u, variance (learners, 2); see MinVarianceSelector."""
+def select(u, variance, memory, config, thresholds):
+    """The selection rule on arrays u, variance (learners, 2) and the learners' fail-safe
+    ``thresholds``; returns (control, selected, new memory). See MinVarianceSelector."""
     c = config
     rank = ranking(variance, c.rank_by)
     valid = np.isfinite(u).all(axis=1) & np.isfinite(variance).all(axis=1) & (rank >= 0)
     rank = np.where(valid, rank, np.inf)
-    previous = int(memory[0])
-    if not np.any(rank <= c.fail_safe_variance):
-        return np.array([0.0, c.stop_throttle]), FAIL_SAFE, np.array([FAIL_SAFE, -1.0, 0.0])
+    previous, steer = int(memory[0]), memory[3]
+    if not np.any(rank <= thresholds):
+        return np.array([steer, c.stop_throttle]), FAIL_SAFE, np.array([FAIL_SAFE, -1, 0, steer])
     best = int(np.argmin(rank))  # argmin takes the first of equal values: ties -> lower index.
     if c.strategy == "inverse_variance":
         weights = np.where(valid[:, None], 1.0 / np.maximum(variance, 1e-12), 0.0)
         control = (weights * np.where(valid[:, None], u, 0.0)).sum(0) / weights.sum(0)
-        return control, best, np.array([best, -1.0, 0.0])
+        return control, best, np.array([best, -1.0, 0.0, control[0]])
     chosen, challenger, better_for = best, -1, 0.0
     if (c.strategy == "hysteresis" and best != previous and 0 <= previous < len(rank)
             and np.isfinite(rank[previous])):
@@ -127,4 +154,4 @@ def select(u, variance, memory, config):
             chosen, challenger = previous, best
         else:
             better_for = 0.0
-    return u[chosen].copy(), chosen, np.array([chosen, challenger, better_for])
+    return u[chosen].copy(), chosen, np.array([chosen, challenger, better_for, u[chosen][0]])

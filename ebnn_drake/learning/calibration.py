@@ -1,0 +1,72 @@
+"""A learner's fail-safe threshold, calibrated from its predictive variance on held-out clean
+frames and stored beside its weights as ``calibration.json``.
+
+The threshold of each way of ranking (SelectorConfig.rank_by: steer, throttle or their sum)
+is the FAIL_SAFE_QUANTILE quantile of that variance over the held-out laps of the learner's
+training data (clean frames only: learners never see faults). The ensemble stops when every
+learner is above its own threshold (MinVarianceSelector). ``train`` writes the file;
+``ebnn-drake calibrate --models DIR --dataset DATA`` writes it for learners trained before.
+"""
+
+from pathlib import Path
+
+import numpy as np
+import torch
+
+from ebnn_drake.config import ConfigError
+from ebnn_drake.files import read_json, write_json
+
+CALIBRATION = "calibration.json"
+# Chosen before any fault was driven: a clean learner is above it on 1 tick in 1000.
+FAIL_SAFE_QUANTILE = 0.999
+RANKINGS = ("steer", "throttle", "sum")
+
+
+def calibration(variance, source):
+    """The calibration.json dict from held-out clean variances (frames, 2)."""
+    variance = np.asarray(variance, dtype=float)
+    columns = {"steer": variance[:, 0], "throttle": variance[:, 1], "sum": variance.sum(1)}
+    return {"quantile": FAIL_SAFE_QUANTILE, "frames": len(variance), "source": source,
+            "fail_safe_variance": {k: float(np.quantile(v, FAIL_SAFE_QUANTILE))
+                                   for k, v in columns.items()},
+            "clean_median": {k: float(np.median(v)) for k, v in columns.items()}}
+
+
+def fail_safe_thresholds(directories, rank_by):
+    """{learner: threshold} from ``directories`` ({learner: its directory}); a learner without
+    a calibration.json is a ConfigError that says how to make one."""
+    thresholds = {}
+    for learner, directory in directories.items():
+        record = read_json(Path(directory) / CALIBRATION)
+        if record is None:
+            raise ConfigError(
+                f"{directory} has no {CALIBRATION}, so the ensemble's fail-safe has no "
+                f"threshold for the {learner} learner: run `ebnn-drake calibrate --models "
+                f"{Path(directory).parent} --dataset DATASET` (the dataset it was trained on), "
+                "or drive with the selector's fail_safe: false")
+        thresholds[learner] = record["fail_safe_variance"][rank_by]
+    return thresholds
+
+
+def calibrate(models_dir, dataset_dir, learners, n_mc=10, seed=0):
+    """Writes ``models_dir/<learner>/calibration.json`` for each learner from the held-out
+    laps of ``dataset_dir`` (the split its training used); returns {learner: record}."""
+    from ebnn_drake.learning.checkpoint import load_checkpoint, model_from_checkpoint
+    from ebnn_drake.learning.dataset import open_dataset
+    from ebnn_drake.learning.inference import mc_predict_batch
+    from ebnn_drake.learning.train import held_out_frames
+
+    dataset = open_dataset(dataset_dir)
+    records = {}
+    for learner in learners:
+        path = Path(models_dir) / learner / "checkpoint.pt"
+        state = load_checkpoint(path)
+        model = model_from_checkpoint(state, path).requires_grad_(False)
+        val_fraction = state.get("train_config", {}).get("val_fraction", 0.1)
+        frames, laps = held_out_frames(dataset, learner, val_fraction)
+        torch.manual_seed(seed)
+        variance = mc_predict_batch(model, frames, n_mc).variance
+        records[learner] = calibration(variance, f"{len(laps)} held-out laps {laps} of "
+                                       f"{Path(dataset_dir).resolve()}")
+        write_json(path.parent / CALIBRATION, records[learner])
+    return records
