@@ -78,6 +78,29 @@ def _calibrate(args):
     return 0
 
 
+def _sensitivity(args):
+    from ebnn_drake.files import write_json
+    from ebnn_drake.learning.calibration import sensitivity
+    from ebnn_drake.weights import shipped_models
+
+    models_dir = args.models or shipped_models()
+    learners = LEARNERS if args.learner == "all" else (args.learner,)
+    result = sensitivity(models_dir, args.data, learners, args.laps)
+    lines = ["| learner | fault | frames | AUROC variance | AUROC epistemic | AUROC aleatoric "
+             "| median variance ratio |", "|---|---|---|---|---|---|---|"]
+    for learner, faults in result.items():
+        for fault, e in faults.items():
+            a = e["auroc"]
+            lines.append(f"| {learner} | {fault} | {e['frames']} | {a['variance']:.3f} | "
+                         f"{a['epistemic']:.3f} | {a['aleatoric']:.3f} | "
+                         f"{e['median_ratio']['variance']:.3g} |")
+    print("\n".join(lines))
+    if args.out:
+        write_json(args.out, {"models": str(models_dir), "data": str(args.data), **result})
+        print(f"wrote {args.out}")
+    return 0
+
+
 def _reproduce(args):
     from ebnn_drake.reproduce import reproduce
     from ebnn_drake.study import load_study_config
@@ -189,6 +212,17 @@ def make_parser():
     calibrate.add_argument("--data", required=True, help="the dataset they were trained on")
     calibrate.add_argument("--learner", choices=(*LEARNERS, "all"), default="all")
     calibrate.set_defaults(run=_calibrate)
+
+    sensitivity = commands.add_parser(
+        "sensitivity", help="how each learner's variance sees every fault type, offline on "
+                            "held-out frames (AUROC, fault/clean ratio)")
+    sensitivity.add_argument("--models", help="learners (default: the shipped ones)")
+    sensitivity.add_argument("--data", required=True, help="the dataset they were trained on")
+    sensitivity.add_argument("--learner", choices=(*LEARNERS, "all"), default="all")
+    sensitivity.add_argument("--laps", type=_positive_int, default=2,
+                             help="held-out laps to use (about 270 frames each)")
+    sensitivity.add_argument("--out", help="also write the numbers to this JSON file")
+    sensitivity.set_defaults(run=_sensitivity)
 
     reproduce = commands.add_parser(
         "reproduce", help="the paper's study from nothing: collect, train, 4 experiments, report")

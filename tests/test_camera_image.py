@@ -8,7 +8,8 @@ from pydrake.systems.sensors import ImageRgba8U
 
 from ebnn_drake.config import TICK_S, CameraConfig
 from ebnn_drake.faults import CameraFault
-from ebnn_drake.systems.camera_image import CameraImage, add_bars
+from ebnn_drake.fault_effects import add_bars
+from ebnn_drake.systems.camera_image import CameraImage
 
 CONFIG = CameraConfig()
 SHAPE = (CONFIG.height_px, CONFIG.width_px, 3)

@@ -227,3 +227,36 @@ def test_resuming_a_run_saved_before_the_ablation_options_existed(dataset_dir, t
 def test_train_rejects_n_mc_not_a_multiple_of_the_ensemble(dataset_dir, tmp_path):
     with pytest.raises(ValueError, match="multiple of ensemble_members"):
         run(dataset_dir, tmp_path / "e", ensemble_members=3)
+
+
+def test_training_writes_the_fail_safe_calibration_and_calibrate_recomputes_it(
+        dataset_dir, tmp_path):
+    from ebnn_drake.learning.calibration import CALIBRATION, FAIL_SAFE_QUANTILE, calibrate
+    run(dataset_dir, tmp_path / "gps")
+    written = json.loads((tmp_path / "gps" / CALIBRATION).read_text())
+    assert written["quantile"] == FAIL_SAFE_QUANTILE and written["frames"] == 2 * FRAMES_PER_LAP
+    thresholds = written["fail_safe_variance"]
+    assert 0 < written["clean_median"]["steer"] <= thresholds["steer"] < thresholds["sum"]
+    # Recomputed from the held-out laps of the same dataset: the same frames, other masks.
+    again = calibrate(tmp_path, dataset_dir, ["gps"])["gps"]
+    assert again["frames"] == written["frames"]
+    assert again["fail_safe_variance"]["steer"] == pytest.approx(thresholds["steer"], rel=0.5)
+
+
+def test_sensitivity_covers_every_fault_of_each_sensor(dataset_dir, tmp_path, capsys):
+    from ebnn_drake.cli import main
+    from ebnn_drake.faults import CameraFault, GpsFault
+    for learner in ("gps", "left", "right"):
+        run(dataset_dir, tmp_path / learner, learner=learner, epochs=1)
+    out = tmp_path / "sensitivity.json"
+    assert main(["sensitivity", "--models", str(tmp_path), "--data", str(dataset_dir),
+                 "--laps", "2", "--out", str(out)]) == 0
+    result = json.loads(out.read_text())
+    names = lambda faults: {f.name.lower() for f in faults if f.value}
+    assert set(result["gps"]) == names(GpsFault)
+    assert set(result["left"]) == set(result["right"]) == names(CameraFault)
+    assert result["gps"]["dropout"]["auroc"]["variance"] == 1.0  # NaN: the largest score.
+    # Stale readings: only frames with one STALE_TICKS (10) earlier in the same lap (12 each).
+    assert result["gps"]["freeze"]["frames"] == 2 * (FRAMES_PER_LAP - 10)
+    assert result["left"]["blackout"]["frames"] == 2 * FRAMES_PER_LAP
+    assert "| left | blackout |" in capsys.readouterr().out

@@ -1,5 +1,6 @@
 """A learner's fail-safe threshold, calibrated from its predictive variance on held-out clean
-frames and stored beside its weights as ``calibration.json``.
+frames and stored beside its weights as ``calibration.json``; and the offline check of how its
+variance sees every fault type on those frames (``sensitivity``, ``ebnn-drake sensitivity``).
 
 The threshold of each way of ranking (SelectorConfig.rank_by: steer, throttle or their sum)
 is the FAIL_SAFE_QUANTILE quantile of that variance over the held-out laps of the learner's
@@ -51,22 +52,53 @@ def fail_safe_thresholds(directories, rank_by):
 def calibrate(models_dir, dataset_dir, learners, n_mc=10, seed=0):
     """Writes ``models_dir/<learner>/calibration.json`` for each learner from the held-out
     laps of ``dataset_dir`` (the split its training used); returns {learner: record}."""
-    from ebnn_drake.learning.checkpoint import load_checkpoint, model_from_checkpoint
-    from ebnn_drake.learning.dataset import open_dataset
     from ebnn_drake.learning.inference import mc_predict_batch
+
+    records = {}
+    for learner, (model, frames, laps, directory) in _held_out(
+            models_dir, dataset_dir, learners).items():
+        torch.manual_seed(seed)
+        variance = mc_predict_batch(model, frames, n_mc).variance
+        laps = np.unique(laps).tolist()
+        records[learner] = calibration(variance, f"{len(laps)} held-out laps {laps} of "
+                                       f"{Path(dataset_dir).resolve()}")
+        write_json(directory / CALIBRATION, records[learner])
+    return records
+
+
+def sensitivity(models_dir, dataset_dir, learners, laps=2, seed=0):
+    """{learner: evaluate.fault_sensitivity on the first ``laps`` of its held-out laps}."""
+    from ebnn_drake.learning.dataset import open_dataset
+    from ebnn_drake.learning.evaluate import fault_sensitivity
+
+    run_config = open_dataset(dataset_dir).config or {}
+    result = {}
+    for learner, (model, frames, frame_laps, _) in _held_out(
+            models_dir, dataset_dir, learners).items():
+        keep = np.isin(frame_laps, np.unique(frame_laps)[:laps])
+        torch.manual_seed(seed)
+        result[learner] = fault_sensitivity(model, learner, frames[keep], frame_laps[keep],
+                                            run_config, np.random.default_rng(seed))
+    return result
+
+
+def _held_out(models_dir, dataset_dir, learners):
+    """{learner: (model, held-out frames, their laps, its directory)}, the frames those its
+    training held out of ``dataset_dir``."""
+    from ebnn_drake.learning.checkpoint import (
+        learner_directories,
+        load_checkpoint,
+        model_from_checkpoint,
+    )
+    from ebnn_drake.learning.dataset import open_dataset
     from ebnn_drake.learning.train import held_out_frames
 
     dataset = open_dataset(dataset_dir)
-    records = {}
-    for learner in learners:
-        path = Path(models_dir) / learner / "checkpoint.pt"
+    out = {}
+    for learner, directory in learner_directories(models_dir, learners).items():
+        path = directory / "checkpoint.pt"
         state = load_checkpoint(path)
         model = model_from_checkpoint(state, path).requires_grad_(False)
         val_fraction = state.get("train_config", {}).get("val_fraction", 0.1)
-        frames, laps = held_out_frames(dataset, learner, val_fraction)
-        torch.manual_seed(seed)
-        variance = mc_predict_batch(model, frames, n_mc).variance
-        records[learner] = calibration(variance, f"{len(laps)} held-out laps {laps} of "
-                                       f"{Path(dataset_dir).resolve()}")
-        write_json(path.parent / CALIBRATION, records[learner])
-    return records
+        out[learner] = (model, *held_out_frames(dataset, learner, val_fraction), directory)
+    return out

@@ -1,12 +1,15 @@
-"""Held-out metrics of a learner and the uncertainty check: does the predictive variance of
-steering rise when the learner's own sensor has the paper's fault?"""
+"""Held-out metrics of a learner and the uncertainty checks: does the predictive variance of
+steering rise when the learner's own sensor has the paper's fault (``variance_ratio``), or any
+fault the sensors can inject (``fault_sensitivity``)?"""
 
 import math
 
 import numpy as np
+from sklearn.metrics import roc_auc_score
 
 from ebnn_drake.config import CameraConfig, GpsConfig, TrackConfig
-from ebnn_drake.fault_effects import add_bars, off_track_position
+from ebnn_drake.fault_effects import CAMERA_EFFECTS, add_bars, gps_noise, off_track_position
+from ebnn_drake.faults import CameraFault, GpsFault
 from ebnn_drake.learning.inference import mc_predict_batch
 from ebnn_drake.track import OvalTrack
 
@@ -65,4 +68,59 @@ def variance_ratio(model, learner, inputs, run_config, rng, n_mc=10, clean=None)
         f = float(np.median(getattr(faulted, name)[:, 0]))
         result[name] = {"clean_median": c, "fault_median": f, "ratio": f / max(c, 1e-30)}
     result["ratio"] = result["variance"]["ratio"]
+    return result
+
+
+# fault_sensitivity's stale readings and drift: a fix or frame this many ticks old (0.5 s),
+# a drift this many seconds after its onset.
+STALE_TICKS = 10
+DRIFT_AGE_S = 5.0
+
+
+def faulted_inputs(learner, inputs, laps, run_config, rng, camera_config=None):
+    """{fault name: (rows, those rows' inputs under the fault)} for every fault the learner's
+    sensor can have, as the sensors inject them (freeze/frozen: the reading STALE_TICKS
+    earlier in the same lap; drift: DRIFT_AGE_S after its onset, in a random direction)."""
+    laps = np.asarray(laps)
+    stale = np.flatnonzero(np.r_[np.zeros(STALE_TICKS, bool),
+                                 laps[STALE_TICKS:] == laps[:-STALE_TICKS]])
+    everything = np.arange(len(inputs))
+    if learner != "gps":
+        c = camera_config or CameraConfig()
+        out = {CameraFault(code).name.lower(): (everything, np.stack(
+            [effect(im, c, rng) for im in inputs])) for code, effect in CAMERA_EFFECTS.items()}
+        out["frozen"] = (stale, inputs[stale - STALE_TICKS])
+        return out
+    c = GpsConfig(**run_config.get("gps", {}))
+    angle = rng.uniform(0, 2 * np.pi, len(inputs))
+    drift = np.array(inputs, dtype=float)
+    drift[:, :2] += c.drift_rate_mps * DRIFT_AGE_S * np.c_[np.cos(angle), np.sin(angle)]
+    track = OvalTrack(TrackConfig(**run_config.get("track", {})))
+    return {
+        "jump": (everything, gps_jump(inputs, track, c, rng)),
+        "freeze": (stale, inputs[stale - STALE_TICKS]),
+        "dropout": (everything, np.full_like(inputs, np.nan)),
+        "drift": (everything, drift.astype(inputs.dtype)),
+        "noise": (everything, np.stack([gps_noise(x, c, rng.standard_normal(3))
+                                        for x in inputs]).astype(inputs.dtype)),
+    }
+
+
+def fault_sensitivity(model, learner, inputs, laps, run_config, rng, n_mc=10):
+    """Per fault type of the learner's sensor: AUROC of the steering variance (and of its
+    epistemic and aleatoric parts) separating faulted from clean copies of the same held-out
+    frames, and the ratio of their medians. A non-finite score (a NaN input) is the largest."""
+    clean = mc_predict_batch(model, inputs, n_mc)
+    result = {}
+    for fault, (rows, faulted) in faulted_inputs(learner, inputs, laps, run_config, rng).items():
+        prediction = mc_predict_batch(model, faulted, n_mc)
+        entry = {"frames": len(rows), "auroc": {}, "median_ratio": {}}
+        for part in ("variance", "epistemic", "aleatoric"):
+            c = getattr(clean, part)[rows, 0]
+            f = np.nan_to_num(getattr(prediction, part)[:, 0], nan=np.finfo(float).max)
+            entry["auroc"][part] = float(roc_auc_score(
+                np.r_[np.zeros(len(c)), np.ones(len(f))], np.r_[c, f]))
+            with np.errstate(over="ignore"):  # A NaN input's score over a clean one: inf.
+                entry["median_ratio"][part] = float(np.median(f) / max(np.median(c), 1e-30))
+        result[fault] = entry
     return result

@@ -152,10 +152,11 @@ def _load_data(dataset, learner):
 
 
 def held_out_frames(dataset, learner, val_fraction):
-    """(inputs, held-out laps) of the clean validation frames ``train`` holds out."""
+    """(inputs, lap of each) of the clean validation frames ``train`` holds out, in time
+    order within each lap."""
     inputs, _, laps, _ = _load_data(dataset, learner)
-    _, val, val_laps, _ = split_by_lap(laps, val_fraction)
-    return inputs[val], val_laps
+    _, val, _, _ = split_by_lap(laps, val_fraction)
+    return inputs[val], laps[val]
 
 
 def _plot_losses(history, path):

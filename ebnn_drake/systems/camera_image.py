@@ -7,35 +7,8 @@ from pydrake.systems.framework import LeafSystem
 from pydrake.systems.sensors import ImageRgba8U
 
 from ebnn_drake.config import TICK_S, CameraConfig
-from ebnn_drake.fault_effects import add_bars
+from ebnn_drake.fault_effects import CAMERA_EFFECTS
 from ebnn_drake.faults import FAULT_PORT_SIZE, CameraFault, fault_present, tick_rng
-
-
-def blur(image, camera_config):
-    """``image`` box-blurred with a ``blur_kernel_px`` square kernel (defocus, a dirty lens)."""
-    k = camera_config.blur_kernel_px
-    return cv2.blur(image, (k, k))
-
-
-def overexpose(image, camera_config):
-    """``image`` times ``overexposure_gain``, clipped at 255 (a saturated sensor)."""
-    return np.clip(image * camera_config.overexposure_gain, 0, 255).astype(np.uint8)
-
-
-def add_noise(image, camera_config, rng):
-    """``image`` plus Gaussian noise of std ``noise_std`` levels drawn from ``rng``, clipped."""
-    noisy = image + rng.normal(0.0, camera_config.noise_std, image.shape)
-    return np.clip(np.rint(noisy), 0, 255).astype(np.uint8)
-
-
-# The stateless faults: (image, config, this tick's rng) -> image. FROZEN needs the state.
-_TRANSFORMS = {
-    CameraFault.BARS: lambda image, c, rng: add_bars(image, c, rng.integers(c.bar_period_px)),
-    CameraFault.BLACKOUT: lambda image, c, rng: np.zeros_like(image),
-    CameraFault.BLUR: lambda image, c, rng: blur(image, c),
-    CameraFault.OVEREXPOSURE: lambda image, c, rng: overexpose(image, c),
-    CameraFault.NOISE: add_noise,
-}
 
 
 class CameraImage(LeafSystem):
@@ -103,8 +76,8 @@ class CameraImage(LeafSystem):
         if present and code == CameraFault.FROZEN:
             frozen = context.get_abstract_state(self._frozen).get_value()
             image = image if frozen is None else frozen
-        elif present and code in _TRANSFORMS:
-            image = _TRANSFORMS[code](image, self._config, rng)
+        elif present and code in CAMERA_EFFECTS:
+            image = CAMERA_EFFECTS[code](image, self._config, rng)
         elif present:
             raise ValueError(f"{self.get_name()}: unknown camera fault code {code}")
         output.set_value(image)

@@ -5,7 +5,7 @@ from pydrake.systems.framework import LeafSystem
 
 from ebnn_drake.config import TICK_S, GpsConfig
 from ebnn_drake.dynamics import NUM_STATES
-from ebnn_drake.fault_effects import off_track_position
+from ebnn_drake.fault_effects import gps_noise, off_track_position
 from ebnn_drake.faults import FAULT_PORT_SIZE, STREAMS, GpsFault, fault_present, tick_rng
 
 
@@ -80,9 +80,7 @@ class GpsSensor(LeafSystem):
         elif present and code == GpsFault.DRIFT:
             noisy[:2] += self._drift(context)
         elif present and code == GpsFault.NOISE:
-            c = self._config
-            noisy[:3] += np.array([c.noise_position_std_m, c.noise_position_std_m,
-                                   c.noise_yaw_std_rad]) * rng.standard_normal(3)
+            noisy = gps_noise(noisy, self._config, rng.standard_normal(3))
         return code, present, noisy
 
     def _drift(self, context):
