@@ -170,8 +170,12 @@ def observation_port(world, learner):
 
 
 def add_policy(builder, world, learner, model, n_mc=DEFAULT_N_MC):
-    """A BnnPolicy named after its learner, reading its sensor."""
-    policy = builder.AddNamedSystem(f"{learner}_policy", BnnPolicy(model, n_mc))
+    """A BnnPolicy named after its learner, reading its sensor, its MC inference in the
+    config's runtime (``inference``; the ONNX noise seeded by the config's seed and the
+    learner)."""
+    seed = [world.config.seed, LEARNERS.index(learner)]
+    policy = builder.AddNamedSystem(
+        f"{learner}_policy", BnnPolicy(model, n_mc, world.config.inference, seed))
     builder.Connect(observation_port(world, learner), policy.GetInputPort("observation"))
     return policy
 

@@ -4,7 +4,7 @@ import argparse
 import json
 import sys
 
-from ebnn_drake.config import LEARNERS, ConfigError, load_config
+from ebnn_drake.config import INFERENCE_RUNTIMES, LEARNERS, ConfigError, load_config
 from ebnn_drake.faults import ScenarioError
 from ebnn_drake.learning.checkpoint import CheckpointError
 from ebnn_drake.learning.dataset import DatasetError
@@ -15,7 +15,7 @@ def _drive(args):
     from ebnn_drake.run import drive
     from ebnn_drake.systems.min_variance_selector import SelectorConfig
 
-    config = load_config(args.config)
+    config = load_config(args.config, **({"inference": args.inference} if args.inference else {}))
     try:
         selector = SelectorConfig(strategy=args.selector).validate()
     except ValueError as e:
@@ -138,6 +138,8 @@ def make_parser():
     drive.add_argument("--scenario", default="clean",
                        help="a built-in scenario name (clean, paper, gps_after_4, ...) or a YAML")
     drive.add_argument("--config", help="YAML config (see README); unknown keys are an error")
+    drive.add_argument("--inference", choices=INFERENCE_RUNTIMES,
+                       help="the learners' MC inference runtime (default: the config's, onnx)")
     drive.add_argument("--out", default="runs/drive")
     drive.add_argument("--meshcat", action="store_true",
                        help="watch live in Meshcat (paced at real time)")

@@ -18,6 +18,11 @@ TICK_S = 0.05
 # The three sensors, and the three learners: each learner is named after the sensor it reads.
 LEARNERS = ("gps", "left", "right")
 
+# Where the learners' MC inference runs in the loop (training is always torch); ONNX Runtime
+# by default, measured faster (docs/design.md §9).
+INFERENCE_RUNTIMES = ("torch", "onnx")
+DEFAULT_INFERENCE = "onnx"
+
 
 # What yaml_load_typed raises: unknown or mistyped keys (RuntimeError), or bad YAML syntax.
 YAML_ERRORS = (RuntimeError, ValueError, TypeError, yaml.YAMLError)
@@ -148,6 +153,8 @@ class Config:
     gps: GpsConfig = field(default_factory=GpsConfig)
     cameras: CameraConfig = field(default_factory=CameraConfig)
     expert: ExpertConfig = field(default_factory=ExpertConfig)
+    # The learners' in-the-loop MC inference: "onnx" (ONNX Runtime) or "torch".
+    inference: str = DEFAULT_INFERENCE
 
     def validate(self):
         """Raises ConfigError naming the first invalid key."""
@@ -172,6 +179,9 @@ class Config:
             raise ConfigError(
                 f"track.width_m ({self.track.width_m}) must be less than twice track.radius_m "
                 f"({self.track.radius_m})")
+        if self.inference not in INFERENCE_RUNTIMES:
+            raise ConfigError(f"inference must be one of {INFERENCE_RUNTIMES}, got "
+                              f"{self.inference!r}")
         if self.initial_speed_mps < 0:
             raise ConfigError(f"initial_speed_mps must be >= 0, got {self.initial_speed_mps}")
         return self

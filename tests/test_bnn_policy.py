@@ -8,9 +8,9 @@ from ebnn_drake.systems.bnn_policy import OUTPUTS, BnnPolicy
 GPS = np.array([1.0, -6.0, 0.1, 0.0, 5.0, 0.0, 0.1])
 
 
-def make(learner, n_mc=10):
+def make(learner, n_mc=10, runtime="onnx"):
     torch.manual_seed(0)
-    policy = BnnPolicy(build_model(model_spec(learner, "tiny")), n_mc)
+    policy = BnnPolicy(build_model(model_spec(learner, "tiny")), n_mc, runtime)
     return policy, policy.CreateDefaultContext()
 
 
@@ -21,10 +21,11 @@ def update(policy, context, observation):
             for name in OUTPUTS}
 
 
+@pytest.mark.parametrize("runtime", ["torch", "onnx"])
 @pytest.mark.parametrize("learner, observation", [
     ("gps", GPS), ("left", np.full((64, 128, 3), 90, np.uint8))])
-def test_outputs_and_variance_parts(learner, observation):
-    policy, context = make(learner)
+def test_outputs_and_variance_parts(learner, observation, runtime):
+    policy, context = make(learner, runtime=runtime)
     assert np.all(policy.GetOutputPort("control").Eval(context) == 0)  # Held until the first tick.
     out = update(policy, context, observation)
     for value in out.values():
@@ -34,7 +35,7 @@ def test_outputs_and_variance_parts(learner, observation):
 
 
 def test_mc_batch_is_one_forward_call():
-    policy, context = make("left", n_mc=7)
+    policy, context = make("left", n_mc=7, runtime="torch")
     batches = []
     policy.model.register_forward_hook(lambda module, args, output: batches.append(
         args[0].shape[0]))
@@ -42,14 +43,16 @@ def test_mc_batch_is_one_forward_call():
     assert batches == [7]
 
 
-def test_non_finite_gps_is_never_trusted():
-    policy, context = make("gps")
+@pytest.mark.parametrize("runtime", ["torch", "onnx"])
+def test_non_finite_gps_is_never_trusted(runtime):
+    policy, context = make("gps", runtime=runtime)
     out = update(policy, context, np.full(7, np.nan))
     assert np.isnan(out["control"]).all() and np.isinf(out["variance"]).all()
 
 
-def test_wrong_image_shape_is_a_clear_error():
-    policy, context = make("right")
+@pytest.mark.parametrize("runtime", ["torch", "onnx"])
+def test_wrong_image_shape_is_a_clear_error(runtime):
+    policy, context = make("right", runtime=runtime)
     with pytest.raises(ValueError, match=r"\(32, 32, 3\).*\(64, 128, 3\)"):
         update(policy, context, np.zeros((32, 32, 3), np.uint8))
 
@@ -62,21 +65,24 @@ def shipped():
     return load_models(shipped_models(), LEARNERS)
 
 
-def test_shipped_gps_learner_knows_when_the_fix_is_off_the_track(shipped):
+@pytest.mark.parametrize("runtime", ["torch", "onnx"])
+def test_shipped_gps_learner_knows_when_the_fix_is_off_the_track(shipped, runtime):
     """On the line at speed the shipped GPS net is confident and steers straight; a fix 3 m
     outside the track raises its variance 20x+."""
     torch.manual_seed(0)
-    gps = BnnPolicy(shipped["gps"])
+    gps = BnnPolicy(shipped["gps"], runtime=runtime)
     clean = gps.predict(np.array([1.0, -6.0, 0.0, 0.0, 5.0, 0.0, 0.0]))
     jump = gps.predict(np.array([1.0, -10.5, 0.0, 0.0, 5.0, 0.0, 0.0]))
     assert abs(clean["control"][0]) < 0.15 and clean["variance"][0] < 0.01
     assert jump["variance"][0] > 20 * clean["variance"][0]
 
 
+@pytest.mark.parametrize("runtime", ["torch", "onnx"])
 @pytest.mark.parametrize("side", ["left", "right"])
-def test_shipped_camera_learners_see_the_gray_bars(shipped, side):
+def test_shipped_camera_learners_see_the_gray_bars(shipped, side, runtime):
     """On the straights, rendered frames of the default oval: gray bars (the paper's fault, at
-    every phase) raise each shipped camera net's steering variance 2x+ (measured 3-5.5x).
+    every phase) raise each shipped camera net's steering variance 2x+ (at the first
+    straight, over many draws: left 5x, right 2.5x, in either runtime).
     In the turns the clean variance is already high and the GPS net drives there."""
     from ebnn_drake.camera_scene import build_camera_scene, render
     from ebnn_drake.config import Config
@@ -87,11 +93,24 @@ def test_shipped_camera_learners_see_the_gray_bars(shipped, side):
     track = OvalTrack(config.track)
     diagram = build_camera_scene(config)
     context = diagram.CreateDefaultContext()
-    policy = BnnPolicy(shipped[side])
+    policy = BnnPolicy(shipped[side], runtime=runtime)
     torch.manual_seed(0)
     for s in (0.0, track.straight_length + np.pi * track.radius):  # Mid-straight, both.
         frame = render(diagram, context, track.start_state(5.0, s))[side].copy()
-        clean = policy.predict(frame)["variance"][0]
+        # Medians over 8 ticks each: one tick's n_MC = 10 variance is itself noisy.
+        clean = np.median([policy.predict(frame)["variance"][0] for _ in range(8)])
         barred = np.median([policy.predict(add_bars(frame, config.cameras, phase))["variance"][0]
                             for phase in range(config.cameras.bar_period_px)])
         assert barred > 2 * clean, (s, clean, barred)
+
+
+def test_an_unknown_runtime_is_a_clear_error():
+    with pytest.raises(ValueError, match="inference runtime must be one of"):
+        BnnPolicy(build_model(model_spec("gps", "tiny")), runtime="tensorrt")
+
+
+def test_seeded_onnx_policies_repeat_and_seeds_differ():
+    model = build_model(model_spec("gps", "tiny"))
+    a, b, c = (BnnPolicy(model, runtime="onnx", seed=seed).predict(GPS)["control"]
+               for seed in (3, 3, 4))
+    assert np.array_equal(a, b) and not np.array_equal(a, c)

@@ -68,8 +68,10 @@ def test_console_script_error_has_no_traceback(tmp_path):
     assert "Traceback" not in result.stderr and "unknown scenario" in result.stderr
 
 
-def test_a_learner_drives_with_the_shipped_weights_when_no_models_are_given(tmp_path):
+@pytest.mark.parametrize("inference", ["torch", "onnx"])
+def test_a_learner_drives_with_the_shipped_weights_when_no_models_are_given(tmp_path,
+                                                                            inference):
     assert main(["drive", "--controller", "gps", "--laps", "1", "--out", str(tmp_path),
-                 "--no-replay"]) == 0
+                 "--no-replay", "--inference", inference]) == 0
     summary = json.loads((tmp_path / "summary.json").read_text())
     assert summary["controller"] == "gps" and summary["laps_completed"] == 1

@@ -63,12 +63,21 @@ class ConcreteDropout(nn.Module):
             return self.fixed_p
         return self.min_p + (1.0 - self.min_p) * torch.sigmoid(self.p_logit)
 
-    def forward(self, x):
-        if not self.learned and self.identity:
+    @property
+    def draws(self):
+        """Whether this layer draws a mask (a fixed p of 0 does not)."""
+        return self.learned or not self.identity
+
+    def noise_shape(self, batch):
+        """The shape of the uniform noise ``u`` for a batch of ``batch`` inputs."""
+        return (batch, self.input_features, *((1, 1) if self.spatial else ()))
+
+    def forward(self, x, u=None):
+        if not self.draws:
             return self.layer(x)
         p = self.p
-        shape = (x.shape[0], x.shape[1], 1, 1) if self.spatial else x.shape
-        u = torch.rand(shape, dtype=x.dtype, device=x.device)
+        if u is None:
+            u = torch.rand(self.noise_shape(x.shape[0]), dtype=x.dtype, device=x.device)
         if self.learned:
             drop = torch.sigmoid((torch.log(p + EPS) - torch.log(1.0 - p + EPS) + torch.log(u + EPS)
                                   - torch.log(1.0 - u + EPS)) / self.temperature)
@@ -92,6 +101,27 @@ class ConcreteDropout(nn.Module):
 def concrete_layers(model):
     """The ConcreteDropout modules of ``model``, in definition order."""
     return [m for m in model.modules() if isinstance(m, ConcreteDropout)]
+
+
+def drawing_layers(model):
+    """The ConcreteDropout modules of ``model`` that draw a mask, in definition order: the
+    order in which a net's ``forward(x, noise)`` takes their noise."""
+    return [m for m in concrete_layers(model) if m.draws]
+
+
+def noise_shapes(model, batch):
+    """The shapes of the noise tensors that ``model.forward(x, noise)`` takes for ``batch``
+    inputs, one per drawing layer."""
+    return [m.noise_shape(batch) for m in drawing_layers(model)]
+
+
+def run_layers(layers, x, noise=None):
+    """``layers`` applied in turn, each drawing ConcreteDropout with the next tensor of the
+    iterator ``noise`` (None: each draws its own noise)."""
+    for layer in layers:
+        given = noise is not None and isinstance(layer, ConcreteDropout) and layer.draws
+        x = layer(x, next(noise)) if given else layer(x)
+    return x
 
 
 def dropout_probabilities(model):

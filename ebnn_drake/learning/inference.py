@@ -7,6 +7,10 @@ draws its own dropout masks. u = mean of the sampled means (eq. 4); epistemic = 
 ensemble (models.DeepEnsemble) sends copy j to member j % M instead, so that the same moments
 are the ensemble's.
 
+In the loop (``mc_predictor``) the same pass can run in ONNX Runtime instead
+(learning/onnx_inference.py): the runtime is ``Config.inference``, ONNX Runtime by default
+(docs/design.md §9 has the measurements). Training and evaluation stay in torch.
+
 The two camera networks are called one after the other: one vmapped call over stacked
 parameters (torch.func) was slower on 2 CPU cores (benchmarks/learning.py prints both).
 """
@@ -17,11 +21,12 @@ from dataclasses import dataclass
 import numpy as np
 import torch
 
+from ebnn_drake.config import DEFAULT_INFERENCE, INFERENCE_RUNTIMES
 from ebnn_drake.learning.models import members_of
 
 DEFAULT_N_MC = 10
-# Torch threads for in-the-loop inference: 2 where there are 2 cores (docs/design.md §9 has
-# the measurements). EBNN_DRAKE_THREADS overrides it (see set_threads).
+# Threads for in-the-loop inference (torch's or ONNX Runtime's): 2 where there are 2 cores
+# (docs/design.md §9 has the measurements). EBNN_DRAKE_THREADS overrides it (see threads).
 INFERENCE_THREADS = min(2, os.cpu_count() or 1)
 
 
@@ -39,12 +44,17 @@ class Prediction:
                           self.aleatoric[index])
 
 
-def set_threads(n=None):
-    """Uses ``n`` intra-op threads (default: all cores) and one inter-op thread. The
-    environment variable EBNN_DRAKE_THREADS overrides ``n``: set it to 1 while another job
-    keeps a core busy (two jobs with 2 threads each on 2 cores are much slower)."""
+def threads(n=None):
+    """``n`` intra-op threads (default: all cores), unless the environment variable
+    EBNN_DRAKE_THREADS says otherwise: set it to 1 while another job keeps a core busy (two
+    jobs with 2 torch threads each on 2 cores are much slower)."""
     override = int(os.environ.get("EBNN_DRAKE_THREADS", "0") or 0)
-    torch.set_num_threads(override or n or os.cpu_count() or 1)
+    return override or n or os.cpu_count() or 1
+
+
+def set_threads(n=None):
+    """Torch uses ``threads(n)`` intra-op threads and one inter-op thread."""
+    torch.set_num_threads(threads(n))
     try:
         torch.set_num_interop_threads(1)
     except RuntimeError:  # Only settable before the first parallel op; harmless afterwards.
@@ -64,14 +74,19 @@ def moments(means, log_vars):
                                             aleatoric)))
 
 
-def mc_predict_batch(model, x, n_mc=DEFAULT_N_MC, chunk=32):
-    """Prediction (arrays (B, 2)) for a batch of observations ``x`` (B, ...): one forward pass
-    per ``chunk`` observations, each repeated ``n_mc`` times. For a DeepEnsemble of M
-    members ``n_mc`` must be a multiple of M (each member then gets n_mc / M copies)."""
+def check_n_mc(model, n_mc):
+    """For a DeepEnsemble of M members ``n_mc`` must be a multiple of M (each member then
+    gets n_mc / M copies); raises ValueError if not."""
     members = len(members_of(model))
     if n_mc % members:
         raise ValueError(f"n_mc = {n_mc} is not a multiple of the deep ensemble's {members} "
                          "members; use a multiple so that every member gets the same weight")
+
+
+def mc_predict_batch(model, x, n_mc=DEFAULT_N_MC, chunk=32):
+    """Prediction (arrays (B, 2)) for a batch of observations ``x`` (B, ...): one forward pass
+    per ``chunk`` observations, each repeated ``n_mc`` times (see check_n_mc)."""
+    check_n_mc(model, n_mc)
     x = _as_batch(x)
     parts = []
     with torch.inference_mode():
@@ -86,3 +101,17 @@ def mc_predict(model, x, n_mc=DEFAULT_N_MC):
     """Prediction (arrays (2,)) for ONE observation ``x`` (e.g. (7,) GPS or (64, 128, 3) image).
     A NaN input (GPS dropout) gives NaN mean and variance: the selector never picks it."""
     return mc_predict_batch(model, _as_batch(x)[None], n_mc)[0]
+
+
+def mc_predictor(model, n_mc=DEFAULT_N_MC, runtime=DEFAULT_INFERENCE, seed=0):
+    """A function: one observation -> Prediction (arrays (2,)), running ``model`` in
+    ``runtime`` ("torch": mc_predict, its masks from torch's RNG; "onnx": onnx_inference.
+    OnnxMcPredictor, its noise from a numpy generator seeded with ``seed``)."""
+    check_n_mc(model, n_mc)
+    if runtime == "torch":
+        return lambda x: mc_predict(model, x, n_mc)
+    if runtime == "onnx":
+        from ebnn_drake.learning.onnx_inference import OnnxMcPredictor
+        predictor = OnnxMcPredictor([model], n_mc, seed=seed)
+        return lambda x: predictor.predict([x])[0]
+    raise ValueError(f"inference runtime must be one of {INFERENCE_RUNTIMES}, got {runtime!r}")

@@ -5,6 +5,11 @@ set from the training data, so a checkpoint is self-contained. For ablations a l
 instead use fixed-p MC dropout, a bounded log-variance head, or be a deep ensemble
 (``DeepEnsemble``) of dropout-free nets.
 
+Every net's ``forward(x, noise=None)`` takes the dropout noise from outside when given: one
+uniform tensor per drawing ConcreteDropout layer, in definition order, of the shapes
+``concrete_dropout.noise_shapes(model, len(x))``; for given noise the pass is deterministic
+(learning/onnx_inference.py exports it that way). Without it each layer draws its own.
+
 An architecture is a plain dict (a "spec", see :func:`model_spec`), stored in checkpoints.
 """
 
@@ -16,7 +21,7 @@ import torch
 from torch import nn
 
 from ebnn_drake.config import LEARNERS
-from ebnn_drake.learning.concrete_dropout import ConcreteDropout
+from ebnn_drake.learning.concrete_dropout import ConcreteDropout, run_layers
 
 GPS_FEATURES = 8  # [p_x, p_y, sin yaw, cos yaw, roll, V_x, V_y, yaw_rate]
 TRACK_FEATURES = 3  # [lateral error, sin heading error, cos heading error]
@@ -144,8 +149,9 @@ class _Heads(nn.Module):
             start = 0.5 if not lo < 0 < hi else -lo / (hi - lo)
             nn.init.constant_(self.out.layer.bias[OUTPUTS:], math.log(start / (1 - start)))
 
-    def forward(self, h):
-        y = self.out(h)
+    def forward(self, h, noise=None):
+        """``noise``: an iterator of noise tensors (see run_layers), or None."""
+        y = run_layers([self.out], h, noise)
         mean, s = y[:, :OUTPUTS], y[:, OUTPUTS:]
         if self.bounds:
             lo, hi = self.bounds
@@ -195,9 +201,10 @@ class GpsNet(nn.Module):
         self.feature_mean.copy_(f.mean(0))
         self.feature_std.copy_(f.std(0).clamp(min=1e-3))
 
-    def forward(self, gps):
+    def forward(self, gps, noise=None):
+        noise = None if noise is None else iter(noise)
         x = (self.features(gps.float()) - self.feature_mean) / self.feature_std
-        return self.heads(self.body(x))
+        return self.heads(run_layers(self.body, x, noise), noise)
 
 
 class CameraNet(nn.Module):
@@ -238,10 +245,11 @@ class CameraNet(nn.Module):
         self.pixel_mean.copy_(torch.as_tensor(x.mean(0)).view_as(self.pixel_mean))
         self.pixel_std.copy_(torch.as_tensor(np.maximum(x.std(0), 1.0)).view_as(self.pixel_std))
 
-    def forward(self, image):
+    def forward(self, image, noise=None):
+        noise = None if noise is None else iter(noise)
         # NHWC uint8 → NCHW float; the permuted view is already channels_last in memory.
         x = (image.permute(0, 3, 1, 2).float() - self.pixel_mean) / self.pixel_std
-        return self.heads(self.classifier(self.features(x)))
+        return self.heads(run_layers([*self.features, *self.classifier], x, noise), noise)
 
 
 class DeepEnsemble(nn.Module):
@@ -266,7 +274,10 @@ class DeepEnsemble(nn.Module):
     def features(self, x):
         return self.members[0].features(x)
 
-    def forward(self, x):
+    def forward(self, x, noise=()):
+        # The members draw no masks: there is no noise to take.
+        if noise:
+            raise ValueError("a deep ensemble's members have no dropout noise")
         m = len(self.members)
         # Members without rows are skipped (conv_linear_flops passes one input).
         outputs = [member(x[j::m]) for j, member in enumerate(self.members[:max(len(x), 1)])]

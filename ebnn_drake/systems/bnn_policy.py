@@ -4,9 +4,9 @@ import numpy as np
 from pydrake.common.value import AbstractValue
 from pydrake.systems.framework import LeafSystem
 
-from ebnn_drake.config import TICK_S
+from ebnn_drake.config import DEFAULT_INFERENCE, TICK_S
 from ebnn_drake.dynamics import NUM_CONTROLS, NUM_STATES
-from ebnn_drake.learning.inference import DEFAULT_N_MC, mc_predict
+from ebnn_drake.learning.inference import DEFAULT_N_MC, mc_predictor
 from ebnn_drake.learning.models import IMAGE_SHAPE, GpsNet
 
 OUTPUTS = ("control", "variance", "epistemic", "aleatoric")
@@ -29,7 +29,8 @@ class BnnPolicy(LeafSystem):
     ``observation`` is the GPS 7-vector (GpsNet) or the camera's (64, 128, 3) uint8 image
     (CameraNet). Each tick the observation is repeated ``n_mc`` times in one batch and passed
     once through the network with fresh dropout masks per copy (ebnn_drake.learning.inference.
-    mc_predict): ``control`` is the mean control (paper eq. 4), ``variance`` = ``epistemic`` +
+    mc_predictor, in ``runtime`` "onnx" (ONNX Runtime, its noise seeded by ``seed``) or
+    "torch"): ``control`` is the mean control (paper eq. 4), ``variance`` = ``epistemic`` +
     ``aleatoric`` per output (eq. 3). The outputs are held as discrete state (zero-order hold),
     computed from the observation read at t_k, like the expert's.
 
@@ -37,9 +38,10 @@ class BnnPolicy(LeafSystem):
     selector never picks it. A wrong image shape raises ValueError naming the shapes.
     """
 
-    def __init__(self, model, n_mc=DEFAULT_N_MC):
+    def __init__(self, model, n_mc=DEFAULT_N_MC, runtime=DEFAULT_INFERENCE, seed=0):
         super().__init__()
-        self.model, self.n_mc = model, int(n_mc)
+        self.model, self.n_mc, self.runtime = model, int(n_mc), runtime
+        self._mc_predict = mc_predictor(model, self.n_mc, runtime, seed)
         self.is_gps = isinstance(model, GpsNet)
         if self.is_gps:
             self._shape = (NUM_STATES,)
@@ -62,7 +64,7 @@ class BnnPolicy(LeafSystem):
         if not np.all(np.isfinite(x)):
             nan, inf = np.full(NUM_CONTROLS, np.nan), np.full(NUM_CONTROLS, np.inf)
             return {"control": nan, "variance": inf, "epistemic": inf, "aleatoric": inf}
-        p = mc_predict(self.model, x.astype(np.float32) if self.is_gps else x, self.n_mc)
+        p = self._mc_predict(x.astype(np.float32) if self.is_gps else x)
         return {"control": p.mean, "variance": p.variance, "epistemic": p.epistemic,
                 "aleatoric": p.aleatoric}
 
