@@ -69,15 +69,21 @@ def run_benchmark(config, quick=False):
 
 def run_ensemble_benchmark(config, models_dir, quick=False, n_mc=10):
     """The ensemble's tick: latency of the three BnnPolicy updates plus the selection, on
-    rendered camera frames and GPS along the lap; its FLOPs against this machine's matmul
-    GFLOP/s; and the closed-loop realtime factor of an ensemble drive (cameras rendering)."""
-    from ebnn_drake.learning.inference import INFERENCE_THREADS, set_threads
+    rendered camera frames and GPS along the lap, in each inference runtime (torch and
+    ONNX Runtime, in alternating rounds of 10 ticks in this one process: the ratio is what
+    carries across machines and loads); its FLOPs against this machine's matmul GFLOP/s; and
+    the closed-loop realtime factor of an ensemble drive (cameras rendering) in the config's
+    runtime, whose tick figures are also the top-level ``ensemble_tick_ms_*``."""
+    from ebnn_drake.config import INFERENCE_RUNTIMES
+    from ebnn_drake.learning.inference import INFERENCE_THREADS, set_threads, threads
     from ebnn_drake.learning.models import conv_linear_flops
     from ebnn_drake.systems.bnn_policy import BnnPolicy
     from ebnn_drake.systems.min_variance_selector import INITIAL_MEMORY, SelectorConfig, select
 
     set_threads(INFERENCE_THREADS)
-    policies = {n: BnnPolicy(m, n_mc) for n, m in load_models(models_dir, LEARNERS).items()}
+    models = load_models(models_dir, LEARNERS)
+    policies = {runtime: {n: BnnPolicy(m, n_mc, runtime) for n, m in models.items()}
+                for runtime in INFERENCE_RUNTIMES}
     track, diagram = OvalTrack(config.track), build_camera_scene(config)
     context = diagram.CreateDefaultContext()
     observations = []
@@ -87,26 +93,38 @@ def run_ensemble_benchmark(config, models_dir, quick=False, n_mc=10):
                                               render(diagram, context, state).items()}})
     selector, memory, tick = SelectorConfig(), INITIAL_MEMORY, [0]
 
-    def one_tick():
+    def one_tick(runtime):
         obs = observations[tick[0] % len(observations)]
         tick[0] += 1
-        out = [policies[n].predict(obs[n]) for n in LEARNERS]
+        out = [policies[runtime][n].predict(obs[n]) for n in LEARNERS]
         select(np.array([o["control"] for o in out]), np.array([o["variance"] for o in out]), memory,
                selector)
 
-    latency = timings_ms(one_tick, 50 if quick else 300)
-    flops = sum(conv_linear_flops(policies[n].model, np.shape(observations[0][n])) * n_mc
+    latency = {runtime: [] for runtime in INFERENCE_RUNTIMES}
+    for _ in range(3 if quick else 30):
+        for runtime in INFERENCE_RUNTIMES:
+            latency[runtime] += timings_ms(lambda r=runtime: one_tick(r), 10, warmup=1)
+    flops = sum(conv_linear_flops(models[n], np.shape(observations[0][n])) * n_mc
                 for n in LEARNERS)
     peak = matmul_gflops()
-    achieved = flops / (np.percentile(latency, 50) * 1e-3) / 1e9
+    runtimes = {}
+    for runtime, times in latency.items():
+        achieved = flops / (np.percentile(times, 50) * 1e-3) / 1e9
+        runtimes[runtime] = {**_percentiles("tick_ms", times), "achieved_gflops": achieved,
+                             "fraction_of_matmul": achieved / peak}
+    used = runtimes[config.inference]
     with tempfile.TemporaryDirectory() as out:
         summary = drive(config, "ensemble", 1 if quick else 2, out_dir=out, models_dir=models_dir,
                         progress=False, replay=False)
     return {
-        "machine": machine(), "n_mc": n_mc, "torch_threads": INFERENCE_THREADS,
-        **_percentiles("ensemble_tick_ms", latency),
-        "gflop_per_tick": flops / 1e9, "achieved_gflops": achieved,
-        "matmul_1024_gflops": peak, "fraction_of_matmul": achieved / peak,
+        "machine": machine(), "n_mc": n_mc, "inference": config.inference,
+        "threads": threads(INFERENCE_THREADS),  # Intra-op, torch's and ONNX Runtime's.
+        "ensemble_tick_ms_p50": used["tick_ms_p50"], "ensemble_tick_ms_p99": used["tick_ms_p99"],
+        "gflop_per_tick": flops / 1e9, "achieved_gflops": used["achieved_gflops"],
+        "matmul_1024_gflops": peak, "fraction_of_matmul": used["fraction_of_matmul"],
+        "runtimes": runtimes,
+        "torch_over_onnx_tick_p50": runtimes["torch"]["tick_ms_p50"]
+        / runtimes["onnx"]["tick_ms_p50"],
         "ensemble_realtime_factor": summary["realtime_factor"],
         "ensemble_laps": summary["laps_completed"], "ensemble_crashed": summary["crashed"],
     }

@@ -17,3 +17,9 @@ def test_quick_bench_prints_its_figures(capsys, flags, keys):
     result = json.loads(capsys.readouterr().out)
     for key in keys:
         assert math.isfinite(result[key]) and result[key] > 0, key
+    if "--ensemble" in flags:  # Both runtimes, measured in the same run.
+        assert result["inference"] == "onnx"
+        for runtime in ("torch", "onnx"):
+            figures = result["runtimes"][runtime]
+            assert 0 < figures["tick_ms_p50"] <= figures["tick_ms_p99"]
+            assert 0 < figures["fraction_of_matmul"]
