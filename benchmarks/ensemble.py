@@ -1,8 +1,9 @@
 """Benchmark of the ensemble in the loop (JSON on stdout):
 ``python benchmarks/ensemble.py [--quick] [MODELS_DIR]`` (default: the shipped learners).
 
-Ensemble tick latency p50/p99 (three learners, n_MC = 10), the achieved GFLOP/s as a fraction
-of this machine's matmul GFLOP/s, and the closed-loop realtime factor. Same as
+Ensemble tick latency p50/p99 (three learners, n_MC = 10) in each inference runtime (torch,
+ONNX Runtime) in the same run, the achieved GFLOP/s as a fraction of this machine's matmul
+GFLOP/s, and the closed-loop realtime factor. Same as
 ``ebnn-drake bench --ensemble``."""
 
 import json
