@@ -25,7 +25,7 @@ from ebnn_drake.learning.inference import (
     moments,
     threads,
 )
-from ebnn_drake.learning.models import GpsNet
+from ebnn_drake.learning.models import IMAGE_SHAPE, GpsNet
 
 
 def _hypot(g, x, y):
@@ -57,7 +57,7 @@ def observation_example(model):
     """A (1, ...) observation of the model's input type: GPS float32 or an image uint8."""
     if isinstance(model, GpsNet):
         return torch.zeros((1, 7))
-    return torch.zeros((1, *getattr(model, "image_shape", (64, 128, 3))), dtype=torch.uint8)
+    return torch.zeros((1, *getattr(model, "image_shape", IMAGE_SHAPE)), dtype=torch.uint8)
 
 
 def export_onnx(models, n_mc=DEFAULT_N_MC):
@@ -92,7 +92,9 @@ def session(onnx_bytes, n_threads=INFERENCE_THREADS):
 
 
 class OnnxMcPredictor:
-    """MC prediction for one or more learners in one ORT session.
+    """MC prediction for one or more learners in one ORT session. Each BnnPolicy has its own
+    for its one learner: one graph for all three learners was no faster (docs/design.md §9;
+    benchmarks/inference_runtimes.py measures both).
 
     ``predict([x_0, x_1, ...])`` -> [Prediction (arrays (2,))] for one observation per model,
     the noise drawn from ``seed``; ``predict(xs, noise)`` uses given noise (a list of arrays,
