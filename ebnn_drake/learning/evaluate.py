@@ -9,7 +9,7 @@ from sklearn.metrics import roc_auc_score
 
 from ebnn_drake.config import CameraConfig, GpsConfig, TrackConfig
 from ebnn_drake.fault_effects import CAMERA_EFFECTS, add_bars, gps_noise, off_track_position
-from ebnn_drake.faults import CameraFault, GpsFault
+from ebnn_drake.faults import CameraFault
 from ebnn_drake.learning.inference import mc_predict_batch
 from ebnn_drake.track import OvalTrack
 
