@@ -47,7 +47,7 @@ def main():
 
     builder = DiagramBuilder()
     world = b.add_world(builder, config, args.scenario)   # plant, geometry, sensors, faults
-    policies, selector = b.add_ensemble(  # a policy per sensor; the fail-safe's thresholds
+    policies, selector, _ = b.add_ensemble(  # a policy per sensor, the fail-safe thresholds
         builder, world, models, selector_config,
         calibrated=b.calibrated_thresholds(models_dir, selector_config))
     b.connect_controller(builder, world, selector.GetOutputPort("control"))

@@ -27,6 +27,8 @@ from ebnn_drake.learning.inference import DEFAULT_N_MC, INFERENCE_THREADS, set_t
 from ebnn_drake.systems.bnn_policy import OUTPUTS, BnnPolicy
 from ebnn_drake.systems.camera_sensor import CAMERA_SIDES, CameraSensor
 from ebnn_drake.systems.fault_schedule import FaultSchedule
+from ebnn_drake.systems.frame_change_monitor import FrameChangeMonitor
+from ebnn_drake.systems.gps_innovation_monitor import GpsInnovationMonitor
 from ebnn_drake.systems.gps_sensor import GpsSensor
 from ebnn_drake.systems.image_log_sink import ImageLogSink
 from ebnn_drake.systems.lap_monitor import LapMonitor
@@ -185,16 +187,36 @@ def add_ensemble(builder, world, models, selector_config=None, n_mc=DEFAULT_N_MC
                  calibrated=None):
     """One BnnPolicy per learner in `models` (dict learner -> model) feeding a
     MinVarianceSelector (with the learners' `calibrated` fail-safe thresholds, dict learner
-    -> variance); returns (policies dict, selector)."""
+    -> variance) and, if the selector config enables them, a monitor per sensor; returns
+    (policies dict, selector, monitors dict: empty without them)."""
+    config = selector_config or SelectorConfig()
     policies = {learner: add_policy(builder, world, learner, model, n_mc)
                 for learner, model in models.items()}
     selector = builder.AddNamedSystem(
-        "selector", MinVarianceSelector(list(policies), selector_config, calibrated))
+        "selector", MinVarianceSelector(list(policies), config, calibrated))
     for learner, policy in policies.items():
         for name in ("control", "variance"):
             builder.Connect(policy.GetOutputPort(name),
                             selector.GetInputPort(f"{learner}_{name}"))
-    return policies, selector
+    monitors = add_monitors(builder, world, list(policies), config.monitors) \
+        if config.monitors.enabled else {}
+    for learner, monitor in monitors.items():
+        builder.Connect(monitor.GetOutputPort("suspect"),
+                        selector.GetInputPort(f"{learner}_suspect"))
+    return policies, selector, monitors
+
+
+def add_monitors(builder, world, learners, monitor_config):
+    """A GpsInnovationMonitor or FrameChangeMonitor on each learner's sensor (dict learner ->
+    monitor), named ``<learner>_monitor``."""
+    monitors = {}
+    for learner in learners:
+        system = (GpsInnovationMonitor(monitor_config) if learner == "gps" else
+                  FrameChangeMonitor(monitor_config, world.config.cameras))
+        monitors[learner] = builder.AddNamedSystem(f"{learner}_monitor", system)
+        builder.Connect(observation_port(world, learner),
+                        monitors[learner].GetInputPort(system.get_input_port(0).get_name()))
+    return monitors
 
 
 def calibrated_thresholds(models_dir, selector_config):
@@ -230,10 +252,12 @@ def add_controller(builder, world, controller, models_dir=None, selector_config=
         models = load_models(models_dir, LEARNERS if controller == "ensemble" else [controller])
         if controller == "ensemble":
             selector_config = selector_config or SelectorConfig()
-            policies, system = add_ensemble(builder, world, models, selector_config, n_mc,
-                                            calibrated_thresholds(models_dir, selector_config))
+            policies, system, monitors = add_ensemble(
+                builder, world, models, selector_config, n_mc,
+                calibrated_thresholds(models_dir, selector_config))
             logged = {"control": system.GetOutputPort("control"),
-                      "selected": system.GetOutputPort("selected")}
+                      "selected": system.GetOutputPort("selected"),
+                      **{f"{n}_suspect": m.GetOutputPort("suspect") for n, m in monitors.items()}}
         else:
             system = add_policy(builder, world, controller, models[controller], n_mc)
             policies = {controller: system}

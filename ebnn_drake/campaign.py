@@ -356,7 +356,7 @@ def _drive(args):
 
     out = Path(args["out"])
     config = _from_dict(Config, args["config"])
-    selector = SelectorConfig(**args["selector"]) if args["selector"] else None
+    selector = _from_dict(SelectorConfig, args["selector"]) if args["selector"] else None
     summary = read_json(out / "summary.json")
     if summary is None:
         summary = drive(config, args["controller"], args["laps"], args["scenario"], out,

@@ -70,6 +70,23 @@ class VehicleConfig:
 
 
 @dataclass
+class MonitorConfig:
+    """The sensor-stream monitors beside the ensemble (GpsInnovationMonitor,
+    FrameChangeMonitor): each flags its sensor's reading as suspect when it does not follow
+    from the previous one as a healthy stream does; the selector then passes that learner
+    over. Off by default (an ablated component, docs/design.md §6). The thresholds were set
+    from the clean dataset (docs/design.md §6 has the measurement) before any faulted drive."""
+
+    enabled: bool = False
+    # A fix this far (m) from where the previous fix's velocity and yaw put it a tick later;
+    # clean consecutive fixes: median 9 mm, largest of 27 371 39 mm.
+    gps_max_innovation_m: float = 0.1
+    # A frame that changed by less than this mean (gray levels) from the previous one;
+    # clean consecutive frames while moving above 1 m/s: at least 3.7.
+    frame_min_change_levels: float = 0.5
+
+
+@dataclass
 class GpsConfig:
     """GPS noise (std per state component, seeded) and the severity of each GPS fault.
 

@@ -38,7 +38,7 @@ def test_world_sensors_read_the_plant_and_their_own_fault(world_builder):
 def test_each_policy_reads_its_own_sensor_and_feeds_its_own_selector_inputs(
         world_builder, tiny_models):
     builder, world = world_builder
-    policies, selector = b.add_ensemble(
+    policies, selector, _ = b.add_ensemble(
         builder, world, load_models(tiny_models, LEARNERS),
         calibrated=b.calibrated_thresholds(tiny_models, SelectorConfig()))
     diagram = builder.Build()

@@ -10,11 +10,12 @@ import pytest
 from conftest import save_tiny_learner
 
 from ebnn_drake.cli import main
-from ebnn_drake.config import LEARNERS, load_config
+from ebnn_drake.config import LEARNERS, MonitorConfig, load_config
 from ebnn_drake.faults import FaultWindow, Scenario
 from ebnn_drake.files import write_json
 from ebnn_drake.learning.calibration import CALIBRATION
 from ebnn_drake.run import drive
+from ebnn_drake.systems.min_variance_selector import SelectorConfig
 from ebnn_drake.weights import shipped_models
 
 
@@ -122,3 +123,21 @@ def test_fail_safe_brakes_to_a_stop_on_the_arc_of_a_turn(tmp_path):
     engaged = np.flatnonzero(log["time"][:-1] >= 1.0)
     assert abs(steer[engaged[0] - 1]) > 0.1  # Steering into the turn...
     np.testing.assert_array_equal(steer[engaged], steer[engaged[0] - 1])  # ...held.
+
+
+def test_sensor_monitors_pass_over_a_stale_gps_fix(tmp_path):
+    """The shipped learners with the monitors on: while the GPS fix is frozen (1-3 s) the GPS
+    learner never drives once its monitor has seen the fix stand still."""
+    config = load_config()
+    config.initial_speed_mps = config.target_speed_mps
+    selector = SelectorConfig(monitors=MonitorConfig(enabled=True))
+    scenario = Scenario("stale", 1, [FaultWindow("gps", "freeze", 1.0, 3.0, "seconds")])
+    drive(config, "ensemble", 1, scenario, tmp_path, selector_config=selector, progress=False,
+          replay=False, max_time_s=4.0, models_dir=shipped_models())
+    log = np.load(tmp_path / "log.npz")
+    suspect, selected = log["gps_suspect"][:-1, 0] > 0, log["selected"][:-1, 0]
+    frozen = log["gps_fault_present"][:-1, 0] > 0
+    after = np.flatnonzero(frozen)[-1] + 1  # The fix jumps back 10 m: suspect once more.
+    assert suspect[frozen][1:].all() and np.flatnonzero(suspect & ~frozen).tolist() == [after]
+    assert not np.any(selected[suspect] == 0)
+    assert {"left_suspect", "right_suspect"} <= set(log)

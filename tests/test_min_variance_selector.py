@@ -1,7 +1,7 @@
 import numpy as np
 import pytest
 
-from ebnn_drake.config import TICK_S
+from ebnn_drake.config import TICK_S, MonitorConfig
 from ebnn_drake.systems.min_variance_selector import FAIL_SAFE, MinVarianceSelector, SelectorConfig
 
 NAMES = ("gps", "left", "right")
@@ -113,3 +113,18 @@ def test_hysteresis_needs_a_margin_or_a_dwell_time():
 def test_unknown_strategy():
     with pytest.raises(ValueError, match="unknown selector"):
         MinVarianceSelector(NAMES, SelectorConfig(strategy="vote"))
+
+
+def test_a_learner_its_monitor_suspects_is_passed_over():
+    config = SelectorConfig(fail_safe="off", monitors=MonitorConfig(enabled=True))
+    selector = MinVarianceSelector(NAMES, config)
+    context = selector.CreateDefaultContext()
+    set_inputs(selector, context, {"gps": [0.1, 0], "left": [0.2, 0], "right": [0.3, 0]})
+    for name, flag in (("gps", 1.0), ("left", 0.0), ("right", 0.0)):
+        selector.GetInputPort(f"{name}_suspect").FixValue(context, [flag])
+    assert outputs(selector, context) == (U["left"], 1)
+    for name in NAMES:
+        selector.GetInputPort(f"{name}_suspect").FixValue(context, [1.0])
+    assert outputs(selector, context)[1] == FAIL_SAFE  # Every sensor suspect: stop.
+    assert not MinVarianceSelector(NAMES, SelectorConfig(fail_safe="off")).HasInputPort(
+        "gps_suspect")

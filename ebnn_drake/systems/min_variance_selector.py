@@ -1,11 +1,11 @@
 """MinVarianceSelector: chooses among redundant learners by their predictive variance."""
 
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 
 import numpy as np
 from pydrake.systems.framework import LeafSystem
 
-from ebnn_drake.config import TICK_S
+from ebnn_drake.config import TICK_S, MonitorConfig
 from ebnn_drake.dynamics import NUM_CONTROLS
 
 STRATEGIES = ("min_variance", "inverse_variance", "hysteresis")
@@ -33,10 +33,13 @@ class SelectorConfig:
     # Fail-safe stop: when every learner's ranking variance is above its threshold (or is
     # non-finite), brake with stop_throttle, holding the last steering command. Thresholds:
     # "calibrated", each learner's own (learning/calibration.py, stored with its weights);
-    # "fixed", fail_safe_variance for every learner; "off", none.
+    # "fixed", fail_safe_variance for every learner; "off", none (it still stops when no
+    # learner has a finite output: there is nothing to drive with).
     fail_safe: str = "calibrated"
     fail_safe_variance: float = float("inf")
     stop_throttle: float = -0.5
+    # The sensor-stream monitors: a learner whose sensor they flag is passed over.
+    monitors: MonitorConfig = field(default_factory=MonitorConfig)
 
     def validate(self):
         if self.strategy not in STRATEGIES:
@@ -71,6 +74,7 @@ class MinVarianceSelector(LeafSystem):
         input_ports:
         - <name>_control
         - <name>_variance
+        - <name>_suspect (with monitors)
         - ...
         output_ports:
         - control
@@ -83,7 +87,9 @@ class MinVarianceSelector(LeafSystem):
     calibrated threshold}) or non-finite. Then the throttle brakes and the steering holds the
     last command a learner gave, so that a car stopping in a turn stays on its arc; the
     ensemble drives on as soon as a learner is back below its threshold. A learner whose mean
-    or variance is NaN/inf is never selected; ties go to the lower index.
+    or variance is NaN/inf is never selected; ties go to the lower index. With
+    ``monitors.enabled`` each learner also has a ``<name>_suspect`` input (its sensor's
+    monitor, 1.0 = suspect): a suspect learner is passed over as if its variance were inf.
 
     ``control`` and ``selected`` are direct feedthrough of the learners' held outputs (no
     extra tick of latency). The discrete state, updated at 20 Hz, remembers the previous
@@ -99,6 +105,8 @@ class MinVarianceSelector(LeafSystem):
         self._inputs = [(self.DeclareVectorInputPort(f"{n}_control", NUM_CONTROLS),
                          self.DeclareVectorInputPort(f"{n}_variance", NUM_CONTROLS))
                         for n in self.names]
+        self._suspects = [self.DeclareVectorInputPort(f"{n}_suspect", 1) for n in self.names
+                          ] if self.config.monitors.enabled else []
         self._memory = self.DeclareDiscreteState(INITIAL_MEMORY)
         self.DeclarePeriodicDiscreteUpdateEvent(TICK_S, 0.0, self._remember)
         self.DeclareVectorOutputPort("control", NUM_CONTROLS,
@@ -109,7 +117,8 @@ class MinVarianceSelector(LeafSystem):
     def _read(self, context):
         u = np.array([p.Eval(context) for p, _ in self._inputs])
         var = np.array([p.Eval(context) for _, p in self._inputs])
-        return u, var
+        suspect = np.array([p.Eval(context)[0] > 0.5 for p in self._suspects], dtype=bool)
+        return u, np.where(suspect[:, None], np.inf, var) if suspect.size else var
 
     def _decide(self, context):
         """(control, selected, new memory) for the learners' current outputs."""
@@ -139,7 +148,7 @@ def select(u, variance, memory, config, thresholds):
     valid = np.isfinite(u).all(axis=1) & np.isfinite(variance).all(axis=1) & (rank >= 0)
     rank = np.where(valid, rank, np.inf)
     previous, steer = int(memory[0]), memory[3]
-    if not np.any(rank <= thresholds):
+    if not np.any(np.isfinite(rank) & (rank <= thresholds)):  # None valid and trusted.
         return np.array([steer, c.stop_throttle]), FAIL_SAFE, np.array([FAIL_SAFE, -1, 0, steer])
     best = int(np.argmin(rank))  # argmin takes the first of equal values: ties -> lower index.
     if c.strategy == "inverse_variance":

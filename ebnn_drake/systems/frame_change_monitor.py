@@ -1,0 +1,44 @@
+"""FrameChangeMonitor: flags a camera frame that has stopped changing."""
+
+import numpy as np
+from pydrake.common.value import AbstractValue
+from pydrake.systems.framework import LeafSystem
+
+from ebnn_drake.config import TICK_S, CameraConfig, MonitorConfig
+
+
+class FrameChangeMonitor(LeafSystem):
+    """A check of a camera's stream against itself, beside that camera's learner.
+
+    .. pydrake_system::
+
+        name: FrameChangeMonitor
+        input_ports:
+        - image
+        output_ports:
+        - suspect
+
+    At each 20 Hz tick the (H, W, 3) uint8 frame on ``image`` is compared with the previous
+    tick's: ``suspect`` (held, like the learners' outputs) is 1.0 when their mean absolute
+    difference is below ``frame_min_change_levels`` gray levels, else 0.0 (0.0 on the first
+    tick). The camera of a moving car sees a new frame every tick; one that repeats itself is
+    stale (a car standing still is suspect too: its camera cannot show that it is live).
+    """
+
+    def __init__(self, config=None, camera_config=None):
+        super().__init__()
+        self._limit = (config or MonitorConfig()).frame_min_change_levels
+        c = camera_config or CameraConfig()
+        self._image = self.DeclareAbstractInputPort(
+            "image", AbstractValue.Make(np.zeros((c.height_px, c.width_px, 3), np.uint8)))
+        self._previous = self.DeclareAbstractState(AbstractValue.Make(None))
+        self._suspect = self.DeclareDiscreteState(1)
+        self.DeclarePeriodicUnrestrictedUpdateEvent(TICK_S, 0.0, self._update)
+        self.DeclareStateOutputPort("suspect", self._suspect)
+
+    def _update(self, context, state):
+        frame = np.array(self._image.Eval(context), dtype=np.int16)
+        previous = context.get_abstract_state(self._previous).get_value()
+        suspect = previous is not None and np.abs(frame - previous).mean() < self._limit
+        state.get_mutable_abstract_state(self._previous).set_value(frame)
+        state.get_mutable_discrete_state(self._suspect).set_value([float(suspect)])

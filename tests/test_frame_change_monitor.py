@@ -1,0 +1,33 @@
+import numpy as np
+from pydrake.common.value import AbstractValue
+from pydrake.systems.analysis import Simulator
+
+from ebnn_drake.config import TICK_S, CameraConfig, MonitorConfig
+from ebnn_drake.systems.frame_change_monitor import FrameChangeMonitor
+
+SHAPE = (CameraConfig().height_px, CameraConfig().width_px, 3)
+
+
+def suspects(frames):
+    monitor = FrameChangeMonitor(MonitorConfig(enabled=True))
+    context = monitor.CreateDefaultContext()
+    simulator = Simulator(monitor, context)
+    out = []
+    for k, frame in enumerate(frames):
+        monitor.GetInputPort("image").FixValue(context, AbstractValue.Make(frame))
+        simulator.AdvanceTo(k * TICK_S + 1e-9)  # The 20 Hz update of tick k.
+        out.append(monitor.GetOutputPort("suspect").Eval(context)[0])
+    return out
+
+
+def frame(value):
+    return np.full(SHAPE, value, np.uint8)
+
+
+def test_a_frame_that_stops_changing_is_suspect():
+    assert suspects([frame(2 * k) for k in range(4)]) == [0.0] * 4  # 2 levels a tick.
+    assert suspects([frame(0), frame(2), frame(2), frame(2), frame(8)]) == [
+        0.0, 0.0, 1.0, 1.0, 0.0]
+    nearly = frame(10)
+    nearly[0, 0, 0] = 11  # One pixel: a mean change far below half a gray level.
+    assert suspects([frame(10), nearly]) == [0.0, 1.0]
