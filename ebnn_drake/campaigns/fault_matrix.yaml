@@ -70,6 +70,66 @@ drives:
       - stretch:gps=freeze,right=blackout@0.7
       - stretch:left=blackout,right=blackout@0.7
       - stretch:gps=freeze,left=blackout,right=blackout@0.7
+  # The sensor-stream monitors (SelectorConfig.monitors), an ablated component: the same
+  # drives with them on.
+  - name: constant_monitors
+    selectors: [{monitors: {enabled: true}}]
+    seeds: [0, 1, 2]
+    scenarios:
+      - stretch:gps=jump@1
+      - stretch:gps=freeze@1
+      - stretch:gps=dropout@1
+      - stretch:gps=drift@1
+      - stretch:gps=noise@1
+      - stretch:left=bars@1
+      - stretch:left=blackout@1
+      - stretch:left=frozen@1
+      - stretch:left=blur@1
+      - stretch:left=overexposure@1
+      - stretch:left=noise@1
+      - stretch:right=bars@1
+      - stretch:right=blackout@1
+      - stretch:right=frozen@1
+      - stretch:right=blur@1
+      - stretch:right=overexposure@1
+      - stretch:right=noise@1
+      - stretch:gps=jump,left=bars@1
+      - stretch:gps=jump,right=bars@1
+      - stretch:left=bars,right=bars@1
+      - stretch:gps=jump,left=bars,right=bars@1
+      - stretch:gps=freeze,left=blackout@1
+      - stretch:gps=freeze,right=blackout@1
+      - stretch:left=blackout,right=blackout@1
+      - stretch:gps=freeze,left=blackout,right=blackout@1
+  - name: intermittent_monitors
+    selectors: [{monitors: {enabled: true}}]
+    seeds: [0, 1, 2]
+    scenarios:
+      - stretch:gps=jump@0.7
+      - stretch:gps=freeze@0.7
+      - stretch:gps=dropout@0.7
+      - stretch:gps=drift@0.7
+      - stretch:gps=noise@0.7
+      - stretch:left=bars@0.7
+      - stretch:left=blackout@0.7
+      - stretch:left=frozen@0.7
+      - stretch:left=blur@0.7
+      - stretch:left=overexposure@0.7
+      - stretch:left=noise@0.7
+      - stretch:right=bars@0.7
+      - stretch:right=blackout@0.7
+      - stretch:right=frozen@0.7
+      - stretch:right=blur@0.7
+      - stretch:right=overexposure@0.7
+      - stretch:right=noise@0.7
+      - stretch:gps=jump,left=bars@0.7
+      - stretch:gps=jump,right=bars@0.7
+      - stretch:left=bars,right=bars@0.7
+      - stretch:gps=jump,left=bars,right=bars@0.7
+      - stretch:gps=freeze,left=blackout@0.7
+      - stretch:gps=freeze,right=blackout@0.7
+      - stretch:left=blackout,right=blackout@0.7
+      - stretch:gps=freeze,left=blackout,right=blackout@0.7
   # The mild end of every severity range (each a config value; the defaults are the strong
   # end): jumps just past the edge, a slow drift, small noise, thin bars, a light blur.
   - name: mild
