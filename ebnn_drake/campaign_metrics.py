@@ -95,8 +95,10 @@ def drive_metrics(arrays, summary, selector):
     reached = {"usage": {"blocks": [b for b in summary["usage"]["blocks"] if b["ticks"]]}}
     faulted = np.flatnonzero(~clean)
     stopped_at = summary.get("stopped_at_s")
+    if all(w["unit"] == "laps" for w in summary.get("fault_windows", [])):
+        # Table I's lap blocks mean something only where every fault window is lap-indexed.
+        result["table_i"] = usage_table([reached])
     result.update(
-        table_i=usage_table([reached]),
         fail_safe_ticks=int(np.count_nonzero(selected < 0)),
         stopped_safely=bool(summary.get("stopped_safely", False)),
         # From the first tick with a fault scheduled to the car standing in the fail-safe.

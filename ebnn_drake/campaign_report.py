@@ -99,13 +99,14 @@ def _condition(out, condition, spec):
     ticks = [detection_ticks(dict(np.load(out / key / "log.npz")), r["rank_by"])
              for key, r in results]
     row["detection"] = _detection(drives, ticks, ci)
-    if "table_i" in drives[0]:
+    if "fail_safe_ticks" in drives[0]:  # The ensemble's.
         row["false_switches_per_min"] = ci(pooled_ratio(
             column("clean_switches"), column("clean_ticks"), SWITCHES_PER_MINUTE))
         row["fail_safe_pct"] = ci(pooled_ratio(column("fail_safe_ticks"), column("ticks"), 100))
         stops = [d["stop_after_onset_s"] for d in drives if d.get("stopped_safely")]
         row["stopped_safely"] = len(stops)
         row["stop_after_onset_s_max"] = max(stops, default=None)
+    if "table_i" in drives[0]:
         blocks = list(dict.fromkeys(b for d in drives for b in d["table_i"]))
         row["table_i"] = {b: {n: ci(weighted_mean([d["table_i"].get(b, {}).get(n, np.nan)
                                                    for d in drives]))

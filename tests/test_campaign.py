@@ -112,15 +112,16 @@ def test_killed_campaign_resumes_without_rerunning_finished_tasks(tmp_path):
     # The shipped GPS net sees a fix metres off the track: a near-perfect detector.
     assert gps["auroc"]["variance"]["mean"] > 0.95
     assert gps["windows"] == 2
-    # Lap blocks come from lap-indexed windows only; these are in seconds.
-    assert set(faulted["table_i"]) == {"clean"}
+    # Table I's lap blocks need lap-indexed windows; these are in seconds.
+    assert "table_i" not in faulted and "false_switches_per_min" in faulted
+    assert set(by_scenario[("mix", "clean")]["table_i"]) == {"clean"}
     alone = by_scenario[("alone", "short_faults")]
     assert "table_i" not in alone and alone["drives"] == 1
     report = (out / "campaign.md").read_text()
     for text in ("## Fault detection", "## Table I", "tiny_s0", "roc_mix.png"):
         assert text in report
-    for figure in ("roc_mix.png", "table_i_mix_shipped_ensemble_short_faults_min_variance.png",
-                   "trajectory_mix_shipped_ensemble_short_faults_min_variance.png"):
+    for figure in ("roc_mix.png", "table_i_mix_shipped_ensemble_clean_min_variance.png",
+                   "trajectory_mix_shipped_ensemble_clean_min_variance.png"):
         assert (out / figure).stat().st_size > 10_000
     assert json.loads((out / "campaign.json").read_text())["tasks"]["total"] == 9
 
