@@ -221,6 +221,14 @@ def test_the_shipped_specs_plan(tmp_path, monkeypatch):
     assert ablations.sets["baseline_s2"]["gps"].parent.name == "cpu_s2"
     trains = [t for t in ablations.tasks.values() if t.kind == "train"]
     assert len(trains) == 6 * 3 + 4 * 2 + 3
+    # Every fault type on every sensor, p = 1 and 0.7, with and without the monitors, and
+    # the mild severities; and the two runtimes side by side.
+    matrix = plan(load_spec("fault_matrix"), "out")
+    assert len(matrix.tasks) == (17 + 8) * 2 * 2 * 3 + 17 * 3
+    monitored = [t for t in matrix.tasks.values() if t.args["grid"].endswith("_monitors")]
+    assert all(t.args["selector"]["monitors"]["enabled"] for t in monitored)
+    onnx = plan(load_spec("onnx_check"), "out")
+    assert {t.args["config"]["inference"] for t in onnx.tasks.values()} == {"torch", "onnx"}
     with pytest.raises(ConfigError, match="no campaign spec"):
         load_spec("no_such_spec")
 
