@@ -14,7 +14,7 @@ import numpy as np
 import pytest
 from sklearn.metrics import roc_auc_score
 
-from ebnn_drake.campaign import load_spec, plan, run_campaign
+from ebnn_drake.campaign import _from_dict, load_spec, plan, run_campaign
 from ebnn_drake.campaign_metrics import (
     bootstrap_weights,
     detection_ticks,
@@ -227,6 +227,8 @@ def test_the_shipped_specs_plan(tmp_path, monkeypatch):
     assert len(matrix.tasks) == (17 + 8) * 2 * 2 * 3 + 17 * 3
     monitored = [t for t in matrix.tasks.values() if t.args["grid"].endswith("_monitors")]
     assert all(t.args["selector"]["monitors"]["enabled"] for t in monitored)
+    selector = _from_dict(SelectorConfig, monitored[0].args["selector"])  # As a drive reads it.
+    assert selector.monitors.enabled and selector.validate().fail_safe == "calibrated"
     onnx = plan(load_spec("onnx_check"), "out")
     assert {t.args["config"]["inference"] for t in onnx.tasks.values()} == {"torch", "onnx"}
     with pytest.raises(ConfigError, match="no campaign spec"):
