@@ -403,24 +403,30 @@ def run_campaign(spec, out, address=None, workers=None, progress=True, run=True)
                  num_cpus=None if address else (workers or os.cpu_count()),
                  include_dashboard=False, log_to_driver=False, configure_logging=False,
                  runtime_env={"env_vars": {"EBNN_DRAKE_THREADS": "1"}})
-        # SIGTERM (a scheduler, `kill`; a background job ignores Ctrl-C) stops it like Ctrl-C:
-        # Ray is shut down and nothing is left running.
-        previous = signal.signal(signal.SIGTERM, _interrupt)
+        # Ctrl-C and SIGTERM (a scheduler, `kill`; a background job ignores Ctrl-C) only ask
+        # to stop: the loop raises KeyboardInterrupt at its next turn (within a second), so a
+        # signal that lands inside a Ray call is not lost. Ray is shut down, nothing is left.
+        _STOP.clear()
+        previous = {s: signal.signal(s, _request_stop) for s in (signal.SIGINT, signal.SIGTERM)}
         try:
             errors = _run_on_ray(ray, pending, out, tqdm(total=len(the_plan.tasks),
                                  initial=len(the_plan.tasks) - len(pending), unit="task",
                                  desc=f"campaign {spec.name}", disable=not progress))
         finally:
             ray.shutdown()
-            signal.signal(signal.SIGTERM, previous)
+            for s, handler in previous.items():
+                signal.signal(s, handler)
     for task in the_plan.tasks.values():
         if task.key not in errors:
             errors.update(_read_error(task, out))
     return write_campaign(out, spec, the_plan, errors, time.perf_counter() - started)
 
 
-def _interrupt(signum, frame):
-    raise KeyboardInterrupt
+_STOP = []  # The signals received while a campaign runs.
+
+
+def _request_stop(signum, frame):
+    _STOP.append(signum)
 
 
 def _run_on_ray(ray, pending, out, bar):
@@ -432,6 +438,8 @@ def _run_on_ray(ray, pending, out, bar):
     waiting, running, errors = list(pending), {}, {}
     unfinished = {t.key for t in pending}
     while waiting or running:
+        if _STOP:
+            raise KeyboardInterrupt
         for task in list(waiting):
             if len(running) >= capacity:
                 break
