@@ -214,8 +214,7 @@ def add_monitors(builder, world, learners, monitor_config):
         system = (GpsInnovationMonitor(monitor_config) if learner == "gps" else
                   FrameChangeMonitor(monitor_config, world.config.cameras))
         monitors[learner] = builder.AddNamedSystem(f"{learner}_monitor", system)
-        builder.Connect(observation_port(world, learner),
-                        monitors[learner].GetInputPort(system.get_input_port(0).get_name()))
+        builder.Connect(observation_port(world, learner), system.get_input_port(0))
     return monitors
 
 

@@ -12,15 +12,15 @@ row, whose control was never computed, left out):
   it no longer drives (None: it drove to the window's end);
 - ``corrupted``: per learner and fault type, the material ticks and how many of them the
   learner drove (and the faulted ticks that were not material);
-
-A fault is *material* on a tick when the sensor's ``fault_deviation`` exceeds
-MATERIAL_DEVIATION (docs/design.md §7): a fix frozen a tick ago, or a drift still inside the
-GPS noise, changes nothing a detector could see, and is counted neither as a fault nor as
-clean. Logs from before ``fault_deviation`` count every faulted tick as material.
 - ``clean_ticks`` and ``clean_switches``: ticks with no fault scheduled on any sensor, and the
   selection changes between two such ticks in a row (false switches);
 - the summary's laps, crash, lateral error and, for the ensemble, Table I usage, the ticks
   in the fail-safe stop and whether (and how long after the first fault) the car stood still.
+
+A fault is *material* on a tick when the sensor's ``fault_deviation`` exceeds
+MATERIAL_DEVIATION (docs/design.md §3): a fix frozen a tick ago, or a drift still inside the
+GPS noise, changes nothing a detector could see, and is counted neither as a fault nor as
+clean. Logs from before ``fault_deviation`` count every faulted tick as material.
 
 Across drives the statistics are weighted by drive: a bootstrap resample is a weight vector
 (how often each drive was drawn), so one function per metric serves the estimate (all weights
@@ -93,6 +93,7 @@ def drive_metrics(arrays, summary, selector):
     clean = np.all([codes == 0 for codes in scheduled.values()], axis=0)
     # Only the lap blocks the drive reached (a crash or a short drive ends early).
     reached = {"usage": {"blocks": [b for b in summary["usage"]["blocks"] if b["ticks"]]}}
+    codes = {learner: fault_codes(arrays, learner, n) for learner in learners}
     faulted = np.flatnonzero(~clean)
     stopped_at = summary.get("stopped_at_s")
     if all(w["unit"] == "laps" for w in summary.get("fault_windows", [])):
@@ -107,16 +108,16 @@ def drive_metrics(arrays, summary, selector):
         clean_ticks=int(clean.sum()),
         clean_switches=int(np.count_nonzero(clean[1:] & clean[:-1]
                                             & (selected[1:] != selected[:-1]))),
-        corrupted=_corrupted(arrays, selected, learners, n),
+        corrupted=_corrupted(arrays, selected, codes, n),
         windows=[w for i, learner in enumerate(learners) for w in _windows(
-            learner, i, scheduled[learner], fault_codes(arrays, learner, n) > 0, selected)])
+            learner, i, scheduled[learner], codes[learner] > 0, selected)])
     return result
 
 
-def _corrupted(arrays, selected, learners, n):
+def _corrupted(arrays, selected, codes_of, n):
+    """``codes_of``: {learner: its fault_codes}, in the learners' order."""
     table = {}
-    for index, learner in enumerate(learners):
-        codes = fault_codes(arrays, learner, n)
+    for index, (learner, codes) in enumerate(codes_of.items()):
         scheduled = arrays[f"{learner}_fault"][:n, 0].astype(int)
         for code in np.unique(scheduled[codes != 0]):
             ticks = codes == code

@@ -6,7 +6,7 @@ The threshold of each way of ranking (SelectorConfig.rank_by: steer, throttle or
 is the FAIL_SAFE_QUANTILE quantile of that variance over the held-out laps of the learner's
 training data (clean frames only: learners never see faults). The ensemble stops when every
 learner is above its own threshold (MinVarianceSelector). ``train`` writes the file;
-``ebnn-drake calibrate --models DIR --dataset DATA`` writes it for learners trained before.
+``ebnn-drake calibrate --models DIR --data DATA`` writes it for learners trained before.
 """
 
 from pathlib import Path
@@ -20,7 +20,6 @@ from ebnn_drake.files import read_json, write_json
 CALIBRATION = "calibration.json"
 # Chosen before any fault was driven: a clean learner is above it on 1 tick in 1000.
 FAIL_SAFE_QUANTILE = 0.999
-RANKINGS = ("steer", "throttle", "sum")
 
 
 def calibration(variance, source):
@@ -43,8 +42,8 @@ def fail_safe_thresholds(directories, rank_by):
             raise ConfigError(
                 f"{directory} has no {CALIBRATION}, so the ensemble's fail-safe has no "
                 f"threshold for the {learner} learner: run `ebnn-drake calibrate --models "
-                f"{Path(directory).parent} --dataset DATASET` (the dataset it was trained on), "
-                "or drive with the selector's fail_safe: false")
+                f"{Path(directory).parent} --data DATASET` (the dataset it was trained on), "
+                "or drive with --fail-safe off (selector fail_safe: off)")
         thresholds[learner] = record["fail_safe_variance"][rank_by]
     return thresholds
 
