@@ -17,12 +17,13 @@ from dataclasses import dataclass
 
 import torch
 from pydrake.geometry import MeshcatVisualizer, MeshcatVisualizerParams, Role, SceneGraph
-from pydrake.systems.primitives import LogVectorOutput
+from pydrake.systems.primitives import Adder, LogVectorOutput
 
 from ebnn_drake.config import LEARNERS, TICK_S, ConfigError
 from ebnn_drake.faults import SENSORS, load_scenario
 from ebnn_drake.learning.calibration import fail_safe_thresholds
 from ebnn_drake.learning.checkpoint import learner_directories, load_models
+from ebnn_drake.learning.density import FeatureDensity
 from ebnn_drake.learning.inference import DEFAULT_N_MC, INFERENCE_THREADS, set_threads
 from ebnn_drake.systems.bnn_policy import OUTPUTS, BnnPolicy
 from ebnn_drake.systems.camera_sensor import CAMERA_SIDES, CameraSensor
@@ -172,25 +173,31 @@ def observation_port(world, learner):
         world.cameras[learner].GetOutputPort("image")
 
 
-def add_policy(builder, world, learner, model, n_mc=DEFAULT_N_MC):
+def add_policy(builder, world, learner, model, n_mc=DEFAULT_N_MC, density=None):
     """A BnnPolicy named after its learner, reading its sensor, its MC inference in the
     config's runtime (``inference``; the ONNX noise seeded by the config's seed and the
-    learner)."""
+    learner), with its FeatureDensity ``density`` if given."""
     seed = [world.config.seed, LEARNERS.index(learner)]
     policy = builder.AddNamedSystem(
-        f"{learner}_policy", BnnPolicy(model, n_mc, world.config.inference, seed))
+        f"{learner}_policy", BnnPolicy(model, n_mc, world.config.inference, seed, density))
     builder.Connect(observation_port(world, learner), policy.GetInputPort("observation"))
     return policy
 
 
 def add_ensemble(builder, world, models, selector_config=None, n_mc=DEFAULT_N_MC,
-                 calibrated=None):
-    """One BnnPolicy per learner in `models` (dict learner -> model) feeding a
-    MinVarianceSelector (with the learners' `calibrated` fail-safe thresholds, dict learner
-    -> variance) and, if the selector config enables them, a monitor per sensor; returns
-    (policies dict, selector, monitors dict: empty without them)."""
+                 calibrated=None, densities=None):
+    """One BnnPolicy per learner in `models` (dict learner -> model, with its FeatureDensity
+    from `densities` where given) feeding a MinVarianceSelector (with the learners'
+    `calibrated` fail-safe thresholds, dict learner -> variance) and, if the selector config
+    enables them, a monitor per sensor; returns (policies dict, selector, monitors dict: empty
+    without them). With the config's density gate every learner needs a density."""
     config = selector_config or SelectorConfig()
-    policies = {learner: add_policy(builder, world, learner, model, n_mc)
+    densities = densities or {}
+    if config.density_gate and set(models) - set(densities):
+        raise ConfigError(f"the density gate needs the feature density of "
+                          f"{sorted(set(models) - set(densities))}: run `ebnn-drake calibrate`")
+    policies = {learner: add_policy(builder, world, learner, model, n_mc,
+                                    densities.get(learner))
                 for learner, model in models.items()}
     selector = builder.AddNamedSystem(
         "selector", MinVarianceSelector(list(policies), config, calibrated))
@@ -200,9 +207,16 @@ def add_ensemble(builder, world, models, selector_config=None, n_mc=DEFAULT_N_MC
                             selector.GetInputPort(f"{learner}_{name}"))
     monitors = add_monitors(builder, world, list(policies), config.monitors) \
         if config.monitors.enabled else {}
-    for learner, monitor in monitors.items():
-        builder.Connect(monitor.GetOutputPort("suspect"),
-                        selector.GetInputPort(f"{learner}_suspect"))
+    for learner, policy in policies.items():
+        flags = ([monitors[learner].GetOutputPort("suspect")] if monitors else []) + (
+            [policy.GetOutputPort("out_of_distribution")] if config.density_gate else [])
+        if len(flags) > 1:  # Either flag makes the learner suspect: their sum is above 0.5.
+            adder = builder.AddNamedSystem(f"{learner}_flags", Adder(len(flags), 1))
+            for i, flag in enumerate(flags):
+                builder.Connect(flag, adder.get_input_port(i))
+            flags = [adder.get_output_port()]
+        if flags:
+            builder.Connect(flags[0], selector.GetInputPort(f"{learner}_suspect"))
     return policies, selector, monitors
 
 
@@ -229,9 +243,17 @@ def calibrated_thresholds(models_dir, selector_config):
 
 def policy_logs(policies):
     """The outputs of each BnnPolicy (dict learner -> policy) to log, as ``<learner>_<output>``
-    -> port: control, variance, epistemic, aleatoric."""
+    -> port: control, variance, epistemic, aleatoric, and density where it has one."""
     return {f"{learner}_{name}": policy.GetOutputPort(name)
-            for learner, policy in policies.items() for name in OUTPUTS}
+            for learner, policy in policies.items()
+            for name in (*OUTPUTS, *(("density",) if policy.density else ()))}
+
+
+def load_densities(models_dir, learners):
+    """{learner: FeatureDensity} of the learners of ``models_dir`` that have one."""
+    densities = {learner: FeatureDensity.load(directory) for learner, directory in
+                 learner_directories(models_dir, learners).items()}
+    return {learner: d for learner, d in densities.items() if d is not None}
 
 
 def add_controller(builder, world, controller, models_dir=None, selector_config=None,
@@ -248,17 +270,20 @@ def add_controller(builder, world, controller, models_dir=None, selector_config=
     else:
         set_threads(inference_threads)
         torch.manual_seed(world.config.seed)  # The dropout masks: a seeded run repeats.
-        models = load_models(models_dir, LEARNERS if controller == "ensemble" else [controller])
+        learners = LEARNERS if controller == "ensemble" else [controller]
+        models = load_models(models_dir, learners)
+        densities = load_densities(models_dir, learners)
         if controller == "ensemble":
             selector_config = selector_config or SelectorConfig()
             policies, system, monitors = add_ensemble(
                 builder, world, models, selector_config, n_mc,
-                calibrated_thresholds(models_dir, selector_config))
+                calibrated_thresholds(models_dir, selector_config), densities)
             logged = {"control": system.GetOutputPort("control"),
                       "selected": system.GetOutputPort("selected"),
                       **{f"{n}_suspect": m.GetOutputPort("suspect") for n, m in monitors.items()}}
         else:
-            system = add_policy(builder, world, controller, models[controller], n_mc)
+            system = add_policy(builder, world, controller, models[controller], n_mc,
+                                densities.get(controller))
             policies = {controller: system}
             logged = {"control": system.GetOutputPort("control")}
         logged.update(policy_logs(policies))

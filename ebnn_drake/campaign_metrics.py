@@ -38,7 +38,10 @@ from ebnn_drake.study import usage_table
 from ebnn_drake.systems.min_variance_selector import ranking
 
 SCORES = ("variance", "epistemic", "aleatoric")
-MONITOR = "monitor"  # The score of a sensor monitor's ``suspect`` flag, where one was logged.
+# Scores logged only by some drives: the learner's feature density (learning/density.py) and
+# a sensor monitor's ``suspect`` flag.
+DENSITY, MONITOR = "density", "monitor"
+OPTIONAL_SCORES = (DENSITY, MONITOR)
 
 
 # The fault_deviation beyond which a fault materially changes a reading: GPS, 4 standard
@@ -61,8 +64,8 @@ def fault_codes(arrays, sensor, n):
 
 def detection_ticks(arrays, rank_by):
     """{learner: {"fault": (ticks,) fault_codes of its sensor, score: (ticks,)}} for the
-    SCORES and, where the drive had sensor monitors, MONITOR. A non-finite score (NaN input)
-    counts as the largest: the selector never picks it."""
+    SCORES and, where the drive logged them, DENSITY and MONITOR. A non-finite score (NaN
+    input) counts as the largest: the selector never picks it."""
     n = len(arrays["time"]) - 1
     ticks = {}
     for learner in logged_learners(arrays):
@@ -70,6 +73,9 @@ def detection_ticks(arrays, rank_by):
         for score in SCORES:
             values = ranking(arrays[f"{learner}_{score}"][:n], rank_by)
             entry[score] = np.nan_to_num(values, nan=np.finfo(float).max)
+        if f"{learner}_density" in arrays:
+            entry[DENSITY] = np.nan_to_num(arrays[f"{learner}_density"][:n, 0],
+                                           nan=np.finfo(float).max, posinf=np.finfo(float).max)
         if f"{learner}_suspect" in arrays:
             entry[MONITOR] = arrays[f"{learner}_suspect"][:n, 0]
         ticks[learner] = entry

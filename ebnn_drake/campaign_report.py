@@ -14,7 +14,7 @@ import numpy as np
 
 from ebnn_drake.bench import machine
 from ebnn_drake.campaign_metrics import (
-    MONITOR,
+    OPTIONAL_SCORES,
     SCORES,
     bootstrap_weights,
     detection_ticks,
@@ -129,7 +129,7 @@ def _detection(drives, ticks, ci):
         labels = fault_of[mask] == code
         row = {"learner": learner, "fault": fault, "positive_ticks": int(labels.sum()),
                "negative_ticks": int((~labels).sum()), "auroc": {}, "roc": {}}
-        for score in [s for s in (*SCORES, MONITOR) if all(s in e for _, e in kept)]:
+        for score in [s for s in (*SCORES, *OPTIONAL_SCORES) if all(s in e for _, e in kept)]:
             scores = np.concatenate([e[score] for _, e in kept])[mask]
             row["auroc"][score] = ci(pooled_auroc(labels, scores, drive_of))
             fpr, tpr = pooled_roc(labels, scores)
@@ -219,20 +219,21 @@ def _write_markdown(out, campaign, conditions):
         "ticks that are not material are left out). Latency: ticks from a window's first "
         "material tick until the selector stops using the faulted learner, over the windows "
         "it was driving then (∞: it drove to the window's end). Time on corrupted: % of the "
-        "learner's material faulted ticks on which it drove. AUROC monitor: of the sensor "
-        "monitor's suspect flag, for drives with monitors (a separate component, not the "
-        "learner's own uncertainty).\n")
+        "learner's material faulted ticks on which it drove. AUROC density: of the learner's "
+        "feature density (learning/density.py), where it was logged. AUROC monitor: of the "
+        "sensor monitor's suspect flag, for drives with monitors (a separate component, not "
+        "the learner's own uncertainty).\n")
     add("| grid | learner sets | controller | learner | fault | AUROC variance | AUROC epistemic "
-        "| AUROC aleatoric | AUROC monitor | latency ticks (median) | windows driving / all "
-        "| time on corrupted % |")
-    add("|---|---|---|---|---|---|---|---|---|---|---|---|")
+        "| AUROC aleatoric | AUROC density | AUROC monitor | latency ticks (median) "
+        "| windows driving / all | time on corrupted % |")
+    add("|---|---|---|---|---|---|---|---|---|---|---|---|---|")
     for c in conditions:
         for d in c.get("detection", []):
             windows = (f"{d['windows_driving_at_onset']}/{d['windows']}" if "windows" in d
                        else "–")
             add(f"| {c['grid']} | {c['group']} | {c['controller']} | {d['learner']} | "
                 f"{d['fault']} | "
-                + " | ".join(_ci(d["auroc"].get(s), 3) for s in (*SCORES, MONITOR))
+                + " | ".join(_ci(d["auroc"].get(s), 3) for s in (*SCORES, *OPTIONAL_SCORES))
                 + f" | {_ci(d.get('latency_ticks'), 1)} | {windows} | "
                   f"{_ci(d.get('time_on_corrupted_pct'), 1)} |")
     add("")

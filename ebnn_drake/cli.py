@@ -17,7 +17,8 @@ def _drive(args):
 
     config = load_config(args.config, **({"inference": args.inference} if args.inference else {}))
     try:
-        selector = SelectorConfig(strategy=args.selector, fail_safe=args.fail_safe).validate()
+        selector = SelectorConfig(strategy=args.selector, fail_safe=args.fail_safe,
+                                  density_gate=args.density_gate == "on").validate()
     except ValueError as e:
         raise ConfigError(str(e)) from None
     models = args.models
@@ -74,7 +75,7 @@ def _calibrate(args):
     learners = LEARNERS if args.learner == "all" else (args.learner,)
     records = calibrate(args.models, args.data, learners)
     print(json.dumps({n: r["fail_safe_variance"] for n, r in records.items()}))
-    print(f"wrote calibration.json for {', '.join(records)} in {args.models}")
+    print(f"wrote calibration.json and density.npz for {', '.join(records)} in {args.models}")
     return 0
 
 
@@ -87,13 +88,15 @@ def _sensitivity(args):
     learners = LEARNERS if args.learner == "all" else (args.learner,)
     result = sensitivity(models_dir, args.data, learners, args.laps)
     lines = [("| learner | fault | frames | AUROC variance | AUROC epistemic | AUROC aleatoric "
-              "| median variance ratio |"), "|---|---|---|---|---|---|---|"]
+              "| AUROC density | median variance ratio | median density ratio |"),
+             "|---|---|---|---|---|---|---|---|---|"]
     for learner, faults in result.items():
         for fault, e in faults.items():
-            a = e["auroc"]
+            a, r = e["auroc"], e["median_ratio"]
             lines.append(f"| {learner} | {fault} | {e['frames']} | {a['variance']:.3f} | "
                          f"{a['epistemic']:.3f} | {a['aleatoric']:.3f} | "
-                         f"{e['median_ratio']['variance']:.3g} |")
+                         f"{a.get('density', float('nan')):.3f} | {r['variance']:.3g} | "
+                         f"{r.get('density', float('nan')):.3g} |")
     print("\n".join(lines))
     if args.out:
         write_json(args.out, {"models": str(models_dir), "data": str(args.data), **result})
@@ -169,6 +172,9 @@ def make_parser():
     drive.add_argument("--fail-safe", default="calibrated",
                        help="ensemble stop when no learner is below its threshold: calibrated "
                             "(the learners' calibration.json) or off")
+    drive.add_argument("--density-gate", choices=("on", "off"), default="off",
+                       help="ensemble passes over a learner whose observation is out of its "
+                            "training distribution (its density.npz, see README)")
     drive.add_argument("--laps", type=_positive_int, default=10)
     drive.add_argument("--scenario", default="clean",
                        help="a built-in scenario name (clean, paper, gps_after_4, ...) or a YAML")
@@ -209,7 +215,7 @@ def make_parser():
     train.set_defaults(run=_train)
 
     calibrate = commands.add_parser(
-        "calibrate", help="fail-safe thresholds of trained learners from held-out clean laps")
+        "calibrate", help="fail-safe thresholds and feature densities of trained learners from clean laps")
     calibrate.add_argument("--models", required=True, help="directory with <learner>/checkpoint.pt")
     calibrate.add_argument("--data", required=True, help="the dataset they were trained on")
     calibrate.add_argument("--learner", choices=(*LEARNERS, "all"), default="all")

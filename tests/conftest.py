@@ -8,6 +8,7 @@ from ebnn_drake.config import LEARNERS, Config, TrackConfig
 from ebnn_drake.files import write_json
 from ebnn_drake.learning.calibration import CALIBRATION, calibration
 from ebnn_drake.learning.checkpoint import save_checkpoint
+from ebnn_drake.learning.density import FeatureDensity
 from ebnn_drake.learning.inference import mc_predict_batch
 from ebnn_drake.learning.models import build_model, model_spec
 
@@ -23,7 +24,8 @@ def small():
 
 def save_tiny_learner(path, learner, seed=0):
     """An untrained tiny-profile learner's checkpoint at ``path``, recorded for ``learner``,
-    with a fail-safe calibration from its variance on random inputs (it has no data)."""
+    with a fail-safe calibration from its variance and a feature density, both from random
+    inputs (it has no data)."""
     torch.manual_seed(seed)
     spec = model_spec(learner, "tiny")
     model = build_model(spec)
@@ -33,6 +35,7 @@ def save_tiny_learner(path, learner, seed=0):
               else rng.integers(0, 256, (64, *spec["image_shape"]), dtype=np.uint8))
     write_json(path.parent / CALIBRATION, calibration(
         mc_predict_batch(model, inputs).variance, "random inputs (an untrained test learner)"))
+    FeatureDensity.fit(model, inputs[:48], inputs[48:], seed).save(path.parent)
 
 
 @pytest.fixture(scope="session")

@@ -114,3 +114,51 @@ def test_seeded_onnx_policies_repeat_and_seeds_differ():
     a, b, c = (BnnPolicy(model, runtime="onnx", seed=seed).predict(GPS)["control"]
                for seed in (3, 3, 4))
     assert np.array_equal(a, b) and not np.array_equal(a, c)
+
+
+@pytest.mark.parametrize("runtime", ["torch", "onnx"])
+def test_with_a_density_it_scores_the_observation_and_flags_it_out_of_distribution(runtime):
+    from ebnn_drake.learning.density import FeatureDensity
+    torch.manual_seed(0)
+    model = build_model(model_spec("gps", "tiny"))
+    rng = np.random.default_rng(0)
+    clean = (GPS + 0.05 * rng.standard_normal((300, 7))).astype(np.float32)
+    policy = BnnPolicy(model, 10, runtime, density=FeatureDensity.fit(model, clean[:200],
+                                                                       clean[200:]))
+    context = policy.CreateDefaultContext()
+    outputs = lambda: {n: policy.GetOutputPort(n).Eval(context)[0]
+                       for n in ("density", "out_of_distribution")}
+    update(policy, context, GPS)
+    assert outputs()["density"] < 1.0 and outputs()["out_of_distribution"] == 0.0
+    update(policy, context, GPS + np.array([0.0, 5.0, 0, 0, 0, 0, 0]))
+    assert outputs()["density"] > 1.0 and outputs()["out_of_distribution"] == 1.0
+    update(policy, context, np.full(7, np.nan))
+    assert outputs() == {"density": np.inf, "out_of_distribution": 1.0}
+
+
+def test_without_a_density_there_are_no_density_ports():
+    policy, _ = make("gps")
+    assert not policy.HasOutputPort("density") and policy.density is None
+
+
+@pytest.mark.parametrize("side", ["left", "right"])
+def test_shipped_camera_densities_see_a_blind_camera(shipped, side):
+    """A rendered clean frame of the default oval is inside the shipped camera net's feature
+    density; the same frame with any camera fault (bars, blackout, blur, overexposure, noise)
+    is outside it: at least twice the threshold (blur, the mildest, 5x on the right)."""
+    from ebnn_drake.camera_scene import build_camera_scene, render
+    from ebnn_drake.config import Config
+    from ebnn_drake.fault_effects import CAMERA_EFFECTS
+    from ebnn_drake.learning.density import FeatureDensity
+    from ebnn_drake.track import OvalTrack
+    from ebnn_drake.weights import shipped_models
+
+    config = Config()
+    diagram = build_camera_scene(config)
+    density = FeatureDensity.load(shipped_models() / side)
+    frame = render(diagram, diagram.CreateDefaultContext(),
+                   OvalTrack(config.track).start_state(5.0, 2.0))[side].copy()
+    assert density.score(shipped[side], frame[None])[0] < 1.0
+    rng = np.random.default_rng(0)
+    faulted = np.stack([effect(frame, config.cameras, rng) for effect in CAMERA_EFFECTS.values()])
+    assert np.all(density.score(shipped[side], faulted) > 2.0)

@@ -4,7 +4,7 @@ import pytest
 from pydrake.systems.framework import DiagramBuilder
 
 from ebnn_drake import builder as b
-from ebnn_drake.config import LEARNERS, ConfigError
+from ebnn_drake.config import LEARNERS, ConfigError, MonitorConfig
 from ebnn_drake.learning.checkpoint import load_models
 from ebnn_drake.simulation import producer_of
 from ebnn_drake.systems.min_variance_selector import SelectorConfig
@@ -51,13 +51,44 @@ def test_each_policy_reads_its_own_sensor_and_feeds_its_own_selector_inputs(
                 f"{learner}_policy", port)
 
 
+@pytest.mark.parametrize("monitors", [False, True])
+def test_the_density_gate_flags_a_learner_alone_or_with_its_monitor(
+        world_builder, tiny_models, monitors):
+    builder, world = world_builder
+    config = SelectorConfig(density_gate=True, monitors=MonitorConfig(enabled=monitors))
+    _, selector, _ = b.add_ensemble(
+        builder, world, load_models(tiny_models, LEARNERS), config,
+        calibrated=b.calibrated_thresholds(tiny_models, config),
+        densities=b.load_densities(tiny_models, LEARNERS))
+    diagram = builder.Build()
+    for learner in LEARNERS:
+        flag = producer_of(diagram, selector, f"{learner}_suspect")
+        if monitors:  # Either flag: their sum.
+            assert flag == source(f"{learner}_flags", "sum")
+            adder = diagram.GetSubsystemByName(f"{learner}_flags")
+            assert {producer_of(diagram, adder, f"u{i}") for i in range(2)} == {
+                source(f"{learner}_monitor", "suspect"),
+                source(f"{learner}_policy", "out_of_distribution")}
+        else:
+            assert flag == source(f"{learner}_policy", "out_of_distribution")
+
+
+def test_the_density_gate_without_densities_is_a_config_error(world_builder, tiny_models):
+    builder, world = world_builder
+    with pytest.raises(ConfigError, match="feature density of \\['gps'\\].*calibrate"):
+        b.add_ensemble(builder, world, load_models(tiny_models, LEARNERS),
+                       SelectorConfig(density_gate=True, fail_safe="off"),
+                       densities=b.load_densities(tiny_models, ["left", "right"]))
+
+
 @pytest.mark.parametrize("controller, driver, logged", [
     ("expert", source("expert", "control"), {"control"}),
     ("left", source("left_policy", "control"),
-     {"control", "left_control", "left_variance", "left_epistemic", "left_aleatoric"}),
+     {"control", "left_control", "left_variance", "left_epistemic", "left_aleatoric",
+      "left_density"}),
     ("ensemble", source("selector", "control"),
-     {"control", "selected"} | {f"{n}_{o}" for n in LEARNERS
-                                for o in ("control", "variance", "epistemic", "aleatoric")}),
+     {"control", "selected"} | {f"{n}_{o}" for n in LEARNERS for o in
+                                ("control", "variance", "epistemic", "aleatoric", "density")}),
 ])
 def test_add_controller_drives_the_plant_and_names_what_to_log(
         world_builder, tiny_models, controller, driver, logged):

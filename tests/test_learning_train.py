@@ -232,8 +232,10 @@ def test_train_rejects_n_mc_not_a_multiple_of_the_ensemble(dataset_dir, tmp_path
 def test_training_writes_the_fail_safe_calibration_and_calibrate_recomputes_it(
         dataset_dir, tmp_path):
     from ebnn_drake.learning.calibration import CALIBRATION, FAIL_SAFE_QUANTILE, calibrate
+    from ebnn_drake.learning.density import DENSITY
     run(dataset_dir, tmp_path / "gps")
     written = json.loads((tmp_path / "gps" / CALIBRATION).read_text())
+    assert (tmp_path / "gps" / DENSITY).exists()
     assert written["quantile"] == FAIL_SAFE_QUANTILE and written["frames"] == 2 * FRAMES_PER_LAP
     thresholds = written["fail_safe_variance"]
     assert 0 < written["clean_median"]["steer"] <= thresholds["steer"] < thresholds["sum"]
@@ -256,6 +258,7 @@ def test_sensitivity_covers_every_fault_of_each_sensor(dataset_dir, tmp_path, ca
     assert set(result["gps"]) == names(GpsFault)
     assert set(result["left"]) == set(result["right"]) == names(CameraFault)
     assert result["gps"]["dropout"]["auroc"]["variance"] == 1.0  # NaN: the largest score.
+    assert result["gps"]["dropout"]["auroc"]["density"] == 1.0  # Trained: with a density.
     # Stale readings: only frames with one STALE_TICKS (10) earlier in the same lap (12 each).
     assert result["gps"]["freeze"]["frames"] == 2 * (FRAMES_PER_LAP - 10)
     assert result["left"]["blackout"]["frames"] == 2 * FRAMES_PER_LAP

@@ -115,12 +115,14 @@ def test_unknown_strategy():
         MinVarianceSelector(NAMES, SelectorConfig(strategy="vote"))
 
 
-def test_a_learner_its_monitor_suspects_is_passed_over():
-    config = SelectorConfig(fail_safe="off", monitors=MonitorConfig(enabled=True))
-    selector = MinVarianceSelector(NAMES, config)
+@pytest.mark.parametrize("flags", [{"monitors": MonitorConfig(enabled=True)},
+                                   {"density_gate": True}])
+def test_a_suspect_learner_is_passed_over(flags):
+    """Flagged by its sensor's monitor or by its density gate, or both (their sum)."""
+    selector = MinVarianceSelector(NAMES, SelectorConfig(fail_safe="off", **flags))
     context = selector.CreateDefaultContext()
     set_inputs(selector, context, {"gps": [0.1, 0], "left": [0.2, 0], "right": [0.3, 0]})
-    for name, flag in (("gps", 1.0), ("left", 0.0), ("right", 0.0)):
+    for name, flag in (("gps", 2.0), ("left", 0.0), ("right", 0.0)):
         selector.GetInputPort(f"{name}_suspect").FixValue(context, [flag])
     assert outputs(selector, context) == (U["left"], 1)
     for name in NAMES:

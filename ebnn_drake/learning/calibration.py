@@ -51,10 +51,11 @@ def fail_safe_thresholds(directories, rank_by):
 def calibrate(models_dir, dataset_dir, learners, n_mc=10, seed=0):
     """Writes ``models_dir/<learner>/calibration.json`` for each learner from the held-out
     laps of ``dataset_dir`` (the split its training used); returns {learner: record}."""
+    from ebnn_drake.learning.density import FeatureDensity
     from ebnn_drake.learning.inference import mc_predict_batch
 
     records = {}
-    for learner, (model, frames, laps, directory) in _held_out(
+    for learner, (model, frames, laps, train_frames, directory) in _held_out(
             models_dir, dataset_dir, learners).items():
         torch.manual_seed(seed)
         variance = mc_predict_batch(model, frames, n_mc).variance
@@ -62,28 +63,32 @@ def calibrate(models_dir, dataset_dir, learners, n_mc=10, seed=0):
         records[learner] = calibration(variance, f"{len(laps)} held-out laps {laps} of "
                                        f"{Path(dataset_dir).resolve()}")
         write_json(directory / CALIBRATION, records[learner])
+        FeatureDensity.fit(model, train_frames, frames, seed).save(directory)
     return records
 
 
 def sensitivity(models_dir, dataset_dir, learners, laps=2, seed=0):
-    """{learner: evaluate.fault_sensitivity on the first ``laps`` of its held-out laps}."""
+    """{learner: evaluate.fault_sensitivity on the first ``laps`` of its held-out laps, with
+    its feature density where it has one}."""
     from ebnn_drake.learning.dataset import open_dataset
+    from ebnn_drake.learning.density import FeatureDensity
     from ebnn_drake.learning.evaluate import fault_sensitivity
 
     run_config = open_dataset(dataset_dir).config or {}
     result = {}
-    for learner, (model, frames, frame_laps, _) in _held_out(
+    for learner, (model, frames, frame_laps, _, directory) in _held_out(
             models_dir, dataset_dir, learners).items():
         keep = np.isin(frame_laps, np.unique(frame_laps)[:laps])
         torch.manual_seed(seed)
         result[learner] = fault_sensitivity(model, learner, frames[keep], frame_laps[keep],
-                                            run_config, np.random.default_rng(seed))
+                                            run_config, np.random.default_rng(seed),
+                                            density=FeatureDensity.load(directory))
     return result
 
 
 def _held_out(models_dir, dataset_dir, learners):
-    """{learner: (model, held-out frames, their laps, its directory)}, the frames those its
-    training held out of ``dataset_dir``."""
+    """{learner: (model, held-out frames, their laps, training frames, its directory)}: the
+    frames its training held out of ``dataset_dir`` and those it trained on."""
     from ebnn_drake.learning.checkpoint import (
         learner_directories,
         load_checkpoint,

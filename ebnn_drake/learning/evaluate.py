@@ -106,18 +106,25 @@ def faulted_inputs(learner, inputs, laps, run_config, rng, camera_config=None):
     }
 
 
-def fault_sensitivity(model, learner, inputs, laps, run_config, rng, n_mc=10):
+def fault_sensitivity(model, learner, inputs, laps, run_config, rng, n_mc=10, density=None):
     """Per fault type of the learner's sensor: AUROC of the steering variance (and of its
-    epistemic and aleatoric parts) separating faulted from clean copies of the same held-out
-    frames, and the ratio of their medians. A non-finite score (a NaN input) is the largest."""
-    clean = mc_predict_batch(model, inputs, n_mc)
+    epistemic and aleatoric parts, and of the FeatureDensity score ``density`` if given)
+    separating faulted from clean copies of the same held-out frames, and the ratio of their
+    medians. A non-finite score (a NaN input) is the largest."""
+    def scores(x):
+        p = mc_predict_batch(model, x, n_mc)
+        out = {part: getattr(p, part)[:, 0] for part in ("variance", "epistemic", "aleatoric")}
+        if density is not None:
+            out["density"] = density.score(model, x)
+        return out
+
+    clean = scores(inputs)
     result = {}
     for fault, (rows, faulted) in faulted_inputs(learner, inputs, laps, run_config, rng).items():
-        prediction = mc_predict_batch(model, faulted, n_mc)
         entry = {"frames": len(rows), "auroc": {}, "median_ratio": {}}
-        for part in ("variance", "epistemic", "aleatoric"):
-            c = getattr(clean, part)[rows, 0]
-            f = np.nan_to_num(getattr(prediction, part)[:, 0], nan=np.finfo(float).max)
+        for part, values in scores(faulted).items():
+            c = clean[part][rows]
+            f = np.nan_to_num(values, nan=np.finfo(float).max, posinf=np.finfo(float).max)
             entry["auroc"][part] = float(roc_auc_score(
                 np.r_[np.zeros(len(c)), np.ones(len(f))], np.r_[c, f]))
             with np.errstate(over="ignore"):  # A NaN input's score over a clean one: inf.

@@ -33,6 +33,7 @@ from ebnn_drake.learning.checkpoint import (
 )
 from ebnn_drake.learning.concrete_dropout import dropout_probabilities
 from ebnn_drake.learning.dataset import open_dataset
+from ebnn_drake.learning.density import FeatureDensity
 from ebnn_drake.learning.evaluate import prediction_metrics, variance_ratio
 from ebnn_drake.learning.inference import mc_predict_batch, set_threads
 from ebnn_drake.learning.loss import DEFAULT_LENGTH_SCALE, heteroscedastic_nll, training_loss
@@ -153,10 +154,10 @@ def _load_data(dataset, learner):
 
 def held_out_frames(dataset, learner, val_fraction):
     """(inputs, lap of each) of the clean validation frames ``train`` holds out, in time
-    order within each lap."""
+    order within each lap, and the inputs of its training frames."""
     inputs, _, laps, _ = _load_data(dataset, learner)
-    _, val, _, _ = split_by_lap(laps, val_fraction)
-    return inputs[val], laps[val]
+    train, val, _, _ = split_by_lap(laps, val_fraction)
+    return inputs[val], laps[val], inputs[train]
 
 
 def _plot_losses(history, path):
@@ -226,6 +227,7 @@ def train(dataset_dir, learner="gps", profile="cpu", out_dir="runs/learner", epo
     metrics, val_variance = _final_metrics(model, run_config, cfg, x_val, y_val, spec)
     write_json(out / CALIBRATION, calibration(
         val_variance, f"{len(val_laps)} held-out laps {val_laps} of {dataset.directory}"))
+    FeatureDensity.fit(model, x_train, x_val, cfg.seed).save(out)
     samples = len(x_train) * len(history)
     metrics.update({
         "train_frames": len(x_train), "val_frames": len(x_val), "dropped_frames": dropped,

@@ -10,6 +10,7 @@ from ebnn_drake.learning.inference import DEFAULT_N_MC, mc_predictor
 from ebnn_drake.learning.models import IMAGE_SHAPE, GpsNet
 
 OUTPUTS = ("control", "variance", "epistemic", "aleatoric")
+DENSITY_OUTPUTS = ("density", "out_of_distribution")
 
 
 class BnnPolicy(LeafSystem):
@@ -25,6 +26,8 @@ class BnnPolicy(LeafSystem):
         - variance
         - epistemic
         - aleatoric
+        - density (with a density)
+        - out_of_distribution (with a density)
 
     ``observation`` is the GPS 7-vector (GpsNet) or the camera's (64, 128, 3) uint8 image
     (CameraNet). Each tick the observation is repeated ``n_mc`` times in one batch and passed
@@ -34,13 +37,19 @@ class BnnPolicy(LeafSystem):
     ``aleatoric`` per output (eq. 3). The outputs are held as discrete state (zero-order hold),
     computed from the observation read at t_k, like the expert's.
 
-    A non-finite observation (e.g. GPS dropout) gives control = NaN and variance = inf: the
-    selector never picks it. A wrong image shape raises ValueError naming the shapes.
+    With ``density`` (the learner's learning.density.FeatureDensity) it also outputs the
+    observation's ``density`` score (1-vector, in units of its threshold) and
+    ``out_of_distribution`` (1.0 where that score is above 1, else 0.0).
+
+    A non-finite observation (e.g. GPS dropout) gives control = NaN and variance = inf (and
+    density = inf, out of distribution): the selector never picks it. A wrong image shape
+    raises ValueError naming the shapes.
     """
 
-    def __init__(self, model, n_mc=DEFAULT_N_MC, runtime=DEFAULT_INFERENCE, seed=0):
+    def __init__(self, model, n_mc=DEFAULT_N_MC, runtime=DEFAULT_INFERENCE, seed=0,
+                 density=None):
         super().__init__()
-        self.model, self.n_mc, self.runtime = model, int(n_mc), runtime
+        self.model, self.n_mc, self.runtime, self.density = model, int(n_mc), runtime, density
         self._mc_predict = mc_predictor(model, self.n_mc, runtime, seed)
         self.is_gps = isinstance(model, GpsNet)
         if self.is_gps:
@@ -51,6 +60,8 @@ class BnnPolicy(LeafSystem):
             self._observation = self.DeclareAbstractInputPort(
                 "observation", AbstractValue.Make(np.zeros(self._shape, np.uint8)))
         self._held = {name: self.DeclareDiscreteState(NUM_CONTROLS) for name in OUTPUTS}
+        if density is not None:
+            self._held.update({name: self.DeclareDiscreteState(1) for name in DENSITY_OUTPUTS})
         for name, index in self._held.items():
             self.DeclareStateOutputPort(name, index)
         self.DeclarePeriodicDiscreteUpdateEvent(TICK_S, 0.0, self._update)
@@ -61,12 +72,18 @@ class BnnPolicy(LeafSystem):
         if x.shape != self._shape:
             raise ValueError(f"{self.get_name()}: observation of shape {x.shape}, expected "
                              f"{self._shape}")
+        if self.is_gps:
+            x = x.astype(np.float32)
+        out = {}
+        if self.density is not None:
+            score = self.density.score(self.model, x[None])
+            out = {"density": score, "out_of_distribution": (score > 1.0).astype(float)}
         if not np.all(np.isfinite(x)):
             nan, inf = np.full(NUM_CONTROLS, np.nan), np.full(NUM_CONTROLS, np.inf)
-            return {"control": nan, "variance": inf, "epistemic": inf, "aleatoric": inf}
-        p = self._mc_predict(x.astype(np.float32) if self.is_gps else x)
+            return {"control": nan, "variance": inf, "epistemic": inf, "aleatoric": inf, **out}
+        p = self._mc_predict(x)
         return {"control": p.mean, "variance": p.variance, "epistemic": p.epistemic,
-                "aleatoric": p.aleatoric}
+                "aleatoric": p.aleatoric, **out}
 
     def _update(self, context, discrete_state):
         for name, value in self.predict(self._observation.Eval(context)).items():

@@ -40,6 +40,14 @@ class SelectorConfig:
     stop_throttle: float = -0.5
     # The sensor-stream monitors: a learner whose sensor they flag is passed over.
     monitors: MonitorConfig = field(default_factory=MonitorConfig)
+    # The feature-density gate: a learner whose observation is out of its training
+    # distribution (BnnPolicy's out_of_distribution, learning/density.py) is passed over.
+    density_gate: bool = False
+
+    @property
+    def flags(self):
+        """Whether the selector has ``<name>_suspect`` inputs (monitors or density gate)."""
+        return self.monitors.enabled or self.density_gate
 
     def validate(self):
         if self.strategy not in STRATEGIES:
@@ -74,7 +82,7 @@ class MinVarianceSelector(LeafSystem):
         input_ports:
         - <name>_control
         - <name>_variance
-        - <name>_suspect (with monitors)
+        - <name>_suspect (with monitors or the density gate)
         - ...
         output_ports:
         - control
@@ -88,8 +96,9 @@ class MinVarianceSelector(LeafSystem):
     last command a learner gave, so that a car stopping in a turn stays on its arc; the
     ensemble drives on as soon as a learner is back below its threshold. A learner whose mean
     or variance is NaN/inf is never selected; ties go to the lower index. With
-    ``monitors.enabled`` each learner also has a ``<name>_suspect`` input (its sensor's
-    monitor, 1.0 = suspect): a suspect learner is passed over as if its variance were inf.
+    ``monitors.enabled`` or ``density_gate`` each learner also has a ``<name>_suspect`` input
+    (the sum of its sensor monitor's flag and its out_of_distribution flag; above 0.5 =
+    suspect): a suspect learner is passed over as if its variance were inf.
 
     ``control`` and ``selected`` are direct feedthrough of the learners' held outputs (no
     extra tick of latency). The discrete state, updated at 20 Hz, remembers the previous
@@ -106,7 +115,7 @@ class MinVarianceSelector(LeafSystem):
                          self.DeclareVectorInputPort(f"{n}_variance", NUM_CONTROLS))
                         for n in self.names]
         self._suspects = [self.DeclareVectorInputPort(f"{n}_suspect", 1) for n in self.names
-                          ] if self.config.monitors.enabled else []
+                          ] if self.config.flags else []
         self._memory = self.DeclareDiscreteState(INITIAL_MEMORY)
         self.DeclarePeriodicDiscreteUpdateEvent(TICK_S, 0.0, self._remember)
         self.DeclareVectorOutputPort("control", NUM_CONTROLS,

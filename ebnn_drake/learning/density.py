@@ -1,0 +1,117 @@
+"""Feature density: a learner's second uncertainty score, beside its predictive variance.
+
+How far the learner's first-layer activations for an observation lie from those of its clean
+training frames: the squared Mahalanobis distance under one Gaussian fitted to them (Lee et
+al. 2018, "A simple unified framework for detecting out-of-distribution samples"), in units of
+its threshold, the FAIL_SAFE_QUANTILE quantile of the same distance on the held-out clean laps.
+1.0 is the threshold: above it the observation is *out of distribution* and, with
+``SelectorConfig.density_gate``, the selector passes the learner over. Nothing about any fault
+goes into it: it is fitted on clean frames only, like the learner itself.
+
+The first layer because that is where a corrupted image still differs from every clean one;
+deeper features are trained to keep only what steers, and a blacked-out or blurred frame
+lands among the clean ones there (docs/design.md §10 has the measurement per layer). The
+layer is run without dropout (its expected mask): the score is deterministic. A camera net's
+activations are pooled per channel (mean and max over the image).
+
+Stored beside the weights as ``density.npz`` (``ebnn-drake calibrate`` and ``train`` write it).
+"""
+
+import zipfile
+from pathlib import Path
+
+import numpy as np
+import torch
+from sklearn.covariance import LedoitWolf
+
+from ebnn_drake.learning.calibration import FAIL_SAFE_QUANTILE
+from ebnn_drake.learning.checkpoint import CheckpointError
+from ebnn_drake.learning.concrete_dropout import ConcreteDropout
+from ebnn_drake.learning.models import GpsNet, members_of
+
+DENSITY = "density.npz"
+# Training frames the Gaussian is fitted to (a seeded random subset when there are more).
+FIT_FRAMES = 6000
+
+
+def first_layer(model, x, chunk=512):
+    """(N, F) float64 first-layer activations of ``model`` (a DeepEnsemble: its first member)
+    for a batch ``x`` (array or tensor), without dropout; a camera net's pooled per channel."""
+    net = members_of(model)[0]
+    x = torch.as_tensor(np.ascontiguousarray(x)) if isinstance(x, np.ndarray) else x
+    parts = []
+    with torch.inference_mode():
+        for start in range(0, len(x), chunk):
+            block = x[start:start + chunk]
+            if isinstance(net, GpsNet):
+                h = (net.features(block.float()) - net.feature_mean) / net.feature_std
+                layers = net.body[:2]
+            else:
+                h = (block.permute(0, 3, 1, 2).float() - net.pixel_mean) / net.pixel_std
+                pool = next(i for i, m in enumerate(net.features)
+                            if isinstance(m, torch.nn.MaxPool2d))
+                layers = net.features[:pool + 1]
+            for layer in layers:
+                h = layer.layer(h) if isinstance(layer, ConcreteDropout) else layer(h)
+            if h.dim() == 4:
+                h = torch.cat([h.mean((2, 3)), h.amax((2, 3))], 1)
+            parts.append(h.double())
+    return torch.cat(parts).numpy()
+
+
+class FeatureDensity:
+    """The Gaussian of a learner's clean first-layer activations and its threshold."""
+
+    def __init__(self, mean, precision, threshold):
+        self.mean = np.asarray(mean, dtype=np.float64)
+        self.precision = np.asarray(precision, dtype=np.float64)
+        self.threshold = float(threshold)
+
+    @classmethod
+    def fit(cls, model, train_inputs, held_out_inputs, seed=0):
+        """Fitted to (at most FIT_FRAMES of) ``train_inputs``, its threshold from
+        ``held_out_inputs`` (clean frames the learner was not trained on)."""
+        rng = np.random.default_rng(seed)
+        if len(train_inputs) > FIT_FRAMES:
+            train_inputs = train_inputs[np.sort(rng.choice(len(train_inputs), FIT_FRAMES,
+                                                           replace=False))]
+        gaussian = LedoitWolf().fit(first_layer(model, train_inputs))
+        density = cls(gaussian.location_, gaussian.precision_, 1.0)
+        density.threshold = float(np.quantile(density.distance(first_layer(
+            model, held_out_inputs)), FAIL_SAFE_QUANTILE))
+        return density
+
+    def distance(self, features):
+        """Squared Mahalanobis distances (N,) of first-layer activations (N, F)."""
+        d = features - self.mean
+        return np.einsum("nf,fg,ng->n", d, self.precision, d)
+
+    def score(self, model, inputs):
+        """(N,) distances of a batch of observations in units of the threshold; a
+        non-finite observation scores inf."""
+        finite = np.isfinite(np.asarray(inputs, dtype=np.float32)).reshape(len(inputs), -1)
+        finite = finite.all(1)
+        out = np.full(len(inputs), np.inf)
+        if finite.any():
+            out[finite] = self.distance(first_layer(model, inputs[finite])) / self.threshold
+        return out
+
+    def save(self, directory):
+        path = Path(directory) / DENSITY
+        tmp = path.with_suffix(".tmp.npz")
+        np.savez(tmp, mean=self.mean, precision=self.precision.astype(np.float32),
+                 threshold=self.threshold, quantile=FAIL_SAFE_QUANTILE)
+        tmp.replace(path)
+
+    @classmethod
+    def load(cls, directory):
+        """The stored density of a learner directory; None if it has none."""
+        path = Path(directory) / DENSITY
+        if not path.exists():
+            return None
+        try:
+            with np.load(path) as f:
+                return cls(f["mean"], f["precision"], f["threshold"])
+        except (OSError, KeyError, ValueError, zipfile.BadZipFile) as e:
+            raise CheckpointError(f"{path} is unreadable ({e}): rerun `ebnn-drake calibrate "
+                                  f"--models {Path(directory).parent} --data DATASET`") from e
