@@ -1,0 +1,36 @@
+# A first look at the feature-density gate (with the sensor monitors): fault_matrix.yaml's constant grid,
+# drive seed 0 only.
+#   ebnn-drake campaign --spec docs/results/fault_matrix_first_look/density_gate.yaml --out runs/campaigns/fault_matrix_density
+name: fault_matrix
+learner_sets:
+  - {name: shipped, models: shipped}
+drives:
+  - name: constant_density_monitors
+    selectors: [{density_gate: true, monitors: {enabled: true}}]
+    seeds: [0]
+    scenarios:
+      - stretch:gps=jump@1
+      - stretch:gps=freeze@1
+      - stretch:gps=dropout@1
+      - stretch:gps=drift@1
+      - stretch:gps=noise@1
+      - stretch:left=bars@1
+      - stretch:left=blackout@1
+      - stretch:left=frozen@1
+      - stretch:left=blur@1
+      - stretch:left=overexposure@1
+      - stretch:left=noise@1
+      - stretch:right=bars@1
+      - stretch:right=blackout@1
+      - stretch:right=frozen@1
+      - stretch:right=blur@1
+      - stretch:right=overexposure@1
+      - stretch:right=noise@1
+      - stretch:gps=jump,left=bars@1
+      - stretch:gps=jump,right=bars@1
+      - stretch:left=bars,right=bars@1
+      - stretch:gps=jump,left=bars,right=bars@1
+      - stretch:gps=freeze,left=blackout@1
+      - stretch:gps=freeze,right=blackout@1
+      - stretch:left=blackout,right=blackout@1
+      - stretch:gps=freeze,left=blackout,right=blackout@1
