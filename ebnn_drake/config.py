@@ -75,12 +75,15 @@ class MonitorConfig:
     FrameChangeMonitor): each flags its sensor's reading as suspect when it does not follow
     from the previous one as a healthy stream does; the selector then passes that learner
     over. Off by default (an ablated component, docs/design.md §6). The thresholds were set
-    from the clean dataset (docs/design.md §6 has the measurement) before any faulted drive."""
+    from the clean dataset (docs/design.md §6 has the measurement); the GPS window was added
+    after the first look saw a drift (a development fault) leave the track."""
 
     enabled: bool = False
-    # A fix this far (m) from where the previous fix's velocity and yaw put it a tick later;
-    # clean consecutive fixes: median 9 mm, largest of 27 371 39 mm.
-    gps_max_innovation_m: float = 0.1
+    # A fix this far (m) from where any fix of the last gps_window_s seconds predicts it by
+    # dead reckoning; clean fixes (27 291 ticks, every lag up to 2 s): median of the largest
+    # lag's distance 19 mm, largest 39 mm.
+    gps_max_innovation_m: float = 0.06
+    gps_window_s: float = 2.0
     # A frame that changed by less than this mean (gray levels) from the previous one;
     # clean consecutive frames while moving above 1 m/s: at least 3.7.
     frame_min_change_levels: float = 0.5

@@ -59,11 +59,14 @@ def vehicle_derivatives(x, u, p):
     # Low-speed blend: a smooth max(|V_x|, v0/2) keeps slip angles finite as V_x -> 0
     # (within 3% of V_x above 3 v0).
     vx_blend = 0.5 * (np.abs(vx) + np.sqrt(vx * vx + p.low_speed * p.low_speed))
-    alpha_f = delta - np.arctan2(vy + p.lf * r, vx_blend)
+    moving = np.tanh(vx / 0.2)
+    # A wheel that does not roll is not steered into a slip angle: without the |moving|
+    # factor a car at a standstill with the wheels turned creeps sideways and yaws (the
+    # fail-safe stop holds its steering), at ~ (v0/2) tan(delta). Above 0.5 m/s it is > 0.98.
+    alpha_f = delta * np.abs(moving) - np.arctan2(vy + p.lf * r, vx_blend)
     alpha_r = -np.arctan2(vy - p.lr * r, vx_blend)
     f_fy = p.fz_front * pacejka(alpha_f, p.b, p.c, p.d, p.e)
     f_ry = p.fz_rear * pacejka(alpha_r, p.b, p.c, p.d, p.e)
-    moving = np.tanh(vx / 0.2)
     f_rx = (p.drive_force * np.maximum(throttle, 0.0)
             + p.brake_force * np.minimum(throttle, 0.0) * moving
             - p.rolling_force * moving - p.drag * vx * np.abs(vx))

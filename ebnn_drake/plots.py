@@ -115,7 +115,7 @@ def plot_roc(path, panels):
     fig, axes = plt.subplots(rows, cols, figsize=(4.2 * cols, 4 * rows), dpi=110, squeeze=False)
     for ax, (title, curves) in zip(axes.flat, panels):
         for (score, curve), style in zip(curves.items(), ("-", "--", ":", "-.", (0, (1, 3)))):
-            ax.plot(curve["fpr"], curve["tpr"], style, label=score)
+            ax.plot(curve["fpr"], curve["tpr"], linestyle=style, label=score)
         ax.plot([0, 1], [0, 1], color="0.7", lw=0.8)
         ax.set_xlabel("false positive rate")
         ax.set_ylabel("true positive rate")

@@ -137,7 +137,9 @@ def test_sensor_monitors_pass_over_a_stale_gps_fix(tmp_path):
     log = np.load(tmp_path / "log.npz")
     suspect, selected = log["gps_suspect"][:-1, 0] > 0, log["selected"][:-1, 0]
     frozen = log["gps_fault_present"][:-1, 0] > 0
-    after = np.flatnonzero(frozen)[-1] + 1  # The fix jumps back 10 m: suspect once more.
-    assert suspect[frozen][1:].all() and np.flatnonzero(suspect & ~frozen).tolist() == [after]
+    # Suspect from (at the latest) the second frozen fix on, and after the freeze while stale
+    # fixes are in the monitor's 2 s window (to the end of this 4 s drive); never before.
+    assert suspect[frozen][1:].all() and suspect[np.flatnonzero(frozen)[-1]:].all()
+    assert not suspect[:np.flatnonzero(frozen)[0]].any()
     assert not np.any(selected[suspect] == 0)
     assert {"left_suspect", "right_suspect"} <= set(log)

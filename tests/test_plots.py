@@ -90,7 +90,9 @@ def test_trajectory_blocks_one_panel_per_block(figures, tmp_path):
 
 def test_other_figures_are_written(tmp_path):
     plots.plot_trajectory(tmp_path / "p.png", TRACK, XY, np.arange(8.0), "t", crash=[0, 0])
-    plots.plot_roc(tmp_path / "r.png", [("gps", {"variance": {"fpr": [0, 1], "tpr": [0, 1]}})])
+    curve = {"fpr": [0, 0.5, 1], "tpr": [0, 0.9, 1]}
+    plots.plot_roc(tmp_path / "r.png", [("gps", {score: curve for score in (
+        "variance", "epistemic", "aleatoric", "density", "monitor")})])  # Every style.
     assert all((tmp_path / n).stat().st_size > 0 for n in ("p.png", "r.png"))
     assert plots.rgba_of("left") == matplotlib.colors.to_rgb("tab:orange")
     assert plots.rgba_of("expert") == matplotlib.colors.to_rgb("tab:blue")

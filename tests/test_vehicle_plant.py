@@ -50,6 +50,16 @@ def test_low_speed_cornering_radius_is_kinematic():
     assert x[4] / x[6] == pytest.approx(wheelbase / np.tan(delta), rel=0.05)
 
 
+def test_a_stopped_car_with_its_wheels_turned_stays_where_it_is():
+    """The fail-safe stop brakes holding the steering: once stopped, the car must not creep
+    or turn (a wheel that does not roll has no steered slip angle)."""
+    x = simulate(np.zeros(7), np.array([0.6, -0.5]), 8.0)
+    np.testing.assert_allclose(x, np.zeros(7), atol=1e-9)
+    braked = simulate(np.array([0, 0, 0, 0, 5.0, 0, 0]), np.array([0.4, -0.5]), 4.0)
+    assert np.allclose(braked, simulate(np.array([0, 0, 0, 0, 5.0, 0, 0]),
+                                        np.array([0.4, -0.5]), 8.0), atol=1e-5)
+
+
 def test_steering_is_mirror_symmetric():
     x0 = np.array([0, 0, 0, 0, 5.0, 0, 0])
     left, right = derivatives(x0, [0.4, 0.2]), derivatives(x0, [-0.4, 0.2])
