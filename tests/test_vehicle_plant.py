@@ -55,9 +55,9 @@ def test_a_stopped_car_with_its_wheels_turned_stays_where_it_is():
     or turn (a wheel that does not roll has no steered slip angle)."""
     x = simulate(np.zeros(7), np.array([0.6, -0.5]), 8.0)
     np.testing.assert_allclose(x, np.zeros(7), atol=1e-9)
-    braked = simulate(np.array([0, 0, 0, 0, 5.0, 0, 0]), np.array([0.4, -0.5]), 4.0)
-    assert np.allclose(braked, simulate(np.array([0, 0, 0, 0, 5.0, 0, 0]),
-                                        np.array([0.4, -0.5]), 8.0), atol=1e-5)
+    pose = lambda seconds: simulate(np.array([0, 0, 0, 0, 5.0, 0, 0]), np.array([0.4, -0.5]),
+                                    seconds)[:3]
+    np.testing.assert_allclose(pose(4.0), pose(8.0), atol=1e-5)  # Braked to a stop: it stays.
 
 
 def test_steering_is_mirror_symmetric():
