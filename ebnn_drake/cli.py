@@ -4,7 +4,7 @@ import argparse
 import json
 import sys
 
-from ebnn_drake.config import INFERENCE_RUNTIMES, LEARNERS, ConfigError, load_config
+from ebnn_drake.config import INFERENCE_RUNTIMES, LEARNERS, ConfigError, MonitorConfig, load_config
 from ebnn_drake.faults import ScenarioError
 from ebnn_drake.learning.checkpoint import CheckpointError
 from ebnn_drake.learning.dataset import DatasetError
@@ -18,7 +18,9 @@ def _drive(args):
     config = load_config(args.config, **({"inference": args.inference} if args.inference else {}))
     try:
         selector = SelectorConfig(strategy=args.selector, fail_safe=args.fail_safe,
-                                  density_gate=args.density_gate == "on").validate()
+                                  density_gate=args.density_gate == "on",
+                                  monitors=MonitorConfig(enabled=args.monitors == "on")
+                                  ).validate()
     except ValueError as e:
         raise ConfigError(str(e)) from None
     models = args.models
@@ -175,6 +177,9 @@ def make_parser():
     drive.add_argument("--density-gate", choices=("on", "off"), default="off",
                        help="ensemble passes over a learner whose observation is out of its "
                             "training distribution (its density.npz, see README)")
+    drive.add_argument("--monitors", choices=("on", "off"), default="off",
+                       help="ensemble passes over a learner whose sensor stream its monitor "
+                            "flags (a stale, lost or jumping GPS fix; a frame that stopped)")
     drive.add_argument("--laps", type=_positive_int, default=10)
     drive.add_argument("--scenario", default="clean",
                        help="a built-in scenario name (clean, paper, gps_after_4, ...) or a YAML")

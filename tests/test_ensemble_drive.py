@@ -14,6 +14,7 @@ from ebnn_drake.config import LEARNERS, MonitorConfig, load_config
 from ebnn_drake.faults import FaultWindow, Scenario
 from ebnn_drake.files import write_json
 from ebnn_drake.learning.calibration import CALIBRATION
+from ebnn_drake.learning.density import DENSITY
 from ebnn_drake.run import drive
 from ebnn_drake.systems.min_variance_selector import SelectorConfig
 from ebnn_drake.weights import shipped_models
@@ -94,6 +95,20 @@ def test_a_learner_without_calibration_is_a_one_line_exit_2(tiny_models, tmp_pat
     err = capsys.readouterr().err.strip()
     assert len(err.splitlines()) == 1 and "ebnn-drake calibrate --models" in err
     assert main([*drive_args(models, tmp_path, "ensemble"), "--fail-safe", "off"]) == 0
+
+
+def test_the_density_gate_without_a_density_is_a_one_line_exit_2(tiny_models, tmp_path,
+                                                                 capsys):
+    models = tmp_path / "models"
+    for learner in LEARNERS:
+        (models / learner).mkdir(parents=True)
+        for name in ("checkpoint.pt", CALIBRATION, *([DENSITY] if learner != "right" else [])):
+            (models / learner / name).symlink_to(tiny_models / learner / name)
+    args = [*drive_args(models, tmp_path, "ensemble"), "--monitors", "on"]
+    assert main([*args, "--density-gate", "on"]) == 2
+    err = capsys.readouterr().err.strip()
+    assert len(err.splitlines()) == 1 and "feature density of ['right']" in err
+    assert "ebnn-drake calibrate" in err and not (tmp_path / "o").exists()
 
 
 def test_fail_safe_brakes_to_a_stop_on_the_arc_of_a_turn(tmp_path):
