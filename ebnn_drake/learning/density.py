@@ -42,12 +42,10 @@ def first_layer(model, x, chunk=512):
     parts = []
     with torch.inference_mode():
         for start in range(0, len(x), chunk):
-            block = x[start:start + chunk]
+            h = net.normalized(x[start:start + chunk])
             if isinstance(net, GpsNet):
-                h = (net.features(block.float()) - net.feature_mean) / net.feature_std
                 layers = net.body[:2]
             else:
-                h = (block.permute(0, 3, 1, 2).float() - net.pixel_mean) / net.pixel_std
                 pool = next(i for i, m in enumerate(net.features)
                             if isinstance(m, torch.nn.MaxPool2d))
                 layers = net.features[:pool + 1]
@@ -89,8 +87,7 @@ class FeatureDensity:
     def score(self, model, inputs):
         """(N,) distances of a batch of observations in units of the threshold; a
         non-finite observation scores inf."""
-        finite = np.isfinite(np.asarray(inputs, dtype=np.float32)).reshape(len(inputs), -1)
-        finite = finite.all(1)
+        finite = np.isfinite(inputs).reshape(len(inputs), -1).all(1)
         out = np.full(len(inputs), np.inf)
         if finite.any():
             out[finite] = self.distance(first_layer(model, inputs[finite])) / self.threshold

@@ -201,10 +201,13 @@ class GpsNet(nn.Module):
         self.feature_mean.copy_(f.mean(0))
         self.feature_std.copy_(f.std(0).clamp(min=1e-3))
 
+    def normalized(self, gps):
+        """(N, 7) GPS tensor → (N, 8 or 11) standardised features: the first layer's input."""
+        return (self.features(gps.float()) - self.feature_mean) / self.feature_std
+
     def forward(self, gps, noise=None):
         noise = None if noise is None else iter(noise)
-        x = (self.features(gps.float()) - self.feature_mean) / self.feature_std
-        return self.heads(run_layers(self.body, x, noise), noise)
+        return self.heads(run_layers(self.body, self.normalized(gps), noise), noise)
 
 
 class CameraNet(nn.Module):
@@ -245,11 +248,15 @@ class CameraNet(nn.Module):
         self.pixel_mean.copy_(torch.as_tensor(x.mean(0)).view_as(self.pixel_mean))
         self.pixel_std.copy_(torch.as_tensor(np.maximum(x.std(0), 1.0)).view_as(self.pixel_std))
 
+    def normalized(self, image):
+        """(N, H, W, 3) uint8 → (N, 3, H, W) standardised float: the first layer's input.
+        The permuted view is already channels_last in memory."""
+        return (image.permute(0, 3, 1, 2).float() - self.pixel_mean) / self.pixel_std
+
     def forward(self, image, noise=None):
         noise = None if noise is None else iter(noise)
-        # NHWC uint8 → NCHW float; the permuted view is already channels_last in memory.
-        x = (image.permute(0, 3, 1, 2).float() - self.pixel_mean) / self.pixel_std
-        return self.heads(run_layers([*self.features, *self.classifier], x, noise), noise)
+        return self.heads(run_layers([*self.features, *self.classifier],
+                                     self.normalized(image), noise), noise)
 
 
 class DeepEnsemble(nn.Module):
