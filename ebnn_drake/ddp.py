@@ -21,7 +21,13 @@ import numba
 import numpy as np
 
 from ebnn_drake.config import TICK_S, Config
-from ebnn_drake.dynamics import NUM_CONTROLS, NUM_STATES, vehicle_params, vehicle_step
+from ebnn_drake.dynamics import (
+    NUM_CONTROLS,
+    NUM_STATES,
+    step_row,
+    vehicle_params,
+    vehicle_step,
+)
 from ebnn_drake.track import OvalTrack, stadium_offset
 
 _stadium_offset = numba.njit(cache=True)(stadium_offset)
@@ -198,7 +204,8 @@ def _backward_pass(A, B, lx, lxx, U, control_weight, mu):
 
 @numba.njit(cache=True)
 def _rollout(x0, X, U, k, K, alphas, p, dt, substeps, c):
-    """Rolls out u_t = clip(U_t + alpha k_t + K_t (x_t - X_t)) for every alpha in one batch.
+    """Rolls out u_t = clip(U_t + alpha k_t + K_t (x_t - X_t)) for every alpha, each in place
+    in the output arrays (no temporaries: at one row per step they cost more than the maths).
 
     Returns costs (n,), states (n, T+1, 7) and controls (n, T, 2).
     """
@@ -206,25 +213,20 @@ def _rollout(x0, X, U, k, K, alphas, p, dt, substeps, c):
     xs = np.empty((n_c, n_t + 1, NUM_STATES))
     us = np.empty((n_c, n_t, NUM_CONTROLS))
     costs = np.zeros(n_c)
-    x = np.empty((n_c, NUM_STATES))
-    u = np.empty((n_c, NUM_CONTROLS))
+    work = np.empty((5, NUM_STATES))
+    h = dt / substeps
     for i in range(n_c):
-        x[i] = x0
-    for t in range(n_t):
-        for i in range(n_c):
-            dx = x[i] - X[t]
+        xs[i, 0] = x0
+        for t in range(n_t):
+            x, u = xs[i, t], us[i, t]
             for j in range(NUM_CONTROLS):
                 v = U[t, j] + alphas[i] * k[t, j]
                 for m in range(NUM_STATES):
-                    v += K[t, j, m] * dx[m]
-                u[i, j] = min(max(v, -1.0), 1.0)
-            costs[i] += _state_cost(x[i], c) + c.control * (u[i, 0] ** 2 + u[i, 1] ** 2)
-        xs[:, t] = x
-        us[:, t] = u
-        x = vehicle_step(x, u, p, dt, substeps)
-    xs[:, n_t] = x
-    for i in range(n_c):
-        costs[i] += c.terminal * _state_cost(x[i], c)
+                    v += K[t, j, m] * (x[m] - X[t, m])
+                u[j] = min(max(v, -1.0), 1.0)
+            costs[i] += _state_cost(x, c) + c.control * (u[0] ** 2 + u[1] ** 2)
+            step_row(x, u, p, h, substeps, xs[i, t + 1], work)
+        costs[i] += c.terminal * _state_cost(xs[i, n_t], c)
     return costs, xs, us
 
 

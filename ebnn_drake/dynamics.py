@@ -5,9 +5,9 @@ body-frame velocities, yaw rate); input ``u = [steer, throttle]`` in [-1, 1]. Po
 turns left. Dynamic bicycle, Pacejka lateral tyre forces on static axle loads, rear-wheel drive,
 brake, rolling resistance and drag, and a first-order lag of roll toward its quasi-static value.
 
-The functions take batches, ``x`` of shape (N, 7) and ``u`` of shape (N, 2), and use numpy
-array operations only, so they run as plain numpy (``.py_func``) and compiled by numba (the
-default, as the expert rolls out thousands of steps per tick).
+The functions take batches, ``x`` of shape (N, 7) and ``u`` of shape (N, 2), and work row by
+row in scalar arithmetic: compiled by numba (the default, as the expert rolls out thousands of
+steps per tick), and as plain Python (``.py_func``) for tests.
 """
 
 from collections import namedtuple
@@ -50,11 +50,20 @@ def pacejka(alpha, b, c, d, e):
 
 
 @numba.njit(cache=True)
-def vehicle_derivatives(x, u, p):
-    """Time derivatives (N, 7) of states x (N, 7) under controls u (N, 2)."""
-    yaw, roll, vx, vy, r = x[:, 2], x[:, 3], x[:, 4], x[:, 5], x[:, 6]
-    steer = np.minimum(np.maximum(u[:, 0], -1.0), 1.0)
-    throttle = np.minimum(np.maximum(u[:, 1], -1.0), 1.0)
+def _clip(v):
+    """v clipped to [-1, 1] (NaN stays NaN)."""
+    return np.minimum(np.maximum(v, -1.0), 1.0)
+
+
+@numba.njit(cache=True)
+def _derivative(x, u, p, out):
+    """Writes the time derivative of ONE state x (7,) under controls u (2,) into out (7,).
+
+    Scalar arithmetic, row by row: the batched array form allocated a temporary per operation
+    and step, which cost more than the arithmetic at the expert's batch sizes (6 to 360 rows).
+    """
+    yaw, roll, vx, vy, r = x[2], x[3], x[4], x[5], x[6]
+    steer, throttle = _clip(u[0]), _clip(u[1])
     delta = p.steer_gain * steer
     # Low-speed blend: a smooth max(|V_x|, v0/2) keeps slip angles finite as V_x -> 0
     # (within 3% of V_x above 3 v0).
@@ -73,25 +82,52 @@ def vehicle_derivatives(x, u, p):
     f_fx = 0.0 * vx  # Rear-wheel drive: no front longitudinal force.
     cos_d, sin_d = np.cos(delta), np.sin(delta)
     lateral_force = f_fx * sin_d + f_fy * cos_d + f_ry
+    out[0] = vx * np.cos(yaw) - vy * np.sin(yaw)
+    out[1] = vx * np.sin(yaw) + vy * np.cos(yaw)
+    out[2] = r
+    out[3] = (p.roll_gain * lateral_force / p.mass - roll) / p.roll_tau
+    out[4] = (f_fx * cos_d - f_fy * sin_d + f_rx) / p.mass + vy * r
+    out[5] = lateral_force / p.mass - vx * r
+    out[6] = ((f_fy * cos_d + f_fx * sin_d) * p.lf - f_ry * p.lr) / p.inertia
+
+
+@numba.njit(cache=True)
+def vehicle_derivatives(x, u, p):
+    """Time derivatives (N, 7) of states x (N, 7) under controls u (N, 2)."""
     out = np.empty_like(x)
-    out[:, 0] = vx * np.cos(yaw) - vy * np.sin(yaw)
-    out[:, 1] = vx * np.sin(yaw) + vy * np.cos(yaw)
-    out[:, 2] = r
-    out[:, 3] = (p.roll_gain * lateral_force / p.mass - roll) / p.roll_tau
-    out[:, 4] = (f_fx * cos_d - f_fy * sin_d + f_rx) / p.mass + vy * r
-    out[:, 5] = lateral_force / p.mass - vx * r
-    out[:, 6] = ((f_fy * cos_d + f_fx * sin_d) * p.lf - f_ry * p.lr) / p.inertia
+    for i in range(x.shape[0]):
+        _derivative(x[i], u[i], p, out[i])
     return out
+
+
+@numba.njit(cache=True)
+def step_row(x, u, p, h, substeps, out, work):
+    """Writes into out (7,) the state ONE state x (7,) reaches after ``substeps`` RK4 steps of h
+    seconds under controls u (2,); ``work`` is (5, 7) scratch. out may be x itself."""
+    k1, k2, k3, k4, y = work[0], work[1], work[2], work[3], work[4]
+    n = x.shape[0]
+    for j in range(n):
+        out[j] = x[j]
+    for _ in range(substeps):
+        _derivative(out, u, p, k1)
+        for j in range(n):
+            y[j] = out[j] + 0.5 * h * k1[j]
+        _derivative(y, u, p, k2)
+        for j in range(n):
+            y[j] = out[j] + 0.5 * h * k2[j]
+        _derivative(y, u, p, k3)
+        for j in range(n):
+            y[j] = out[j] + h * k3[j]
+        _derivative(y, u, p, k4)
+        for j in range(n):
+            out[j] = out[j] + (h / 6.0) * (k1[j] + 2.0 * k2[j] + 2.0 * k3[j] + k4[j])
 
 
 @numba.njit(cache=True)
 def vehicle_step(x, u, p, dt, substeps):
     """States (N, 7) after dt seconds of constant controls u, by `substeps` RK4 steps."""
-    h = dt / substeps
-    for _ in range(substeps):
-        k1 = vehicle_derivatives(x, u, p)
-        k2 = vehicle_derivatives(x + 0.5 * h * k1, u, p)
-        k3 = vehicle_derivatives(x + 0.5 * h * k2, u, p)
-        k4 = vehicle_derivatives(x + h * k3, u, p)
-        x = x + (h / 6.0) * (k1 + 2.0 * k2 + 2.0 * k3 + k4)
-    return x
+    out = np.empty_like(x)
+    work = np.empty((5, x.shape[1]))
+    for i in range(x.shape[0]):
+        step_row(x[i], u[i], p, dt / substeps, substeps, out[i], work)
+    return out

@@ -1,10 +1,13 @@
 """DdpSolver: cost decrease, box limits, steering and throttle signs, warm start."""
 
+from pathlib import Path
+
 import numpy as np
 import pytest
 
 from ebnn_drake.config import Config, TrackConfig
 from ebnn_drake.ddp import DdpSolver
+from ebnn_drake.dynamics import vehicle_derivatives, vehicle_params, vehicle_step
 
 # A long straight, so the horizon (~9 m at 5 m/s) never sees a turn and left/right mirror.
 LONG_STRAIGHT = Config(track=TrackConfig(straight_length_m=40.0, radius_m=6.0, width_m=3.0))
@@ -75,3 +78,24 @@ def test_warm_start_and_reset(solver):
     solver.reset()
     assert solver.plan is None
     assert not solver.plan_to_vector().any()
+
+
+def test_expert_numbers_unchanged_by_speed_work():
+    """The dynamics and the DDP solves, bit for bit, against a record made before the scalar
+    (row-by-row) kernels replaced the batched array form: speed work must not move the
+    expert's path. A deliberate change of the model or the solver regenerates the record."""
+    golden = np.load(Path(__file__).parent / "data" / "dynamics_golden.npz")
+    rng = np.random.default_rng(0)
+    x = rng.normal(size=(500, 7))
+    x[:, 4] = rng.uniform(-1, 7, 500)
+    u = rng.uniform(-1.3, 1.3, (500, 2))
+    p = vehicle_params()
+    np.testing.assert_array_equal(vehicle_derivatives(x, u, p)[:50], golden["derivatives"])
+    np.testing.assert_array_equal(vehicle_step(x, u, p, 0.05, 2)[:50], golden["steps"])
+    solver = DdpSolver()
+    controls = []
+    for k in range(40):
+        state = solver.track.start_state(4.0, 0.3 * k)
+        state[0] += 0.05 * np.sin(k)
+        controls.append(solver.solve(state))
+    np.testing.assert_array_equal(np.array(controls), golden["ddp_controls"])
