@@ -6,6 +6,7 @@ import pytest
 import torch
 
 from ebnn_drake.learning.concrete_dropout import noise_shapes
+from ebnn_drake.learning.density import first_layer
 from ebnn_drake.learning.inference import mc_predict
 from ebnn_drake.learning.models import build_model, model_spec
 from ebnn_drake.learning.onnx_inference import OnnxMcPredictor
@@ -49,6 +50,17 @@ def test_same_noise_same_outputs(name):
     if noise:  # Other noise, other masks.
         (other, _), = predictor.outputs([x])
         assert not np.allclose(other, mean)
+
+
+@pytest.mark.parametrize("name", ["gps", "camera", "camera_ensemble"])
+def test_features_from_the_mc_run_are_the_densitys_first_layer(name):
+    """The feature density's activations come out of the same ONNX run as the MC samples."""
+    model, x = model_for(name), observation(name)
+    (prediction,) = OnnxMcPredictor([model], n_mc=4, features=True).predict([x])
+    np.testing.assert_allclose(prediction.features, first_layer(model, x[None])[0], rtol=1e-4,
+                               atol=1e-5)
+    (plain,) = OnnxMcPredictor([model], n_mc=4).predict([x])
+    assert plain.features is None
 
 
 def test_one_graph_for_several_learners_is_each_learner_alone():

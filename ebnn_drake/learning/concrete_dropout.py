@@ -55,6 +55,9 @@ class ConcreteDropout(nn.Module):
                 raise ValueError(f"need 0 <= fixed_p < 1, got {fixed_p}")
             self.register_buffer("fixed_p", torch.tensor(float(fixed_p)))
             self.identity = fixed_p == 0
+        # True: forward's ``u`` is already multiplier(u) (the ONNX export computes the masks
+        # of every layer outside the graph, in one vectorised pass).
+        self.takes_multiplier = False
 
     @property
     def p(self):
@@ -75,15 +78,24 @@ class ConcreteDropout(nn.Module):
     def forward(self, x, u=None):
         if not self.draws:
             return self.layer(x)
-        p = self.p
         if u is None:
             u = torch.rand(self.noise_shape(x.shape[0]), dtype=x.dtype, device=x.device)
+        return self.layer(x * self.mask(u))
+
+    def mask(self, u):
+        """What multiplies the input: ``multiplier(u)``, or ``u`` with takes_multiplier."""
+        return u if self.takes_multiplier else self.multiplier(u)
+
+    def multiplier(self, u):
+        """The mask, scaled by 1 / (1 - p), that multiplies the input, for uniform noise
+        ``u`` of ``noise_shape``."""
+        p = self.p
         if self.learned:
             drop = torch.sigmoid((torch.log(p + EPS) - torch.log(1.0 - p + EPS) + torch.log(u + EPS)
                                   - torch.log(1.0 - u + EPS)) / self.temperature)
         else:
-            drop = (u < p).to(x.dtype)
-        return self.layer(x * ((1.0 - drop) / (1.0 - p)))
+            drop = (u < p).to(u.dtype)
+        return (1.0 - drop) / (1.0 - p)
 
     def regularizer(self, weight_reg, dropout_reg):
         """``weight_reg * sum(theta^2) / (1 - p) + dropout_reg * K * (p log p + (1-p) log(1-p))``

@@ -34,26 +34,32 @@ DENSITY = "density.npz"
 FIT_FRAMES = 6000
 
 
-def first_layer(model, x, chunk=512):
-    """(N, F) float64 first-layer activations of ``model`` (a DeepEnsemble: its first member)
-    for a batch ``x`` (array or tensor), without dropout; a camera net's pooled per channel."""
+def first_layer_activations(model, x):
+    """(N, F) first-layer activations (float32 tensor) of ``model`` (a DeepEnsemble: its first
+    member) for a batch tensor ``x``, without dropout; a camera net's pooled per channel.
+    Plain torch on tensors, so the ONNX export traces it into the MC graph
+    (learning/onnx_inference.py)."""
     net = members_of(model)[0]
+    h = net.normalized(x)
+    if isinstance(net, GpsNet):
+        layers = net.body[:2]
+    else:
+        pool = next(i for i, m in enumerate(net.features) if isinstance(m, torch.nn.MaxPool2d))
+        layers = net.features[:pool + 1]
+    for layer in layers:
+        h = layer.layer(h) if isinstance(layer, ConcreteDropout) else layer(h)
+    if h.dim() == 4:
+        h = torch.cat([h.mean((2, 3)), h.amax((2, 3))], 1)
+    return h
+
+
+def first_layer(model, x, chunk=512):
+    """(N, F) float64 first_layer_activations of ``model`` for a batch ``x`` (array or
+    tensor), ``chunk`` observations at a time."""
     x = torch.as_tensor(np.ascontiguousarray(x)) if isinstance(x, np.ndarray) else x
-    parts = []
     with torch.inference_mode():
-        for start in range(0, len(x), chunk):
-            h = net.normalized(x[start:start + chunk])
-            if isinstance(net, GpsNet):
-                layers = net.body[:2]
-            else:
-                pool = next(i for i, m in enumerate(net.features)
-                            if isinstance(m, torch.nn.MaxPool2d))
-                layers = net.features[:pool + 1]
-            for layer in layers:
-                h = layer.layer(h) if isinstance(layer, ConcreteDropout) else layer(h)
-            if h.dim() == 4:
-                h = torch.cat([h.mean((2, 3)), h.amax((2, 3))], 1)
-            parts.append(h.double())
+        parts = [first_layer_activations(model, x[start:start + chunk]).double()
+                 for start in range(0, len(x), chunk)]
     return torch.cat(parts).numpy()
 
 
@@ -90,8 +96,12 @@ class FeatureDensity:
         finite = np.isfinite(inputs).reshape(len(inputs), -1).all(1)
         out = np.full(len(inputs), np.inf)
         if finite.any():
-            out[finite] = self.distance(first_layer(model, inputs[finite])) / self.threshold
+            out[finite] = self.score_features(first_layer(model, inputs[finite]))
         return out
+
+    def score_features(self, features):
+        """(N,) distances of first-layer activations (N, F) in units of the threshold."""
+        return self.distance(features) / self.threshold
 
     def save(self, directory):
         path = Path(directory) / DENSITY

@@ -38,6 +38,8 @@ class Prediction:
     variance: np.ndarray
     epistemic: np.ndarray
     aleatoric: np.ndarray
+    # The observation's first-layer activations (F,), where mc_predictor was asked for them.
+    features: np.ndarray | None = None
 
     def __getitem__(self, index):
         return Prediction(self.mean[index], self.variance[index], self.epistemic[index],
@@ -103,15 +105,23 @@ def mc_predict(model, x, n_mc=DEFAULT_N_MC):
     return mc_predict_batch(model, _as_batch(x)[None], n_mc)[0]
 
 
-def mc_predictor(model, n_mc=DEFAULT_N_MC, runtime=DEFAULT_INFERENCE, seed=0):
+def mc_predictor(model, n_mc=DEFAULT_N_MC, runtime=DEFAULT_INFERENCE, seed=0, features=False):
     """A function: one observation -> Prediction (arrays (2,)), running ``model`` in
     ``runtime`` ("torch": mc_predict, its masks from torch's RNG; "onnx": onnx_inference.
-    OnnxMcPredictor, its noise from a numpy generator seeded with ``seed``)."""
+    OnnxMcPredictor, its noise from a numpy generator seeded with ``seed``). With
+    ``features`` the Prediction also holds the observation's first-layer activations (for the
+    feature density; in ONNX Runtime they come from the same run)."""
     check_n_mc(model, n_mc)
     if runtime == "torch":
-        return lambda x: mc_predict(model, x, n_mc)
+        from ebnn_drake.learning.density import first_layer
+
+        def predict(x):
+            p = mc_predict(model, x, n_mc)
+            p.features = first_layer(model, _as_batch(x)[None])[0] if features else None
+            return p
+        return predict
     if runtime == "onnx":
         from ebnn_drake.learning.onnx_inference import OnnxMcPredictor
-        predictor = OnnxMcPredictor([model], n_mc, seed=seed)
+        predictor = OnnxMcPredictor([model], n_mc, seed=seed, features=features)
         return lambda x: predictor.predict([x])[0]
     raise ValueError(f"inference runtime must be one of {INFERENCE_RUNTIMES}, got {runtime!r}")

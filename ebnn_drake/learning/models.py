@@ -259,6 +259,30 @@ class CameraNet(nn.Module):
                                      self.normalized(image), noise), noise)
 
 
+def mc_forward(net, x, n_mc, noise):
+    """``net(x repeated n_mc times, noise)`` for ONE observation ``x`` (1, ...): the MC pass.
+
+    A CameraNet's copies differ in its first convolution only by their per-channel masks
+    m_c, and conv(sum_c m_c x_c) = sum_c m_c conv(x_c): that layer runs once per input channel
+    on the one image (a grouped convolution) and each copy mixes the results with its mask.
+    The same function as the repeated pass, to float32 rounding, for a tenth of that layer's
+    work at n_MC = 10 (it was the costliest layer of the cpu profile).
+    """
+    if type(net) is not CameraNet or not net.features[0].draws:
+        return net(x.expand(n_mc, *x.shape[1:]), noise)
+    noise = iter(noise)
+    first, conv = net.features[0], net.features[0].layer
+    c_in, c_out = conv.in_channels, conv.out_channels
+    per_channel = nn.functional.conv2d(
+        net.normalized(x), conv.weight.transpose(0, 1).reshape(c_in * c_out, 1, *conv.kernel_size),
+        None, conv.stride, conv.padding, groups=c_in)
+    height, width = per_channel.shape[2:]
+    masks = first.mask(next(noise)).reshape(n_mc, c_in)
+    h = (masks @ per_channel.reshape(c_in, c_out * height * width)).reshape(
+        n_mc, c_out, height, width) + conv.bias.reshape(1, c_out, 1, 1)
+    return net.heads(run_layers([*net.features[1:], *net.classifier], h, noise), noise)
+
+
 class DeepEnsemble(nn.Module):
     """A deep ensemble (Lakshminarayanan et al. 2017) of heteroscedastic nets of one kind,
     each with its own initialisation and no dropout. Training fits every member to every

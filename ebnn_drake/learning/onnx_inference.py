@@ -10,14 +10,17 @@ ORT runs with ``session.intra_op.allow_spinning = 0``: a spinning worker pool, i
 ticks, would take the core that the simulation and the renderer need (docs/design.md §9).
 """
 
+import copy
 import io
 import warnings
 
 import numpy as np
 import torch
+from scipy.special import expit
 from torch import nn
 
-from ebnn_drake.learning.concrete_dropout import noise_shapes
+from ebnn_drake.learning.concrete_dropout import EPS, drawing_layers, noise_shapes
+from ebnn_drake.learning.density import first_layer_activations
 from ebnn_drake.learning.inference import (
     DEFAULT_N_MC,
     INFERENCE_THREADS,
@@ -25,7 +28,7 @@ from ebnn_drake.learning.inference import (
     moments,
     threads,
 )
-from ebnn_drake.learning.models import IMAGE_SHAPE, GpsNet
+from ebnn_drake.learning.models import IMAGE_SHAPE, GpsNet, mc_forward
 
 
 def _hypot(g, x, y):
@@ -38,18 +41,21 @@ torch.onnx.register_custom_op_symbolic("aten::hypot", _hypot, 9)
 
 class _McPass(nn.Module):
     """The exported function: (observation (1, ...) per model, then each model's noise) ->
-    (mean (n_mc, 2), s (n_mc, 2)) per model."""
+    (mean (n_mc, 2), s (n_mc, 2)) per model, and with ``features`` also the observation's
+    first-layer activations (1, F) (density.first_layer_activations) after them."""
 
-    def __init__(self, models, n_mc):
+    def __init__(self, models, n_mc, features=False):
         super().__init__()
-        self.nets, self.n_mc = nn.ModuleList(models), n_mc
+        self.nets, self.n_mc, self.features = nn.ModuleList(models), n_mc, features
         self.noise_counts = [len(noise_shapes(m, n_mc)) for m in models]
 
     def forward(self, *inputs):
         noise = iter(inputs[len(self.nets):])
         outputs = []
         for net, x, count in zip(self.nets, inputs, self.noise_counts):
-            outputs += net(x.expand(self.n_mc, *x.shape[1:]), [next(noise) for _ in range(count)])
+            outputs += mc_forward(net, x, self.n_mc, [next(noise) for _ in range(count)])
+            if self.features:
+                outputs.append(first_layer_activations(net, x))
         return tuple(outputs)
 
 
@@ -60,22 +66,60 @@ def observation_example(model):
     return torch.zeros((1, *getattr(model, "image_shape", IMAGE_SHAPE)), dtype=torch.uint8)
 
 
-def export_onnx(models, n_mc=DEFAULT_N_MC):
-    """The ONNX bytes of one graph evaluating ``models`` (a list) at ``n_mc`` copies each."""
+def export_onnx(models, n_mc=DEFAULT_N_MC, features=False):
+    """The ONNX bytes of one graph evaluating ``models`` (a list) at ``n_mc`` copies each (and
+    with ``features`` each observation's first-layer activations). The graph takes each
+    drawing layer's scaled mask (ConcreteDropout.multiplier of its noise, see Masks), not the
+    noise itself: a hundred small elementwise ops per camera net fewer."""
     for model in models:
         check_n_mc(model, n_mc)
-    wrapper = _McPass(models, n_mc).eval()
+    models = copy.deepcopy(list(models))
+    for layer in (m for model in models for m in drawing_layers(model)):
+        layer.takes_multiplier = True
+    wrapper = _McPass(models, n_mc, features).eval()
     noise = [torch.rand(shape) for m in models for shape in noise_shapes(m, n_mc)]
     inputs = (*(observation_example(m) for m in models), *noise)
     names = [f"observation_{i}" for i in range(len(models))] + [
-        f"noise_{i}" for i in range(len(noise))]
+        f"mask_{i}" for i in range(len(noise))]
     buffer = io.BytesIO()
     with warnings.catch_warnings(), torch.no_grad():
         warnings.simplefilter("ignore")  # The TorchScript exporter's deprecation notice.
+        kinds = ("mean", "log_var", "features") if features else ("mean", "log_var")
         torch.onnx.export(wrapper, inputs, buffer, dynamo=False, input_names=names,
-                          output_names=[f"{k}_{i}" for i in range(len(models))
-                                        for k in ("mean", "log_var")])
+                          output_names=[f"{k}_{i}" for i in range(len(models)) for k in kinds])
     return buffer.getvalue()
+
+
+class Masks:
+    """ConcreteDropout.multiplier of every drawing layer of ``models`` at once, in numpy on
+    the layers' noise concatenated (float32, the same formula and order as torch's)."""
+
+    def __init__(self, models, n_mc):
+        layers = [m for model in models for m in drawing_layers(model)]
+        self.shapes = [m.noise_shape(n_mc) for m in layers]
+        self.sizes = [int(np.prod(s)) for s in self.shapes]
+
+        def per_element(value):
+            return np.concatenate([np.full(n, value(m), np.float32)
+                                   for m, n in zip(layers, self.sizes)]) if layers else None
+        with torch.no_grad():
+            p = per_element(lambda m: m.p.item())
+            self.logit_p = per_element(
+                lambda m: (torch.log(m.p + EPS) - torch.log(1.0 - m.p + EPS)).item())
+            self.temperature = per_element(lambda m: m.temperature)
+            self.learned = per_element(lambda m: m.learned).astype(bool) if layers else None
+        self.p, self.keep = p, None if p is None else np.float32(1.0) - p
+
+    def __call__(self, noise):
+        """The scaled masks (a list of arrays of noise_shapes) for the flat noise (float32)."""
+        if not self.sizes:
+            return []
+        one, eps = np.float32(1.0), np.float32(EPS)
+        relaxed = ((self.logit_p + np.log(noise + eps)) - np.log(one - noise + eps)) / self.temperature
+        drop = np.where(self.learned, expit(relaxed), noise < self.p)
+        flat = ((one - drop) / self.keep).astype(np.float32)
+        return [part.reshape(shape) for part, shape in
+                zip(np.split(flat, np.cumsum(self.sizes)[:-1]), self.shapes)]
 
 
 def session(onnx_bytes, n_threads=INFERENCE_THREADS):
@@ -98,32 +142,43 @@ class OnnxMcPredictor:
 
     ``predict([x_0, x_1, ...])`` -> [Prediction (arrays (2,))] for one observation per model,
     the noise drawn from ``seed``; ``predict(xs, noise)`` uses given noise (a list of arrays,
-    see ``noise_shapes``), for comparisons with the torch models.
+    see ``noise_shapes``), for comparisons with the torch models. With ``features`` each
+    Prediction also holds the observation's first-layer activations (F,) from the same run,
+    for the learner's feature density.
     """
 
-    def __init__(self, models, n_mc=DEFAULT_N_MC, n_threads=INFERENCE_THREADS, seed=0):
-        self.n_mc = int(n_mc)
-        self.shapes = [shape for m in models for shape in noise_shapes(m, self.n_mc)]
-        self.session = session(export_onnx(list(models), self.n_mc), n_threads)
+    def __init__(self, models, n_mc=DEFAULT_N_MC, n_threads=INFERENCE_THREADS, seed=0,
+                 features=False):
+        self.n_mc, self.features = int(n_mc), features
+        self.masks = Masks(models, self.n_mc)
+        self.session = session(export_onnx(list(models), self.n_mc, features), n_threads)
         self.names = [i.name for i in self.session.get_inputs()]
         self.dtypes = [np.float32 if isinstance(m, GpsNet) else np.uint8 for m in models]
         self.rng = np.random.default_rng(seed)
-        self.sizes = [int(np.prod(s)) for s in self.shapes]
 
     def draw_noise(self):
         """Fresh uniform noise for every drawing layer (one numpy draw, split)."""
-        flat = self.rng.random(sum(self.sizes), dtype=np.float32)
+        flat = self.rng.random(sum(self.masks.sizes), dtype=np.float32)
         return [part.reshape(shape) for part, shape in
-                zip(np.split(flat, np.cumsum(self.sizes)[:-1]), self.shapes)]
+                zip(np.split(flat, np.cumsum(self.masks.sizes)[:-1]), self.masks.shapes)]
 
     def outputs(self, observations, noise=None):
-        """The sampled (mean, s) arrays (n_mc, 2) of each model."""
+        """The sampled (mean, s) arrays (n_mc, 2) of each model (and with ``features`` its
+        activations (1, F) as a third)."""
         feeds = [np.asarray(x, dtype)[None] for x, dtype in zip(observations, self.dtypes)]
-        feeds += self.draw_noise() if noise is None else [np.asarray(u, np.float32)
-                                                            for u in noise]
+        if noise is None:
+            flat = self.rng.random(sum(self.masks.sizes), dtype=np.float32)
+        else:
+            flat = np.concatenate([np.asarray(u, np.float32).ravel() for u in noise] or [[]])
+        feeds += self.masks(flat.astype(np.float32))
         out = self.session.run(None, dict(zip(self.names, feeds)))
-        return list(zip(out[::2], out[1::2]))
+        step = 3 if self.features else 2
+        return [tuple(out[i:i + step]) for i in range(0, len(out), step)]
 
     def predict(self, observations, noise=None):
-        return [moments(torch.from_numpy(m)[None], torch.from_numpy(s)[None])[0]
-                for m, s in self.outputs(observations, noise)]
+        predictions = []
+        for m, s, *features in self.outputs(observations, noise):
+            p = moments(torch.from_numpy(m)[None], torch.from_numpy(s)[None])[0]
+            p.features = features[0][0].astype(np.float64) if features else None
+            predictions.append(p)
+        return predictions

@@ -50,7 +50,8 @@ class BnnPolicy(LeafSystem):
                  density=None):
         super().__init__()
         self.model, self.n_mc, self.runtime, self.density = model, int(n_mc), runtime, density
-        self._mc_predict = mc_predictor(model, self.n_mc, runtime, seed)
+        self._mc_predict = mc_predictor(model, self.n_mc, runtime, seed,
+                                        features=density is not None)
         self.is_gps = isinstance(model, GpsNet)
         if self.is_gps:
             self._shape = (NUM_STATES,)
@@ -74,16 +75,21 @@ class BnnPolicy(LeafSystem):
                              f"{self._shape}")
         if self.is_gps:
             x = x.astype(np.float32)
-        out = {}
-        if self.density is not None:
-            score = self.density.score(self.model, x[None])
-            out = {"density": score, "out_of_distribution": (score > 1.0).astype(float)}
         if not np.all(np.isfinite(x)):
             nan, inf = np.full(NUM_CONTROLS, np.nan), np.full(NUM_CONTROLS, np.inf)
-            return {"control": nan, "variance": inf, "epistemic": inf, "aleatoric": inf, **out}
+            out = {"control": nan, "variance": inf, "epistemic": inf, "aleatoric": inf}
+            return {**out, **self._density_outputs(np.inf)}
         p = self._mc_predict(x)
-        return {"control": p.mean, "variance": p.variance, "epistemic": p.epistemic,
-                "aleatoric": p.aleatoric, **out}
+        out = {"control": p.mean, "variance": p.variance, "epistemic": p.epistemic,
+               "aleatoric": p.aleatoric}
+        if self.density is not None:
+            out.update(self._density_outputs(self.density.score_features(p.features[None])[0]))
+        return out
+
+    def _density_outputs(self, score):
+        if self.density is None:
+            return {}
+        return {"density": np.array([score]), "out_of_distribution": np.array([float(score > 1.0)])}
 
     def _update(self, context, discrete_state):
         for name, value in self.predict(self._observation.Eval(context)).items():
