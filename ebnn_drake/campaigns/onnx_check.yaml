@@ -1,13 +1,12 @@
 # Does ONNX Runtime in the loop leave the closed-loop results where torch put them (issue
-# #10)? The paper campaign's conditions on the three shipped training seeds, 10 drive seeds
-# each, in both runtimes: crash counts and usage per lap block should agree within the
+# #10)? The shipped learners (training seed 0), 10 drive seeds, in both runtimes: the paper
+# schedule (crash counts and usage per lap block) and each learner alone with its sensor
+# corrupted after 4 laps (crash counts and the lap of the crash) should agree within the
 # intervals. Drive keys differ by grid, so the runtimes never share a result.
 #   ebnn-drake campaign --spec onnx_check --out runs/campaigns/onnx_check
 name: onnx_check
 learner_sets:
   - {name: s0, group: shipped, models: shipped}
-  - {name: s1, group: shipped, models: shipped/cpu_s1}
-  - {name: s2, group: shipped, models: shipped/cpu_s2}
 drives:
   - {name: paper_torch, scenarios: [paper], seeds: [0, 1, 2, 3, 4, 5, 6, 7, 8, 9],
      config: {inference: torch}}
