@@ -7,13 +7,13 @@ not absolute numbers, across machines.
 import os
 import platform
 import tempfile
-import time
 
 import numpy as np
 
 from ebnn_drake.camera_scene import build_camera_scene, measure_render_ms, render
-from ebnn_drake.config import LEARNERS
+from ebnn_drake.config import LEARNERS, TICK_S
 from ebnn_drake.learning.checkpoint import load_models
+from ebnn_drake.learning.timing import matmul_gflops, timings_ms
 from ebnn_drake.run import drive
 from ebnn_drake.track import OvalTrack
 
@@ -23,57 +23,70 @@ def machine():
             f"{os.cpu_count()} cpus, load {os.getloadavg()[0]:.2f})")
 
 
-def timings_ms(fn, repeats, warmup=3):
-    for _ in range(warmup):
-        fn()
-    times = []
-    for _ in range(repeats):
-        start = time.perf_counter()
-        fn()
-        times.append(1e3 * (time.perf_counter() - start))
-    return times
-
-
-def matmul_gflops(n=1024, repeats=20):
-    """This machine's float32 matmul GFLOP/s (best of ``repeats``), torch's current threads."""
-    import torch
-    a, b = torch.randn(n, n), torch.randn(n, n)
-    best = min(timings_ms(lambda: a @ b, repeats))
-    return 2 * n ** 3 / (best * 1e-3) / 1e9
-
-
 def _percentiles(name, values):
     values = np.asarray(values, dtype=float)
     return {f"{name}_p50": float(np.percentile(values, 50)),
             f"{name}_p99": float(np.percentile(values, 99)), f"{name}_n": int(values.size)}
 
 
+# Issue #10's goals: (figure, "<=" or ">=", target). Each benchmark reports how its figures
+# stand against them ("goals"); a goal not met says by what factor it falls short.
+GOALS = {
+    "ddp_solve_ms_p50": ("<=", 1.0), "ddp_solve_ms_p99": ("<=", 3.0),
+    "expert_realtime_factor": (">=", 10.0),
+    "ensemble_tick_ms_p50": ("<=", 6.0), "fraction_of_matmul": (">=", 0.2),
+    "ensemble_realtime_factor": (">=", 5.0),
+}
+
+
+def goals(result):
+    """{figure: {target, measured, met, shortfall}} for the GOALS figures in ``result``;
+    shortfall is how many times too slow (or too low) a figure that misses its goal is."""
+    out = {}
+    for name, (sense, target) in GOALS.items():
+        if name in result:
+            value = result[name]
+            met = value <= target if sense == "<=" else value >= target
+            out[name] = {"target": f"{sense} {target:g}", "measured": value, "met": bool(met),
+                         "shortfall": 1.0 if met else (value / target if sense == "<=" else
+                                                       target / value)}
+    return out
+
+
 def run_benchmark(config, quick=False):
     """DDP solve times and realtime factor from an expert drive with both cameras rendering
-    every tick, plus per-frame render times."""
+    every tick, plus per-frame render times; ``realtime_factor_bound`` is what the tick's
+    rendering and DDP solve alone would allow (50 ms over two renders plus a solve, p50)."""
     laps = 1 if quick else 3
     with tempfile.TemporaryDirectory() as out:
         summary, solve_ms = drive(config, "expert", laps, out_dir=out, progress=False,
                                   replay=False, return_solve_times=True)
     render_ms = measure_render_ms(50 if quick else 300, config)
-    return {
+    result = {
         "machine": machine(),
         **_percentiles("ddp_solve_ms", solve_ms),
         **_percentiles("render_ms", render_ms),
         "expert_realtime_factor": summary["realtime_factor"],
+        "expert_realtime_factor_bound": 1e3 * TICK_S / (2 * np.percentile(render_ms, 50)
+                                                        + np.percentile(solve_ms, 50)),
         "expert_laps": laps,
         "expert_mean_speed_mps": summary["mean_speed_mps"],
         "expert_rms_lateral_error_m": summary["rms_lateral_error_m"],
     }
+    return {**result, "goals": goals(result)}
 
 
 def run_ensemble_benchmark(config, models_dir, quick=False, n_mc=10):
-    """The ensemble's tick: latency of the three BnnPolicy updates plus the selection, on
-    rendered camera frames and GPS along the lap, in each inference runtime (torch and
-    ONNX Runtime, in alternating rounds of 10 ticks in this one process: the ratio is what
-    carries across machines and loads); its FLOPs against this machine's matmul GFLOP/s; and
-    the closed-loop realtime factor of an ensemble drive (cameras rendering) in the config's
-    runtime, whose tick figures are also the top-level ``ensemble_tick_ms_*``."""
+    """The ensemble's tick: latency of the three BnnPolicy updates (each with its feature
+    density where the learner has one, as in the loop) plus the selection, on rendered camera
+    frames and GPS along the lap, in each inference runtime (torch and ONNX Runtime, in
+    alternating rounds of 10 ticks in this one process: the ratio is what carries across
+    machines and loads), and per learner; its FLOPs (the nominal count of n_MC repeated passes)
+    against this machine's matmul GFLOP/s; and the closed-loop realtime factor of an ensemble
+    drive (cameras rendering) in the config's runtime, whose tick figures are also the
+    top-level ``ensemble_tick_ms_*``, with the bound that rendering two frames and the tick
+    alone would allow."""
+    from ebnn_drake.builder import load_densities
     from ebnn_drake.config import INFERENCE_RUNTIMES
     from ebnn_drake.learning.inference import INFERENCE_THREADS, set_threads, threads
     from ebnn_drake.learning.models import conv_linear_flops
@@ -82,8 +95,9 @@ def run_ensemble_benchmark(config, models_dir, quick=False, n_mc=10):
 
     set_threads(INFERENCE_THREADS)
     models = load_models(models_dir, LEARNERS)
-    policies = {runtime: {n: BnnPolicy(m, n_mc, runtime) for n, m in models.items()}
-                for runtime in INFERENCE_RUNTIMES}
+    densities = load_densities(models_dir, LEARNERS)
+    policies = {runtime: {n: BnnPolicy(m, n_mc, runtime, density=densities.get(n))
+                          for n, m in models.items()} for runtime in INFERENCE_RUNTIMES}
     track, diagram = OvalTrack(config.track), build_camera_scene(config)
     context = diagram.CreateDefaultContext()
     observations = []
@@ -101,10 +115,18 @@ def run_ensemble_benchmark(config, models_dir, quick=False, n_mc=10):
         select(np.array([o["control"] for o in out]), np.array([o["variance"] for o in out]), memory,
                selector, thresholds)
 
+    def one_learner(runtime, name):
+        tick[0] += 1
+        policies[runtime][name].predict(observations[tick[0] % len(observations)][name])
+
     latency = {runtime: [] for runtime in INFERENCE_RUNTIMES}
+    per_learner = {runtime: {n: [] for n in LEARNERS} for runtime in INFERENCE_RUNTIMES}
     for _ in range(3 if quick else 30):
         for runtime in INFERENCE_RUNTIMES:
             latency[runtime] += timings_ms(lambda r=runtime: one_tick(r), 10, warmup=1)
+            for n in LEARNERS:
+                per_learner[runtime][n] += timings_ms(lambda r=runtime, n=n: one_learner(r, n),
+                                                      3, warmup=0)
     flops = sum(conv_linear_flops(models[n], np.shape(observations[0][n])) * n_mc
                 for n in LEARNERS)
     peak = matmul_gflops()
@@ -112,20 +134,27 @@ def run_ensemble_benchmark(config, models_dir, quick=False, n_mc=10):
     for runtime, times in latency.items():
         achieved = flops / (np.percentile(times, 50) * 1e-3) / 1e9
         runtimes[runtime] = {**_percentiles("tick_ms", times), "achieved_gflops": achieved,
-                             "fraction_of_matmul": achieved / peak}
+                             "fraction_of_matmul": achieved / peak,
+                             "learner_ms_p50": {n: float(np.percentile(t, 50))
+                                                for n, t in per_learner[runtime].items()}}
     used = runtimes[config.inference]
+    render_ms = float(np.percentile(measure_render_ms(30 if quick else 100, config), 50))
     with tempfile.TemporaryDirectory() as out:
         summary = drive(config, "ensemble", 1 if quick else 2, out_dir=out, models_dir=models_dir,
                         progress=False, replay=False)
-    return {
+    result = {
         "machine": machine(), "n_mc": n_mc, "inference": config.inference,
         "threads": threads(INFERENCE_THREADS),  # Intra-op, torch's and ONNX Runtime's.
+        "densities": sorted(densities),
         "ensemble_tick_ms_p50": used["tick_ms_p50"], "ensemble_tick_ms_p99": used["tick_ms_p99"],
         "gflop_per_tick": flops / 1e9, "achieved_gflops": used["achieved_gflops"],
         "matmul_1024_gflops": peak, "fraction_of_matmul": used["fraction_of_matmul"],
         "runtimes": runtimes,
         "torch_over_onnx_tick_p50": runtimes["torch"]["tick_ms_p50"]
         / runtimes["onnx"]["tick_ms_p50"],
+        "render_ms_p50": render_ms,
         "ensemble_realtime_factor": summary["realtime_factor"],
+        "ensemble_realtime_factor_bound": 1e3 * TICK_S / (2 * render_ms + used["tick_ms_p50"]),
         "ensemble_laps": summary["laps_completed"], "ensemble_crashed": summary["crashed"],
     }
+    return {**result, "goals": goals(result)}

@@ -56,14 +56,20 @@ def _collect(args):
 def _train(args):
     from pathlib import Path
 
+    from ebnn_drake.learning.inference import torch_device
     from ebnn_drake.learning.train import LEARNER_DEFAULTS, train
+    try:
+        torch_device(args.device)
+    except (ValueError, RuntimeError) as e:  # RuntimeError: torch's own, for a bad name.
+        raise ConfigError(str(e)) from None
     learners = LEARNERS if args.learner == "all" else (args.learner,)
     for learner in learners:
         options = dict(LEARNER_DEFAULTS[learner])
         if args.epochs:
             options["epochs"] = args.epochs
         out = Path(args.out) / learner if args.learner == "all" else Path(args.out)
-        metrics = train(args.data, learner, args.profile, out, seed=args.seed, **options)
+        metrics = train(args.data, learner, args.profile, out, seed=args.seed,
+                        device=args.device, **options)
         ratio = metrics["variance_ratio"]["ratio"]
         print(json.dumps({"learner": learner, "val_rmse": metrics["val_rmse"],
                           "variance_ratio": ratio, "epochs": metrics["epochs"],
@@ -217,6 +223,8 @@ def make_parser():
     train.add_argument("--epochs", type=_positive_int,
                        help="default per learner: gps 150, left 15, right 15")
     train.add_argument("--seed", type=int, default=0)
+    train.add_argument("--device", default="cpu",
+                       help="where the training steps run: cpu (default), cuda, cuda:N")
     train.set_defaults(run=_train)
 
     calibrate = commands.add_parser(

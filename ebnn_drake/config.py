@@ -10,7 +10,6 @@ from dataclasses import dataclass, field
 from pathlib import Path
 
 import yaml
-from pydrake.common.yaml import yaml_load_typed
 
 # One tick of every controller, policy, selector and sampled sensor (20 Hz).
 TICK_S = 0.05
@@ -218,6 +217,7 @@ def load_config(path=None, **overrides):
         path = Path(path)
         if not path.is_file():
             raise ConfigError(f"config file not found: {path}")
+        from pydrake.common.yaml import yaml_load_typed  # Here: learning/ runs without Drake.
         try:
             config = yaml_load_typed(schema=Config, filename=str(path))
         except YAML_ERRORS as e:

@@ -11,7 +11,6 @@ from enum import IntEnum
 from pathlib import Path
 
 import numpy as np
-from pydrake.common.yaml import yaml_load_typed
 
 from ebnn_drake.config import LEARNERS, TICK_S, YAML_ERRORS
 
@@ -196,6 +195,7 @@ def load_scenario(name_or_path):
         raise ScenarioError(
             f"unknown scenario {name_or_path!r}: use one of {sorted(BUILTIN_SCENARIOS)}, "
             f"{STRETCH_PREFIX}<sensor>=<fault>[,...][@<p>] or the path of a scenario YAML file")
+    from pydrake.common.yaml import yaml_load_typed  # Here: learning/ runs without Drake.
     try:
         scenario = yaml_load_typed(schema=Scenario, filename=str(path))
     except YAML_ERRORS as e:

@@ -5,6 +5,7 @@ import math
 
 import pytest
 
+from ebnn_drake.bench import GOALS
 from ebnn_drake.cli import main
 
 
@@ -17,9 +18,15 @@ def test_quick_bench_prints_its_figures(capsys, flags, keys):
     result = json.loads(capsys.readouterr().out)
     for key in keys:
         assert math.isfinite(result[key]) and result[key] > 0, key
+        if key in GOALS:  # Each goal of issue #10: met, or by how much it falls short.
+            goal = result["goals"][key]
+            assert goal["measured"] == result[key] and goal["shortfall"] >= 1.0
+            assert goal["met"] == (goal["shortfall"] == 1.0)
     if "--ensemble" in flags:  # Both runtimes, measured in the same run.
         assert result["inference"] == "torch"  # The default runtime drives the loop.
         for runtime in ("torch", "onnx"):
             figures = result["runtimes"][runtime]
             assert 0 < figures["tick_ms_p50"] <= figures["tick_ms_p99"]
             assert 0 < figures["fraction_of_matmul"]
+            assert set(figures["learner_ms_p50"]) == {"gps", "left", "right"}
+        assert result["densities"] == ["gps", "left", "right"]  # Timed as in the loop.

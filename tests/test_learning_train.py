@@ -1,5 +1,8 @@
 import dataclasses
 import json
+import subprocess
+import sys
+from pathlib import Path
 
 import numpy as np
 import pytest
@@ -263,3 +266,28 @@ def test_sensitivity_covers_every_fault_of_each_sensor(dataset_dir, tmp_path, ca
     assert result["gps"]["freeze"]["frames"] == 2 * (FRAMES_PER_LAP - 10)
     assert result["left"]["blackout"]["frames"] == 2 * FRAMES_PER_LAP
     assert "| left | blackout |" in capsys.readouterr().out
+
+
+def test_a_device_without_cuda_is_a_clear_error_before_any_work(dataset_dir, tmp_path,
+                                                               monkeypatch):
+    monkeypatch.setattr(torch.cuda, "is_available", lambda: False)
+    with pytest.raises(ValueError, match="sees no CUDA device.*--device cpu"):
+        train(dataset_dir, "gps", "tiny", tmp_path / "m", epochs=1, device="cuda")
+    assert not (tmp_path / "m").exists()
+
+
+def test_the_learning_package_and_its_benchmark_import_without_drake():
+    """learning/ and benchmarks/learning.py run where only torch is installed (a GPU box)."""
+    blocker = (
+        "import sys, importlib.abc, runpy\n"
+        "class Block(importlib.abc.MetaPathFinder):\n"
+        "    def find_spec(self, name, path, target=None):\n"
+        "        if name.split('.')[0] == 'pydrake': raise ImportError(name)\n"
+        "sys.meta_path.insert(0, Block())\n"
+        "import ebnn_drake.learning.train, ebnn_drake.learning.onnx_inference\n"
+        "import ebnn_drake.learning.density, ebnn_drake.learning.evaluate\n"
+        "runpy.run_path('benchmarks/learning.py', run_name='imported')\n")
+    root = Path(__file__).parent.parent
+    done = subprocess.run([sys.executable, "-c", blocker], cwd=root, capture_output=True,
+                          text=True)
+    assert done.returncode == 0, done.stderr[-2000:]

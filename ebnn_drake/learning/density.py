@@ -69,6 +69,7 @@ class FeatureDensity:
     def __init__(self, mean, precision, threshold):
         self.mean = np.asarray(mean, dtype=np.float64)
         self.precision = np.asarray(precision, dtype=np.float64)
+        self._precision32 = self.precision.astype(np.float32)
         self.threshold = float(threshold)
 
     @classmethod
@@ -86,9 +87,11 @@ class FeatureDensity:
         return density
 
     def distance(self, features):
-        """Squared Mahalanobis distances (N,) of first-layer activations (N, F)."""
-        d = features - self.mean
-        return ((d @ self.precision) * d).sum(1)  # BLAS: 2-3x faster than the einsum form.
+        """Squared Mahalanobis distances (N,) of first-layer activations (N, F). The product
+        in float32 (the precision is stored so): for the GPS net's 1024 features, reading a
+        float64 matrix each tick took as long as the rest of its MC pass."""
+        d = (features - self.mean).astype(np.float32)
+        return ((d @ self._precision32) * d).sum(1, dtype=np.float64)  # BLAS, not einsum.
 
     def score(self, model, inputs):
         """(N,) distances of a batch of observations in units of the threshold; a

@@ -63,6 +63,16 @@ def set_threads(n=None):
         pass
 
 
+def torch_device(name):
+    """torch.device(name), or a ValueError saying what to do where it is not available."""
+    device = torch.device(name)
+    if device.type == "cuda" and not torch.cuda.is_available():
+        raise ValueError(f"device {name!r}: this torch sees no CUDA device (torch "
+                         f"{torch.__version__}, the CPU build unless a CUDA one was installed); "
+                         "use --device cpu, or install a CUDA build of torch on a GPU machine")
+    return device
+
+
 def _as_batch(x):
     return torch.as_tensor(np.ascontiguousarray(x)) if isinstance(x, np.ndarray) else x
 
@@ -72,7 +82,7 @@ def moments(means, log_vars):
     means, log_vars = means.double(), log_vars.double()
     epistemic = means.var(1, unbiased=False)
     aleatoric = log_vars.exp().mean(1)
-    return Prediction(*(t.numpy() for t in (means.mean(1), epistemic + aleatoric, epistemic,
+    return Prediction(*(t.cpu().numpy() for t in (means.mean(1), epistemic + aleatoric, epistemic,
                                             aleatoric)))
 
 
@@ -87,15 +97,18 @@ def check_n_mc(model, n_mc):
 
 def mc_predict_batch(model, x, n_mc=DEFAULT_N_MC, chunk=32):
     """Prediction (arrays (B, 2)) for a batch of observations ``x`` (B, ...): one forward pass
-    per ``chunk`` observations, each repeated ``n_mc`` times (see check_n_mc)."""
+    per ``chunk`` observations, each repeated ``n_mc`` times (see check_n_mc), on the device
+    the model is on."""
     check_n_mc(model, n_mc)
     x = _as_batch(x)
+    device = next(model.buffers()).device  # Where the model is (a CUDA model runs there).
     parts = []
     with torch.inference_mode():
         for start in range(0, x.shape[0], chunk):
-            block = x[start:start + chunk]
+            block = x[start:start + chunk].to(device)
             mean, log_var = model(block.repeat_interleave(n_mc, 0))
-            parts.append((mean.view(len(block), n_mc, -1), log_var.view(len(block), n_mc, -1)))
+            parts.append((mean.view(len(block), n_mc, -1).cpu(),
+                          log_var.view(len(block), n_mc, -1).cpu()))
     return moments(torch.cat([m for m, _ in parts]), torch.cat([s for _, s in parts]))
 
 

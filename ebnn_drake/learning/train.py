@@ -35,7 +35,7 @@ from ebnn_drake.learning.concrete_dropout import dropout_probabilities
 from ebnn_drake.learning.dataset import open_dataset
 from ebnn_drake.learning.density import FeatureDensity
 from ebnn_drake.learning.evaluate import prediction_metrics, variance_ratio
-from ebnn_drake.learning.inference import mc_predict_batch, set_threads
+from ebnn_drake.learning.inference import mc_predict_batch, set_threads, torch_device
 from ebnn_drake.learning.loss import DEFAULT_LENGTH_SCALE, heteroscedastic_nll, training_loss
 from ebnn_drake.learning.models import build_model, model_spec, parameter_count
 
@@ -131,13 +131,13 @@ def train_step(model, optimizer, x, y, dataset_size, length_scale=DEFAULT_LENGTH
     return terms
 
 
-def _val_nll(model, x, y, chunk=256):
+def _val_nll(model, x, y, device, chunk=256):
     """Heteroscedastic NLL of one stochastic pass over the held-out frames."""
     total = 0.0
     with torch.inference_mode():
         for start in range(0, len(x), chunk):
-            mean, log_var = model(_batch(x, slice(start, start + chunk)))
-            target = _batch(y, slice(start, start + chunk))
+            mean, log_var = model(_batch(x, slice(start, start + chunk)).to(device))
+            target = _batch(y, slice(start, start + chunk)).to(device)
             total += float(heteroscedastic_nll(mean, log_var, target)) * len(target)
     return total / max(len(x), 1)
 
@@ -180,13 +180,20 @@ def _plot_losses(history, path):
 
 
 def train(dataset_dir, learner="gps", profile="cpu", out_dir="runs/learner", epochs=20,
-          batch_size=64, lr=1e-3, seed=0, val_fraction=0.1, progress=True, **options):
+          batch_size=64, lr=1e-3, seed=0, val_fraction=0.1, progress=True, device="cpu",
+          **options):
     """Trains (or resumes training) one learner; returns the metrics dict also written to
     ``out_dir/metrics.json``. ``dataset_dir`` may also be an opened Dataset. ``options`` are
     the other TrainConfig fields (length_scale, n_mc, check_frames, gps_track_features,
-    min_p, input_min_p, lr_final_fraction, fixed_p, log_var_bounds, ensemble_members)."""
+    min_p, input_min_p, lr_final_fraction, fixed_p, log_var_bounds, ensemble_members).
+
+    ``device`` ("cpu", "cuda", "cuda:1") runs the training steps there; the held-out
+    metrics, calibration and density are computed on the CPU afterwards, and checkpoints
+    load on either. A resumed run may change device (its dropout noise then comes from the
+    other device's generator)."""
     if learner not in LEARNERS:
         raise ValueError(f"learner must be one of {LEARNERS}, got {learner!r}")
+    device = torch_device(device)
     cfg = TrainConfig(learner, profile, epochs, batch_size, lr, seed, val_fraction, **options)
     set_threads()
     started = time.perf_counter()
@@ -205,14 +212,15 @@ def train(dataset_dir, learner="gps", profile="cpu", out_dir="runs/learner", epo
                       log_var_bounds=cfg.log_var_bounds, ensemble_members=cfg.ensemble_members)
 
     model, optimizer, history, train_seconds = _start_or_resume(out / CHECKPOINT, spec, cfg,
-                                                                x_train)
+                                                                x_train, device)
     epoch_bar = tqdm(total=epochs, initial=len(history), desc=f"{learner} epochs",
                      disable=not progress)
     for epoch in range(len(history), epochs):
         tick = time.perf_counter()
-        terms = _train_epoch(model, optimizer, x_train, y_train, cfg, epoch, epoch_bar)
+        terms = _train_epoch(model, optimizer, x_train, y_train, cfg, epoch, epoch_bar, device)
         train_seconds += time.perf_counter() - tick
-        history.append({"epoch": epoch + 1, **terms, "val_nll": _val_nll(model, x_val, y_val),
+        history.append({"epoch": epoch + 1, **terms,
+                        "val_nll": _val_nll(model, x_val, y_val, device),
                         "dropout_p": dropout_probabilities(model),
                         "train_seconds": train_seconds})
         save_checkpoint(out / CHECKPOINT, model, spec, learner,
@@ -224,6 +232,7 @@ def train(dataset_dir, learner="gps", profile="cpu", out_dir="runs/learner", epo
         epoch_bar.set_postfix(val_nll=f"{history[-1]['val_nll']:.3f}")
     epoch_bar.close()
 
+    model.cpu()
     metrics, val_variance = _final_metrics(model, run_config, cfg, x_val, y_val, spec)
     write_json(out / CALIBRATION, calibration(
         val_variance, f"{len(val_laps)} held-out laps {val_laps} of {dataset.directory}"))
@@ -242,24 +251,26 @@ def train(dataset_dir, learner="gps", profile="cpu", out_dir="runs/learner", epo
     return metrics
 
 
-def _start_or_resume(path, spec, cfg, x_train):
-    """(model, optimizer, history, train seconds) from the checkpoint at ``path`` if there is
-    one (it must match ``spec`` and ``cfg``), else a new model normalised on ``x_train``."""
+def _start_or_resume(path, spec, cfg, x_train, device):
+    """(model on ``device``, optimizer, history, train seconds) from the checkpoint at
+    ``path`` if there is one (it must match ``spec`` and ``cfg``), else a new model
+    normalised on ``x_train``."""
     if not path.exists():
         torch.manual_seed(cfg.seed)
         model = build_model(spec)
         model.set_normalization(x_train)
+        model.to(device)
         return model, torch.optim.Adam(model.parameters(), lr=cfg.lr), [], 0.0
     state = load_checkpoint(path, spec)
     _check_resumable(path, state["train_config"], cfg)
-    model = model_from_checkpoint(state, path)
+    model = model_from_checkpoint(state, path).to(device)
     optimizer = torch.optim.Adam(model.parameters(), lr=cfg.lr)
     optimizer.load_state_dict(state["optimizer"])
     torch.set_rng_state(state["rng"])
     return model, optimizer, state["history"], state["train_seconds"]
 
 
-def _train_epoch(model, optimizer, x, y, cfg, epoch, bar):
+def _train_epoch(model, optimizer, x, y, cfg, epoch, bar, device):
     """One pass over the training frames in an order seeded by (seed, epoch); returns the
     sample-weighted mean loss terms."""
     torch.manual_seed(_epoch_seed(cfg.seed, epoch))
@@ -270,8 +281,8 @@ def _train_epoch(model, optimizer, x, y, cfg, epoch, bar):
     batches = range(0, len(x), cfg.batch_size)
     for start in tqdm(batches, desc=f"epoch {epoch + 1}", leave=False, disable=bar.disable):
         index = np.sort(order[start:start + cfg.batch_size])  # Sorted: faster uint8 gathers.
-        terms = train_step(model, optimizer, _batch(x, index), _batch(y, index), len(x),
-                           cfg.length_scale)
+        terms = train_step(model, optimizer, _batch(x, index).to(device),
+                           _batch(y, index).to(device), len(x), cfg.length_scale)
         values = [terms.total.item(), terms.nll.item(), terms.regularizer.item()]
         sums += len(index) * np.array(values)
         bar.set_postfix(loss=f"{values[0]:.3f}")
