@@ -7,6 +7,7 @@ not absolute numbers, across machines.
 import os
 import platform
 import tempfile
+from functools import partial
 
 import numpy as np
 
@@ -74,6 +75,65 @@ def run_benchmark(config, quick=False):
         "expert_rms_lateral_error_m": summary["rms_lateral_error_m"],
     }
     return {**result, "goals": goals(result)}
+
+
+def conv_kernel_gflops(model, n_mc=10, repeats=30):
+    """The measured limit under a camera net's tick: GFLOP/s of each distinct c -> c 3x3
+    convolution of ``model`` at its resolution (batch n_mc), alone in ONNX Runtime and in
+    torch (channels_last), one thread; and the share of an ORT MC pass of ``model`` spent in
+    its Conv nodes (ORT's own profiler)."""
+    import io
+    import json
+    import warnings
+
+    import onnxruntime as ort
+    import torch
+
+    from ebnn_drake.learning.onnx_inference import OnnxMcPredictor, export_onnx, observation_example
+
+    image = observation_example(model)
+    shapes = set()
+    hooks = [m.register_forward_hook(lambda m, i, o: shapes.add(tuple(i[0].shape[1:])))
+             for m in model.modules() if isinstance(m, torch.nn.Conv2d)
+             and m.in_channels == m.out_channels]
+    with torch.inference_mode():
+        model(image)
+    for h in hooks:
+        h.remove()
+    options = ort.SessionOptions()
+    options.intra_op_num_threads = 1
+    kernels, previous = {}, torch.get_num_threads()
+    torch.set_num_threads(1)
+    for c, height, width in sorted(shapes, key=lambda shape: -shape[1]):
+        conv, x = torch.nn.Conv2d(c, c, 3, padding=1), torch.randn(n_mc, c, height, width)
+        buffer = io.BytesIO()
+        with warnings.catch_warnings():
+            warnings.simplefilter("ignore")  # The TorchScript exporter's deprecation notice.
+            torch.onnx.export(conv, (x,), buffer, dynamo=False)
+        session = ort.InferenceSession(buffer.getvalue(), options,
+                                       providers=["CPUExecutionProvider"])
+        feed = {session.get_inputs()[0].name: x.numpy()}
+        x_last = x.contiguous(memory_format=torch.channels_last)
+        with torch.inference_mode():
+            ms = {"onnx": np.median(timings_ms(partial(session.run, None, feed), repeats)),
+                  "torch": np.median(timings_ms(partial(conv, x_last), repeats))}
+        flops = 2 * 9 * c * c * height * width * n_mc
+        kernels[f"{c}ch {height}x{width}"] = {k: flops / (v * 1e-3) / 1e9 for k, v in ms.items()}
+    torch.set_num_threads(previous)
+    options.enable_profiling = True
+    options.profile_file_prefix = os.path.join(tempfile.gettempdir(), "ebnn_drake_ort")
+    predictor = OnnxMcPredictor([model], n_mc, n_threads=1)
+    predictor.session = ort.InferenceSession(export_onnx([model], n_mc), options,
+                                             providers=["CPUExecutionProvider"])
+    for _ in range(repeats):
+        predictor.outputs([image[0].numpy()])
+    profile = predictor.session.end_profiling()
+    with open(profile) as f:
+        nodes = [e for e in json.load(f) if e.get("cat") == "Node"]
+    os.remove(profile)
+    conv = sum(e["dur"] for e in nodes if e["args"].get("op_name") == "Conv")
+    return {"conv_gflops_by_shape": kernels,
+            "camera_conv_share_of_onnx_pass": conv / sum(e["dur"] for e in nodes)}
 
 
 def run_ensemble_benchmark(config, models_dir, quick=False, n_mc=10):
@@ -153,6 +213,7 @@ def run_ensemble_benchmark(config, models_dir, quick=False, n_mc=10):
         "torch_over_onnx_tick_p50": runtimes["torch"]["tick_ms_p50"]
         / runtimes["onnx"]["tick_ms_p50"],
         "render_ms_p50": render_ms,
+        "camera_kernels": conv_kernel_gflops(models["left"], n_mc, 10 if quick else 30),
         "ensemble_realtime_factor": summary["realtime_factor"],
         "ensemble_realtime_factor_bound": 1e3 * TICK_S / (2 * render_ms + used["tick_ms_p50"]),
         "ensemble_laps": summary["laps_completed"], "ensemble_crashed": summary["crashed"],

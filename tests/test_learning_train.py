@@ -288,6 +288,6 @@ def test_the_learning_package_and_its_benchmark_import_without_drake():
         "import ebnn_drake.learning.density, ebnn_drake.learning.evaluate\n"
         "runpy.run_path('benchmarks/learning.py', run_name='imported')\n")
     root = Path(__file__).parent.parent
-    done = subprocess.run([sys.executable, "-c", blocker], cwd=root, capture_output=True,
+    done = subprocess.run([sys.executable, "-c", blocker], cwd=root, capture_output=True, check=False,
                           text=True)
     assert done.returncode == 0, done.stderr[-2000:]
