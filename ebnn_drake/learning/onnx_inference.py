@@ -1,10 +1,13 @@
 """MC-dropout prediction with ONNX Runtime: the in-the-loop alternative to inference.mc_predict.
 
 At load time the torch models are exported (TorchScript exporter, in memory, offline) to one
-graph that takes the observation once, repeats it n_MC times inside, and takes every dropout
-layer's uniform noise as an input (models' ``forward(x, noise)``); the noise is drawn here with
-numpy. For the same noise the graph computes what the torch model computes, to float32
-rounding; the moments (eqs. 3-4) are inference.moments, the same as the torch path's.
+graph that takes the observation once, runs the n_MC copies inside (models.mc_forward), and
+takes every dropout layer's mask as an input; the uniform noise is drawn here with numpy and
+turned into the masks in one vectorised pass (Masks), the same function as the layers' own.
+So for the same noise the graph computes what the torch model computes, to float32 rounding;
+the moments (eqs. 3-4) are inference.moments, the same as the torch path's. With
+``features`` the same run also returns each observation's first-layer activations, for the
+learner's feature density (learning/density.py).
 
 ORT runs with ``session.intra_op.allow_spinning = 0``: a spinning worker pool, idle between
 ticks, would take the core that the simulation and the renderer need (docs/design.md §9).
@@ -98,28 +101,25 @@ class Masks:
         layers = [m for model in models for m in drawing_layers(model)]
         self.shapes = [m.noise_shape(n_mc) for m in layers]
         self.sizes = [int(np.prod(s)) for s in self.shapes]
-
-        def per_element(value):
-            return np.concatenate([np.full(n, value(m), np.float32)
-                                   for m, n in zip(layers, self.sizes)]) if layers else None
         with torch.no_grad():
-            p = per_element(lambda m: m.p.item())
-            self.logit_p = per_element(
-                lambda m: (torch.log(m.p + EPS) - torch.log(1.0 - m.p + EPS)).item())
-            self.temperature = per_element(lambda m: m.temperature)
-            self.learned = per_element(lambda m: m.learned).astype(bool) if layers else None
-        self.p, self.keep = p, None if p is None else np.float32(1.0) - p
+            per_layer = np.array([
+                (m.p.item(), (torch.log(m.p + EPS) - torch.log(1.0 - m.p + EPS)).item(),
+                 m.temperature, m.learned) for m in layers], np.float64).reshape(-1, 4)
+        p, self.logit_p, self.temperature, learned = np.repeat(
+            per_layer, self.sizes, axis=0).T.astype(np.float32)
+        self.p, self.keep, self.learned = p, np.float32(1.0) - p, learned.astype(bool)
+
+    def split(self, flat):
+        """A flat array of all layers' values -> one array of noise_shape per layer."""
+        return [part.reshape(shape) for part, shape in
+                zip(np.split(flat, np.cumsum(self.sizes)[:-1]), self.shapes)]
 
     def __call__(self, noise):
-        """The scaled masks (a list of arrays of noise_shapes) for the flat noise (float32)."""
-        if not self.sizes:
-            return []
+        """The scaled masks (per layer, of its noise_shape) for the flat noise (float32)."""
         one, eps = np.float32(1.0), np.float32(EPS)
         relaxed = ((self.logit_p + np.log(noise + eps)) - np.log(one - noise + eps)) / self.temperature
         drop = np.where(self.learned, expit(relaxed), noise < self.p)
-        flat = ((one - drop) / self.keep).astype(np.float32)
-        return [part.reshape(shape) for part, shape in
-                zip(np.split(flat, np.cumsum(self.sizes)[:-1]), self.shapes)]
+        return self.split(((one - drop) / self.keep).astype(np.float32))
 
 
 def session(onnx_bytes, n_threads=INFERENCE_THREADS):
@@ -158,9 +158,7 @@ class OnnxMcPredictor:
 
     def draw_noise(self):
         """Fresh uniform noise for every drawing layer (one numpy draw, split)."""
-        flat = self.rng.random(sum(self.masks.sizes), dtype=np.float32)
-        return [part.reshape(shape) for part, shape in
-                zip(np.split(flat, np.cumsum(self.masks.sizes)[:-1]), self.masks.shapes)]
+        return self.masks.split(self.rng.random(sum(self.masks.sizes), dtype=np.float32))
 
     def outputs(self, observations, noise=None):
         """The sampled (mean, s) arrays (n_mc, 2) of each model (and with ``features`` its
@@ -170,7 +168,7 @@ class OnnxMcPredictor:
             flat = self.rng.random(sum(self.masks.sizes), dtype=np.float32)
         else:
             flat = np.concatenate([np.asarray(u, np.float32).ravel() for u in noise] or [[]])
-        feeds += self.masks(flat.astype(np.float32))
+        feeds += self.masks(flat)
         out = self.session.run(None, dict(zip(self.names, feeds)))
         step = 3 if self.features else 2
         return [tuple(out[i:i + step]) for i in range(0, len(out), step)]
