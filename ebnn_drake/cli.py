@@ -2,6 +2,7 @@
 
 import argparse
 import json
+import os
 import sys
 
 from ebnn_drake.config import INFERENCE_RUNTIMES, LEARNERS, ConfigError, MonitorConfig, load_config
@@ -119,7 +120,8 @@ def _reproduce(args):
     study.profile = args.profile
     if args.experiments:
         study.experiments = args.experiments
-    _study(args.out, reproduce(args.out, study, load_config(args.config), args.models))
+    _study(args.out, reproduce(args.out, study, load_config(args.config), args.models,
+                               workers=args.workers))
     return 0
 
 
@@ -128,7 +130,8 @@ def _demo(args):
     from ebnn_drake.study import StudyConfig
     from ebnn_drake.weights import shipped_models
     study = StudyConfig(experiments=[4], ensemble_trials=1)
-    _study(args.out, reproduce(args.out, study, load_config(args.config), shipped_models()))
+    _study(args.out, reproduce(args.out, study, load_config(args.config), shipped_models(),
+                               workers=args.workers))
     return 0
 
 
@@ -253,12 +256,16 @@ def make_parser():
     reproduce.add_argument("--study", help="YAML overrides of study.StudyConfig")
     reproduce.add_argument("--models", help="drive these learners; skip collect and train")
     reproduce.add_argument("--experiments", type=int, nargs="+", choices=(1, 2, 3, 4))
+    reproduce.add_argument("--workers", type=_positive_int, default=os.cpu_count() or 1,
+                           help="processes the experiments' drives run in (default: the cores)")
     reproduce.set_defaults(run=_reproduce)
 
     demo = commands.add_parser(
         "demo", help="the shipped learners drive the paper's 17-lap schedule; writes a report")
     demo.add_argument("--out", default="runs/demo")
     demo.add_argument("--config", help="run YAML config")
+    demo.add_argument("--workers", type=_positive_int, default=os.cpu_count() or 1,
+                      help="processes the trials run in (default: the cores)")
     demo.set_defaults(run=_demo)
 
     campaign = commands.add_parser(

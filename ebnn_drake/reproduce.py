@@ -8,7 +8,10 @@ skipped when its results are already there, so an interrupted study resumes wher
 """
 
 import dataclasses
+import multiprocessing
+import os
 import time
+from concurrent.futures import ProcessPoolExecutor, as_completed
 from pathlib import Path
 
 from tqdm import tqdm
@@ -23,10 +26,39 @@ from ebnn_drake.study_report import write_report
 from ebnn_drake.systems.min_variance_selector import SelectorConfig
 
 
-def reproduce(out_dir, study=None, config=None, models_dir=None, progress=True):
+def _timed(function, kwargs):
+    started = time.perf_counter()
+    function(**kwargs)
+    return time.perf_counter() - started
+
+
+def _one_thread():
+    os.environ["EBNN_DRAKE_THREADS"] = "1"
+
+
+def in_parallel(function, calls, workers=1):
+    """Calls ``function(**kwargs)`` for each dict of ``calls`` and yields (index of the call,
+    seconds it took) as each finishes: in this process when ``workers`` is 1, else in that many
+    spawned processes, each with one inference thread (EBNN_DRAKE_THREADS=1; two jobs with 2
+    threads each on 2 cores are slower than one). An exception in a call is raised here, after
+    the calls already running have finished."""
+    if workers <= 1 or len(calls) <= 1:
+        for index, kwargs in enumerate(calls):
+            yield index, _timed(function, kwargs)
+        return
+    context = multiprocessing.get_context("spawn")  # Not fork: Drake and torch hold threads.
+    with ProcessPoolExecutor(workers, mp_context=context, initializer=_one_thread) as pool:
+        futures = {pool.submit(_timed, function, kwargs): index
+                   for index, kwargs in enumerate(calls)}
+        for future in as_completed(futures):
+            yield futures[future], future.result()
+
+
+def reproduce(out_dir, study=None, config=None, models_dir=None, progress=True, workers=1):
     """Runs (or resumes) the study into ``out_dir``; returns the results dict also written to
     ``results.json`` beside ``report.md``. With ``models_dir`` the collect and train stages are
-    skipped and those learners drive."""
+    skipped and those learners drive. The experiments' drives run in ``workers`` processes
+    (in_parallel); each drive is seeded by its run, so the results do not depend on it."""
     study = study or StudyConfig()
     config = config or Config()
     try:
@@ -53,16 +85,19 @@ def reproduce(out_dir, study=None, config=None, models_dir=None, progress=True):
                 timings[f"train_{learner}_s"] = time.perf_counter() - started
             write_json(out / "timings.json", timings)
     runs = planned_runs(study)
-    for run in tqdm(runs, desc="experiments", unit="run", disable=not progress):
-        run_dir = out / "runs" / run.name
-        if (run_dir / "summary.json").exists():
-            continue
-        started = time.perf_counter()
-        drive(dataclasses.replace(config, seed=config.seed + run.seed), run.controller,
-              run.laps, run.scenario, run_dir, models_dir=models_dir, selector_config=selector,
-              progress=progress, replay=run.replay)
-        timings[f"run_{run.name}_s"] = time.perf_counter() - started
+    todo = [run for run in runs if not (out / "runs" / run.name / "summary.json").exists()]
+    calls = [{"config": dataclasses.replace(config, seed=config.seed + run.seed),
+              "controller": run.controller, "laps": run.laps, "scenario": run.scenario,
+              "out_dir": out / "runs" / run.name, "models_dir": models_dir,
+              "selector_config": selector, "progress": progress and workers == 1,
+              "replay": run.replay} for run in todo]
+    bar = tqdm(total=len(runs), initial=len(runs) - len(todo), desc="experiments", unit="run",
+               disable=not progress)
+    for index, seconds in in_parallel(drive, calls, workers):
+        timings[f"run_{todo[index].name}_s"] = seconds
         write_json(out / "timings.json", timings)
+        bar.update(1)
+    bar.close()
     results = evaluate(out, runs, models_dir, study)
     results["timings_s"] = timings
     write_json(out / "results.json", results)

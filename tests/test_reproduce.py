@@ -67,6 +67,22 @@ def test_rerun_resumes_without_driving_again(study_dir, small):
 
 
 @pytest.mark.slow
+def test_drives_in_worker_processes_repeat_the_drives_in_this_one(study_dir, small):
+    """Each drive is seeded by its run: two spawned workers (one thread each) drive what this
+    process drove."""
+    names = ["alone_clean_gps", "ensemble_paper_0"]
+    before = {n: json.loads((study_dir / "runs" / n / "summary.json").read_text()) for n in names}
+    for name in names:
+        (study_dir / "runs" / name / "summary.json").unlink()
+    reproduce(study_dir, tiny_study(), small, progress=False, workers=2)
+    for name in names:
+        after = json.loads((study_dir / "runs" / name / "summary.json").read_text())
+        for key in ("laps_completed", "crashed", "rms_lateral_error_m", "usage", "switches"):
+            assert after.get(key) == before[name].get(key), (name, key)
+    assert "usage" in after  # The ensemble's.
+
+
+@pytest.mark.slow
 def test_ship_keeps_weights_and_provenance_only(study_dir, tmp_path):
     ship(study_dir, tmp_path)
     state = load_checkpoint(tmp_path / "gps" / "checkpoint.pt")
