@@ -5,7 +5,7 @@ import pytest
 import torch
 from torch import nn
 
-from ebnn_drake.learning.concrete_dropout import ConcreteDropout, concrete_layers
+from ebnn_drake.learning.concrete_dropout import ConcreteDropout, concrete_layers, noise_shapes
 from ebnn_drake.learning.loss import dropout_regularizer, heteroscedastic_nll, imitation_loss
 from ebnn_drake.learning.models import (
     CameraNet,
@@ -13,6 +13,7 @@ from ebnn_drake.learning.models import (
     GpsNet,
     build_model,
     conv_linear_flops,
+    mc_forward,
     members_of,
     model_spec,
     parameter_count,
@@ -248,3 +249,20 @@ def test_a_spec_without_the_ablation_keys_builds_the_learned_dropout_net():
     assert type(model) is GpsNet and model.heads.bounds is None
     assert all(m.learned for m in concrete_layers(model))
     assert [m.min_p for m in concrete_layers(model)] == [0.0, 0.05, 0.05]
+
+
+@pytest.mark.parametrize("learner, options", [("left", {}), ("left", {"fixed_p": 0.2}),
+                                              ("gps", {}), ("right", {"ensemble_members": 2})])
+def test_mc_forward_is_the_repeated_pass(learner, options):
+    """The MC pass of one observation (a camera's first conv once per input channel, mixed
+    by each copy's mask) computes what the pass over n_MC copies computes."""
+    torch.manual_seed(0)
+    model = build_model(model_spec(learner, "tiny", **options)).requires_grad_(False)
+    x = (torch.randint(0, 256, (1, 64, 128, 3), dtype=torch.uint8) if learner != "gps"
+         else torch.randn(1, 7))
+    noise = [torch.rand(shape) for shape in noise_shapes(model, 5)]
+    with torch.no_grad():
+        shared = mc_forward(model, x, 5, noise)
+        repeated = model(x.expand(5, *x.shape[1:]), noise)
+    for a, b in zip(shared, repeated):
+        torch.testing.assert_close(a, b, rtol=1e-4, atol=1e-5)
