@@ -194,7 +194,7 @@ def make_parser():
                        help="a built-in scenario name (clean, paper, gps_after_4, ...) or a YAML")
     drive.add_argument("--config", help="YAML config (see README); unknown keys are an error")
     drive.add_argument("--inference", choices=INFERENCE_RUNTIMES,
-                       help="the learners' MC inference runtime (default: the config's, torch)")
+                       help="the learners' MC inference runtime (default: the config's, onnx)")
     drive.add_argument("--out", default="runs/drive")
     drive.add_argument("--meshcat", action="store_true",
                        help="watch live in Meshcat (paced at real time)")

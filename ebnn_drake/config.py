@@ -21,7 +21,7 @@ LEARNERS = ("gps", "left", "right")
 # was measured faster (docs/design.md §9), but stays opt-in until the closed-loop campaign
 # check (issue #10: crashes and usage within the torch runs' intervals) has been run.
 INFERENCE_RUNTIMES = ("torch", "onnx")
-DEFAULT_INFERENCE = "torch"
+DEFAULT_INFERENCE = "onnx"
 
 
 # What yaml_load_typed raises: unknown or mistyped keys (RuntimeError), or bad YAML syntax.

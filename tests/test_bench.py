@@ -23,7 +23,7 @@ def test_quick_bench_prints_its_figures(capsys, flags, keys):
             assert goal["measured"] == result[key] and goal["shortfall"] >= 1.0
             assert goal["met"] == (goal["shortfall"] == 1.0)
     if "--ensemble" in flags:  # Both runtimes, measured in the same run.
-        assert result["inference"] == "torch"  # The default runtime drives the loop.
+        assert result["inference"] == "onnx"  # The default runtime drives the loop.
         for runtime in ("torch", "onnx"):
             figures = result["runtimes"][runtime]
             assert 0 < figures["tick_ms_p50"] <= figures["tick_ms_p99"]

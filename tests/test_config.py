@@ -13,11 +13,11 @@ def test_defaults_are_the_design_values():
 def test_yaml_overrides_only_what_it_names(tmp_path):
     path = tmp_path / "c.yaml"
     path.write_text("track: {radius_m: 8.0}\ntarget_speed_mps: 4.5\nseed: 3\n"
-                    "inference: onnx\n")
+                    "inference: torch\n")
     config = load_config(path)
     assert config.track.radius_m == 8.0 and config.track.width_m == 3.0
-    assert (config.target_speed_mps, config.seed, config.inference) == (4.5, 3, "onnx")
-    assert load_config().inference == "torch"
+    assert (config.target_speed_mps, config.seed, config.inference) == (4.5, 3, "torch")
+    assert load_config().inference == "onnx"
 
 
 @pytest.mark.parametrize("text, match", [
