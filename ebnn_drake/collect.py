@@ -9,8 +9,6 @@ re-collects any whose shard went missing or corrupt).
 
 import dataclasses
 import math
-import multiprocessing
-from concurrent.futures import ProcessPoolExecutor, as_completed
 
 import numpy as np
 from pydrake.systems.framework import DiagramBuilder
@@ -19,6 +17,7 @@ from tqdm import tqdm
 from ebnn_drake import builder as b
 from ebnn_drake.config import LEARNERS, Config
 from ebnn_drake.learning.dataset import DatasetWriter, forget_missing_shards, write_shard
+from ebnn_drake.parallel import in_parallel
 from ebnn_drake.simulation import simulate, tick_logs
 from ebnn_drake.systems.action_perturbation import ActionPerturbation
 from ebnn_drake.track import OvalTrack
@@ -108,26 +107,15 @@ def collect(config, laps, out_dir, laps_per_shard=5, scenario="clean", recovery_
         writer = DatasetWriter(out_dir, settings, defaults)
     todo = [e for e in range(episodes) if e not in writer.done_episodes()]
     frames = sum(s["frames"] for s in writer.manifest["shards"])
-    workers = min(workers, max(len(todo), 1))
-    jobs = [(config, e, laps_per_shard, scenario, recovery_std, out_dir, random_start)
+    jobs = [{"config": config, "episode": e, "laps": laps_per_shard, "scenario": scenario,
+             "recovery_std": recovery_std, "out_dir": out_dir, "random_start": random_start}
             for e in todo]
     with tqdm(total=episodes * laps_per_shard, initial=(episodes - len(todo)) * laps_per_shard,
               unit="lap", desc="collecting", disable=not progress) as bar:
         bar.set_postfix(frames=frames)
-        if workers == 1:
-            shards = (_collect_shard(*job) for job in jobs)
-            pool = None
-        else:
-            pool = ProcessPoolExecutor(workers, mp_context=multiprocessing.get_context("spawn"))
-            shards = (f.result() for f in as_completed(pool.submit(_collect_shard, *job)
-                                                       for job in jobs))
-        try:
-            for shard in shards:
-                writer.record(shard)
-                frames += shard["frames"]
-                bar.update(laps_per_shard)
-                bar.set_postfix(frames=frames)
-        finally:
-            if pool is not None:
-                pool.shutdown(cancel_futures=True)
+        for _, shard, _ in in_parallel(_collect_shard, jobs, workers):
+            writer.record(shard)
+            frames += shard["frames"]
+            bar.update(laps_per_shard)
+            bar.set_postfix(frames=frames)
     return writer.manifest

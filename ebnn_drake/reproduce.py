@@ -8,10 +8,7 @@ skipped when its results are already there, so an interrupted study resumes wher
 """
 
 import dataclasses
-import multiprocessing
-import os
 import time
-from concurrent.futures import ProcessPoolExecutor, as_completed
 from pathlib import Path
 
 from tqdm import tqdm
@@ -20,45 +17,18 @@ from ebnn_drake.collect import collect
 from ebnn_drake.config import LEARNERS, Config, ConfigError
 from ebnn_drake.files import read_json, write_json
 from ebnn_drake.learning.train import LEARNER_DEFAULTS, train
+from ebnn_drake.parallel import in_parallel
 from ebnn_drake.run import drive
 from ebnn_drake.study import StudyConfig, evaluate, planned_runs
 from ebnn_drake.study_report import write_report
 from ebnn_drake.systems.min_variance_selector import SelectorConfig
 
 
-def _timed(function, kwargs):
-    started = time.perf_counter()
-    function(**kwargs)
-    return time.perf_counter() - started
-
-
-def _one_thread():
-    os.environ["EBNN_DRAKE_THREADS"] = "1"
-
-
-def in_parallel(function, calls, workers=1):
-    """Calls ``function(**kwargs)`` for each dict of ``calls`` and yields (index of the call,
-    seconds it took) as each finishes: in this process when ``workers`` is 1, else in that many
-    spawned processes, each with one inference thread (EBNN_DRAKE_THREADS=1; two jobs with 2
-    threads each on 2 cores are slower than one). An exception in a call is raised here, after
-    the calls already running have finished."""
-    if workers <= 1 or len(calls) <= 1:
-        for index, kwargs in enumerate(calls):
-            yield index, _timed(function, kwargs)
-        return
-    context = multiprocessing.get_context("spawn")  # Not fork: Drake and torch hold threads.
-    with ProcessPoolExecutor(workers, mp_context=context, initializer=_one_thread) as pool:
-        futures = {pool.submit(_timed, function, kwargs): index
-                   for index, kwargs in enumerate(calls)}
-        for future in as_completed(futures):
-            yield futures[future], future.result()
-
-
 def reproduce(out_dir, study=None, config=None, models_dir=None, progress=True, workers=1):
     """Runs (or resumes) the study into ``out_dir``; returns the results dict also written to
     ``results.json`` beside ``report.md``. With ``models_dir`` the collect and train stages are
     skipped and those learners drive. The experiments' drives run in ``workers`` processes
-    (in_parallel); each drive is seeded by its run, so the results do not depend on it."""
+    (parallel.in_parallel); each drive is seeded by its run, so the results do not depend on it."""
     study = study or StudyConfig()
     config = config or Config()
     try:
@@ -93,7 +63,7 @@ def reproduce(out_dir, study=None, config=None, models_dir=None, progress=True, 
               "replay": run.replay} for run in todo]
     bar = tqdm(total=len(runs), initial=len(runs) - len(todo), desc="experiments", unit="run",
                disable=not progress)
-    for index, seconds in in_parallel(drive, calls, workers):
+    for index, _, seconds in in_parallel(drive, calls, workers):
         timings[f"run_{todo[index].name}_s"] = seconds
         write_json(out / "timings.json", timings)
         bar.update(1)

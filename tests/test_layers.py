@@ -7,7 +7,8 @@ import ebnn_drake
 
 # Bottom to top; a module may import from its own layer and the ones below.
 LAYERS = [
-    {"config", "files", "dynamics", "track", "track_mesh", "ddp", "faults", "fault_effects"},
+    {"config", "files", "parallel", "dynamics", "track", "track_mesh", "ddp", "faults",
+     "fault_effects"},
     {"learning", "weights"},
     {"systems"},
     {"builder", "camera_scene"},
