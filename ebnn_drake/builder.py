@@ -59,8 +59,10 @@ class World:
 
 def add_vehicle(builder, config, track):
     """The car, starting at rest (or at ``initial_speed_mps``) at ``start_progress_m`` along
-    the track (0: the start line)."""
-    start = track.start_state(config.initial_speed_mps, config.start_progress_m)
+    the track (0: the start line), offset from the centre line by the config's
+    ``start_lateral_offset_m`` (to the left) and ``start_heading_offset_rad``."""
+    start = track.start_state(config.initial_speed_mps, config.start_progress_m,
+                              config.start_lateral_offset_m, config.start_heading_offset_rad)
     plant = builder.AddNamedSystem("vehicle", VehiclePlant(config.vehicle, start))
     return plant
 

@@ -58,6 +58,8 @@ class DatasetSpec:
     laps_per_shard: int = 5
     recovery_std: float = 0.15
     random_start: bool = True
+    # Standing starts off the line: lateral (m) and heading (rad) bounds (collect.collect).
+    start_offset: list[float] = field(default_factory=lambda: [0.0, 0.0])
     config: Config = field(default_factory=Config)  # The world the expert drives in.
 
 
@@ -338,7 +340,7 @@ def execute(kind, args):
         collect(_from_dict(Config, args["config"]), args["laps"], args["path"],
                 args["laps_per_shard"],
                 recovery_std=args["recovery_std"], random_start=args["random_start"],
-                progress=False)
+                start_offset=tuple(args["start_offset"]), progress=False)
     elif kind == "train":
         from ebnn_drake.learning.train import train
         train(args["dataset"], args["learner"], args["profile"], args["out"],

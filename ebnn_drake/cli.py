@@ -46,7 +46,7 @@ def _collect(args):
     start = time.perf_counter()
     manifest = collect(load_config(args.config), args.laps, args.out, args.laps_per_shard,
                        args.scenario, args.recovery_std, args.workers,
-                       random_start=args.random_start)
+                       random_start=args.random_start, start_offset=args.start_offset)
     frames = sum(s["frames"] for s in manifest["shards"])
     print(json.dumps({"episodes": len(manifest["shards"]), "frames": frames,
                       "wall_time_s": round(time.perf_counter() - start, 1)}))
@@ -213,6 +213,10 @@ def make_parser():
     collect.add_argument("--random-start", action="store_true",
                          help="start each episode at a seeded random place on the lap "
                               "(not the start line; what reproduce does)")
+    collect.add_argument("--start-offset", type=float, nargs=2, default=(0.0, 0.0),
+                         metavar=("METRES", "RADIANS"),
+                         help="start each episode off the centre line and turned, uniformly "
+                              "within +-these (standing starts as after a fail-safe stop)")
     collect.add_argument("--workers", type=_positive_int, default=1,
                          help="parallel collection processes (slower than one on 2 cores)")
     collect.set_defaults(run=_collect)

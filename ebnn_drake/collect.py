@@ -60,29 +60,39 @@ def collect_episode(config, episode, laps, scenario="clean", recovery_std=(0.0, 
     return _episode_arrays(logs, simulator, episode, episode * laps), outcome
 
 
-def episode_start(config, episode, random_start):
-    """The start arc length of an episode: 0, or (random_start) uniform over the lap, seeded."""
-    if not random_start:
-        return config.start_progress_m
-    lap = OvalTrack(config.track).lap_length
-    return float(np.random.default_rng([config.seed, episode, 1]).uniform(0.0, lap))
+def episode_start(config, episode, random_start, start_offset=(0.0, 0.0)):
+    """The config of an episode's start pose: its arc length 0, or (random_start) uniform over
+    the lap; and its lateral and heading offsets from the centre line, uniform within
+    +-start_offset = (metres, radians); seeded by the episode."""
+    changes = {}
+    if random_start:
+        lap = OvalTrack(config.track).lap_length
+        changes["start_progress_m"] = float(
+            np.random.default_rng([config.seed, episode, 1]).uniform(0.0, lap))
+    if any(start_offset):
+        lateral, heading = np.random.default_rng([config.seed, episode, 2]).uniform(-1.0, 1.0, 2)
+        changes["start_lateral_offset_m"] = float(lateral * start_offset[0])
+        changes["start_heading_offset_rad"] = float(heading * start_offset[1])
+    return dataclasses.replace(config, **changes).validate()
 
 
-def _collect_shard(config, episode, laps, scenario, recovery_std, out_dir, random_start):
+def _collect_shard(config, episode, laps, scenario, recovery_std, out_dir, random_start,
+                   start_offset):
     """Worker: simulates one episode and writes its shard; returns the manifest entry."""
     std = recovery_std if episode % 2 else 0.0
-    start = episode_start(config, episode, random_start)
-    config = dataclasses.replace(config, start_progress_m=start)
+    config = episode_start(config, episode, random_start, start_offset)
     arrays, outcome = collect_episode(config, episode, laps, scenario, (std, 0.0))
     if outcome.crashed:
         raise RuntimeError(f"the expert crashed in episode {episode} at "
                            f"t={outcome.crash_time_s:.1f} s; lower --recovery-std")
     return write_shard(out_dir, episode, arrays, laps=laps, recovery_steer_std=std,
-                       seed=config.seed + episode, start_progress_m=start)
+                       seed=config.seed + episode, start_progress_m=config.start_progress_m,
+                       start_lateral_offset_m=config.start_lateral_offset_m,
+                       start_heading_offset_rad=config.start_heading_offset_rad)
 
 
 def collect(config, laps, out_dir, laps_per_shard=5, scenario="clean", recovery_std=0.0,
-            workers=1, progress=True, random_start=False):
+            workers=1, progress=True, random_start=False, start_offset=(0.0, 0.0)):
     """Collects `laps` laps of expert data into `out_dir` (resuming); returns the manifest.
 
     ``recovery_std`` is the steering noise (std of the OU process) on the executed action,
@@ -92,15 +102,17 @@ def collect(config, laps, out_dir, laps_per_shard=5, scenario="clean", recovery_
 
     ``random_start`` starts each episode from rest at a seeded random place on the lap instead
     of the start line: launches from the start line alone taught the camera nets the start
-    line's images as "full throttle" (docs/design.md §8).
+    line's images as "full throttle" (docs/design.md §8). ``start_offset`` = (metres,
+    radians) starts each episode off the centre line and turned, uniformly within those
+    bounds: standing starts away from the line, like the car's after a fail-safe stop.
     """
     episodes = math.ceil(laps / laps_per_shard)
     settings = {"config": dataclasses.asdict(config), "laps": laps,
                 "laps_per_shard": laps_per_shard, "scenario": scenario,
                 "recovery_steer_std": recovery_std, "recovery_episodes": "odd",
-                "random_start": random_start}
-    # Config fields added since a dataset was collected had their defaults then.
-    defaults = {"config": dataclasses.asdict(Config())}
+                "random_start": random_start, "start_offset": [float(v) for v in start_offset]}
+    # Settings added since a dataset was collected had their defaults then.
+    defaults = {"config": dataclasses.asdict(Config()), "start_offset": [0.0, 0.0]}
     writer = DatasetWriter(out_dir, settings, defaults)
     if writer.manifest["shards"]:
         forget_missing_shards(out_dir)
@@ -108,7 +120,8 @@ def collect(config, laps, out_dir, laps_per_shard=5, scenario="clean", recovery_
     todo = [e for e in range(episodes) if e not in writer.done_episodes()]
     frames = sum(s["frames"] for s in writer.manifest["shards"])
     jobs = [{"config": config, "episode": e, "laps": laps_per_shard, "scenario": scenario,
-             "recovery_std": recovery_std, "out_dir": out_dir, "random_start": random_start}
+             "recovery_std": recovery_std, "out_dir": out_dir, "random_start": random_start,
+             "start_offset": start_offset}
             for e in todo]
     with tqdm(total=episodes * laps_per_shard, initial=(episodes - len(todo)) * laps_per_shard,
               unit="lap", desc="collecting", disable=not progress) as bar:

@@ -168,6 +168,11 @@ class Config:
     # Arc length (m) along the centre line of the start pose; 0 is the start line. Laps and
     # lap-indexed fault windows count from the start pose.
     start_progress_m: float = 0.0
+    # The start pose's offset from the centre line there: lateral (m, positive to the left)
+    # and heading (rad, positive counter-clockwise). Collection draws them per episode with
+    # `collect --start-offset` (standing starts off the line, as after a fail-safe stop).
+    start_lateral_offset_m: float = 0.0
+    start_heading_offset_rad: float = 0.0
     seed: int = 0
     vehicle: VehicleConfig = field(default_factory=VehicleConfig)
     gps: GpsConfig = field(default_factory=GpsConfig)
@@ -204,6 +209,10 @@ class Config:
                               f"{self.inference!r}")
         if self.initial_speed_mps < 0:
             raise ConfigError(f"initial_speed_mps must be >= 0, got {self.initial_speed_mps}")
+        if not abs(self.start_lateral_offset_m) < 0.5 * self.track.width_m:
+            raise ConfigError(f"start_lateral_offset_m ({self.start_lateral_offset_m}) must put "
+                              f"the car on the track: |offset| < half the width "
+                              f"({0.5 * self.track.width_m})")
         return self
 
 

@@ -84,11 +84,13 @@ class OvalTrack:
         on_turn = ((s >= h) & (s < h + np.pi * R)) | ((s >= h + np.pi * R + L) & (s < h + 2 * np.pi * R + L))
         return np.where(on_turn, 1.0 / R, 0.0)
 
-    def start_state(self, speed=0.0, s=0.0):
+    def start_state(self, speed=0.0, s=0.0, lateral=0.0, heading=0.0):
         """The 7-vector state at arc length s (0: the start line) on the centre line, heading
-        along the track."""
+        along the track; or ``lateral`` metres to the left of it, turned by ``heading`` rad."""
         x, y = self.point(s)
-        return np.array([x, y, float(self.tangent_angle(s)), 0.0, speed, 0.0, 0.0])
+        yaw = float(self.tangent_angle(s))
+        x, y = x - lateral * np.sin(yaw), y + lateral * np.cos(yaw)
+        return np.array([x, y, yaw + heading, 0.0, speed, 0.0, 0.0])
 
     def on_track(self, xy):
         """True where the point lies within the track's width."""

@@ -109,3 +109,32 @@ def test_random_start_spreads_the_episodes_over_the_lap(small, tmp_path):
         first = np.load(tmp_path / shard["file"])["state"][0]
         assert track.frenet(first)[0] == pytest.approx(start, abs=1e-3)
         assert first[4] == 0.0  # From rest, like every run.
+
+
+def test_start_offsets_put_each_episode_off_the_line_and_turned(small, tmp_path):
+    """Standing starts away from the centre line (as after a fail-safe stop), within the
+    bounds, each episode its own, recorded in the shard."""
+    from ebnn_drake.track import OvalTrack
+    manifest = collect_module.collect(small, 2, tmp_path, laps_per_shard=1, progress=False,
+                                      random_start=True, start_offset=(0.4, 0.3))
+    track = OvalTrack(small.track)
+    assert manifest["settings"]["start_offset"] == [0.4, 0.3]
+    offsets = set()
+    for shard in manifest["shards"]:
+        lateral, heading = shard["start_lateral_offset_m"], shard["start_heading_offset_rad"]
+        assert abs(lateral) <= 0.4 and abs(heading) <= 0.3
+        offsets.add((lateral, heading))
+        first = np.load(tmp_path / shard["file"])["state"][0]
+        s, e, heading_error = track.frenet(first)
+        assert (s, e, heading_error) == pytest.approx((shard["start_progress_m"], lateral,
+                                                       heading), abs=1e-3)
+        assert first[4] == 0.0
+    assert len(offsets) == 2
+
+
+def test_a_start_offset_off_the_track_is_a_config_error(small):
+    import dataclasses
+
+    from ebnn_drake.config import ConfigError
+    with pytest.raises(ConfigError, match="start_lateral_offset_m"):
+        dataclasses.replace(small, start_lateral_offset_m=-0.5 * small.track.width_m).validate()
