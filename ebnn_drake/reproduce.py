@@ -56,6 +56,10 @@ def reproduce(out_dir, study=None, config=None, models_dir=None, progress=True, 
             write_json(out / "timings.json", timings)
     runs = planned_runs(study)
     todo = [run for run in runs if not (out / "runs" / run.name / "summary.json").exists()]
+    # Longest first (laps, the ensemble's three learners counting three times), so that the
+    # workers do not end on one long drive each (in order of experiment, the last 3 of a
+    # 38-drive study took 5 of its 14 minutes).
+    todo.sort(key=lambda run: -run.laps * (3 if run.controller == "ensemble" else 1))
     calls = [{"config": dataclasses.replace(config, seed=config.seed + run.seed),
               "controller": run.controller, "laps": run.laps, "scenario": run.scenario,
               "out_dir": out / "runs" / run.name, "models_dir": models_dir,
