@@ -113,8 +113,10 @@ def test_the_density_gate_without_a_density_is_a_one_line_exit_2(tiny_models, tm
 
 def test_fail_safe_brakes_to_a_stop_on_the_arc_of_a_turn(tmp_path):
     """The shipped learners from the middle of a turn at speed; GPS is the only learner below
-    its (here made-up) threshold until its fix drops out at 1 s: the car stops holding the
-    GPS net's last steering, on the track."""
+    its (here made-up) threshold until its fix drops out at 0.5 s: the car stops holding the
+    GPS net's last steering, on the track. (The car starts without the turn's yaw rate and
+    drifts outward at first: with the dropout at 1 s it was ~1 m out at the onset and one drive
+    seed in three left the track in either runtime, the start's doing, not the stop's.)"""
     config = load_config()
     config.start_progress_m = config.track.straight_length_m + 3.0  # Into the first turn.
     config.initial_speed_mps = config.target_speed_mps
@@ -124,12 +126,12 @@ def test_fail_safe_brakes_to_a_stop_on_the_arc_of_a_turn(tmp_path):
         (models / learner / "checkpoint.pt").symlink_to(
             Path(shipped_models()) / learner / "checkpoint.pt")
         write_json(models / learner / CALIBRATION, {"fail_safe_variance": {"steer": threshold}})
-    scenario = Scenario("gps_lost", 1, [FaultWindow("gps", "dropout", 1.0, 1e3, "seconds")])
+    scenario = Scenario("gps_lost", 1, [FaultWindow("gps", "dropout", 0.5, 1e3, "seconds")])
     summary = drive(config, "ensemble", 1, scenario, tmp_path / "out", models_dir=models,
                     progress=False, replay=False, max_time_s=6.0)
     assert not summary["crashed"] and summary["stopped_safely"]
-    assert summary["fail_safe_engaged_s"] == pytest.approx(1.0)
-    assert summary["stopped_at_s"] < 1.0 + 3.0
+    assert summary["fail_safe_engaged_s"] == pytest.approx(0.5)
+    assert summary["stopped_at_s"] < 0.5 + 3.0
     log = np.load(tmp_path / "out" / "log.npz")
     stopped = log["time"] > summary["stopped_at_s"]
     assert np.abs(log["frenet"][stopped, 1]).max() < config.track.width_m / 2
