@@ -27,7 +27,7 @@ def in_parallel(function, calls, workers=1):
         for index, kwargs in enumerate(calls):
             yield index, *_timed(function, kwargs)
         return
-    pool = ProcessPoolExecutor(workers, mp_context=multiprocessing.get_context("spawn"),
+    pool = ProcessPoolExecutor(min(workers, len(calls)), mp_context=multiprocessing.get_context("spawn"),
                                initializer=_one_thread)
     try:
         futures = {pool.submit(_timed, function, kwargs): i for i, kwargs in enumerate(calls)}
