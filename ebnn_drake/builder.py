@@ -15,6 +15,7 @@ ensemble, the learners loaded from a models directory), as ``ebnn-drake drive`` 
 
 from dataclasses import dataclass
 
+import numpy as np
 import torch
 from pydrake.geometry import MeshcatVisualizer, MeshcatVisualizerParams, Role, SceneGraph
 from pydrake.systems.primitives import Adder, LogVectorOutput
@@ -35,6 +36,7 @@ from ebnn_drake.systems.image_log_sink import ImageLogSink
 from ebnn_drake.systems.lap_monitor import LapMonitor
 from ebnn_drake.systems.min_variance_selector import MinVarianceSelector, SelectorConfig
 from ebnn_drake.systems.mpc_ddp_expert import MpcDdpExpert
+from ebnn_drake.systems.reading_history import ReadingHistory
 from ebnn_drake.systems.vehicle_geometry import VehicleGeometry
 from ebnn_drake.systems.vehicle_plant import VehiclePlant
 from ebnn_drake.track import OvalTrack
@@ -176,13 +178,21 @@ def observation_port(world, learner):
 
 
 def add_policy(builder, world, learner, model, n_mc=DEFAULT_N_MC, density=None):
-    """A BnnPolicy named after its learner, reading its sensor, its MC inference in the
+    """A BnnPolicy named after its learner, reading its sensor (through a ReadingHistory
+    named ``<learner>_history`` for a learner with temporal context), its MC inference in the
     config's runtime (``inference``; the ONNX noise seeded by the config's seed and the
     learner), with its FeatureDensity ``density`` if given."""
     seed = [world.config.seed, LEARNERS.index(learner)]
     policy = builder.AddNamedSystem(
         f"{learner}_policy", BnnPolicy(model, n_mc, world.config.inference, seed, density))
-    builder.Connect(observation_port(world, learner), policy.GetInputPort("observation"))
+    observation = observation_port(world, learner)
+    if model.readings > 1:
+        shape = (*model.input_shape[:-1], model.input_shape[-1] // model.readings)
+        history = builder.AddNamedSystem(f"{learner}_history", ReadingHistory(
+            shape, model.readings, np.float64 if learner == "gps" else np.uint8))
+        builder.Connect(observation, history.GetInputPort("reading"))
+        observation = history.GetOutputPort("history")
+    builder.Connect(observation, policy.GetInputPort("observation"))
     return policy
 
 

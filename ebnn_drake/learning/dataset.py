@@ -165,6 +165,18 @@ class Dataset:
         return {key: np.concatenate([p[key] for p in parts]) for key in keys}
 
 
+def stack_history(readings, new_sequence, count):
+    """Each of the time-ordered ``readings`` (N, ..., C) with the ``count - 1`` before it,
+    stacked along the last axis newest first: (N, ..., C * count). Where ``new_sequence`` (N,)
+    is True (an episode's first tick) a sequence starts: older readings than its first are
+    that first one, as the ReadingHistory system gives at the start of a run."""
+    if count == 1:
+        return readings
+    index = np.arange(len(readings))
+    start = np.maximum.accumulate(np.where(new_sequence, index, 0))
+    return np.concatenate([readings[np.maximum(index - j, start)] for j in range(count)], -1)
+
+
 def open_dataset(directory):
     return Dataset(directory)
 

@@ -47,20 +47,36 @@ def gray_bars(images, camera_config, rng):
                      for im in images])
 
 
-def corrupt(learner, inputs, run_config, rng):
+def each_reading(function, inputs, readings):
+    """``function`` (a batch of readings -> the same under a fault) applied to each of the
+    ``readings`` readings stacked in ``inputs`` (models, temporal context): a fault present on
+    all of the learner's last readings."""
+    if readings == 1:
+        return function(inputs)
+    return np.concatenate([function(part) for part in np.split(inputs, readings, -1)], -1)
+
+
+def stale(inputs, readings):
+    """The newest reading of each of ``inputs`` as all of its readings: a reading held."""
+    return np.concatenate([np.split(inputs, readings, -1)[0]] * readings, -1)
+
+
+def corrupt(learner, inputs, run_config, rng, readings=1):
     """The inputs under the learner's paper fault (GPS jump, or gray bars for a camera).
     ``run_config`` is the dataset's run Config as a dict (track and GPS geometry)."""
     if learner == "gps":
         track = OvalTrack(TrackConfig(**run_config.get("track", {})))
-        return gps_jump(inputs, track, GpsConfig(**run_config.get("gps", {})), rng)
-    return gray_bars(inputs, CameraConfig(), rng)
+        return each_reading(lambda x: gps_jump(x, track, GpsConfig(**run_config.get("gps", {})),
+                                               rng), inputs, readings)
+    return each_reading(lambda x: gray_bars(x, CameraConfig(), rng), inputs, readings)
 
 
 def variance_ratio(model, learner, inputs, run_config, rng, n_mc=10, clean=None):
     """Median steering variance (total, epistemic, aleatoric) under the fault over its clean
     median, on ``inputs``. ``clean`` is the clean Prediction if already computed."""
     clean = clean or mc_predict_batch(model, inputs, n_mc)
-    faulted = mc_predict_batch(model, corrupt(learner, inputs, run_config, rng), n_mc)
+    faulted = mc_predict_batch(model, corrupt(learner, inputs, run_config, rng,
+                                              model.readings), n_mc)
     fault = "gps_jump" if learner == "gps" else "gray_bars"
     result = {"fault": fault, "frames": len(inputs)}
     for name in ("variance", "epistemic", "aleatoric"):
@@ -77,32 +93,43 @@ STALE_TICKS = 10
 DRIFT_AGE_S = 5.0
 
 
-def faulted_inputs(learner, inputs, laps, run_config, rng, camera_config=None):
+def faulted_inputs(learner, inputs, laps, run_config, rng, camera_config=None, readings=1):
     """{fault name: (rows, those rows' inputs under the fault)} for every fault the learner's
     sensor can have, as the sensors inject them (freeze/frozen: the reading STALE_TICKS
-    earlier in the same lap; drift: DRIFT_AGE_S after its onset, in a random direction)."""
+    earlier in the same lap; drift: DRIFT_AGE_S after its onset, in a random direction). With
+    ``readings`` > 1 (inputs of stacked readings) the fault is on every one of them."""
     laps = np.asarray(laps)
-    stale = np.flatnonzero(np.r_[np.zeros(STALE_TICKS, bool),
-                                 laps[STALE_TICKS:] == laps[:-STALE_TICKS]])
+    old = np.flatnonzero(np.r_[np.zeros(STALE_TICKS, bool),
+                               laps[STALE_TICKS:] == laps[:-STALE_TICKS]])
+    held = (old, stale(inputs[old - STALE_TICKS], readings))
     everything = np.arange(len(inputs))
+
+    def on_all(function):
+        return everything, each_reading(function, inputs, readings)
+
     if learner != "gps":
         c = camera_config or CameraConfig()
-        out = {CameraFault(code).name.lower(): (everything, np.stack(
-            [effect(im, c, rng) for im in inputs])) for code, effect in CAMERA_EFFECTS.items()}
-        out["frozen"] = (stale, inputs[stale - STALE_TICKS])
+        out = {CameraFault(code).name.lower(): on_all(
+            lambda x, effect=effect: np.stack([effect(im, c, rng) for im in x]))
+            for code, effect in CAMERA_EFFECTS.items()}
+        out["frozen"] = held
         return out
     c = GpsConfig(**run_config.get("gps", {}))
     angle = rng.uniform(0, 2 * np.pi, len(inputs))
-    drift = np.array(inputs, dtype=float)
-    drift[:, :2] += c.drift_rate_mps * DRIFT_AGE_S * np.c_[np.cos(angle), np.sin(angle)]
+
+    def drift(x):
+        x = np.array(x, dtype=float)
+        x[:, :2] += c.drift_rate_mps * DRIFT_AGE_S * np.c_[np.cos(angle), np.sin(angle)]
+        return x.astype(inputs.dtype)
+
     track = OvalTrack(TrackConfig(**run_config.get("track", {})))
     return {
-        "jump": (everything, gps_jump(inputs, track, c, rng)),
-        "freeze": (stale, inputs[stale - STALE_TICKS]),
-        "dropout": (everything, np.full_like(inputs, np.nan)),
-        "drift": (everything, drift.astype(inputs.dtype)),
-        "noise": (everything, np.stack([gps_noise(x, c, rng.standard_normal(3))
-                                        for x in inputs]).astype(inputs.dtype)),
+        "jump": on_all(lambda x: gps_jump(x, track, c, rng)),
+        "freeze": held,
+        "dropout": on_all(lambda x: np.full_like(x, np.nan)),
+        "drift": on_all(drift),
+        "noise": on_all(lambda x: np.stack([gps_noise(f, c, rng.standard_normal(3))
+                                            for f in x]).astype(inputs.dtype)),
     }
 
 
@@ -120,7 +147,8 @@ def fault_sensitivity(model, learner, inputs, laps, run_config, rng, n_mc=10, de
 
     clean = scores(inputs)
     result = {}
-    for fault, (rows, faulted) in faulted_inputs(learner, inputs, laps, run_config, rng).items():
+    for fault, (rows, faulted) in faulted_inputs(learner, inputs, laps, run_config, rng,
+                                                   readings=model.readings).items():
         entry = {"frames": len(rows), "auroc": {}, "median_ratio": {}}
         for part, values in scores(faulted).items():
             c = clean[part][rows]

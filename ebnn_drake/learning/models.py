@@ -10,6 +10,13 @@ uniform tensor per drawing ConcreteDropout layer, in definition order, of the sh
 ``concrete_dropout.noise_shapes(model, len(x))``; for given noise the pass is deterministic
 (learning/onnx_inference.py exports it that way). Without it each layer draws its own.
 
+With ``readings`` h > 1 (temporal context, docs/design.md §4) a learner reads its sensor's
+last h readings stacked along the last axis, newest first (systems/reading_history.py in the
+loop, dataset.stack_history in training): GPS (N, 7h), images (N, H, W, 3h). Besides the
+newest reading it sees how the newest differs from each older one, so a fix that does not move
+at 5 m/s, or a frame that does not change, is unlike anything it was trained on; and a camera
+net can tell its speed, which one frame does not show.
+
 An architecture is a plain dict (a "spec", see :func:`model_spec`), stored in checkpoints.
 """
 
@@ -21,6 +28,7 @@ import torch
 from torch import nn
 
 from ebnn_drake.config import LEARNERS
+from ebnn_drake.dynamics import NUM_STATES
 from ebnn_drake.learning.concrete_dropout import ConcreteDropout, run_layers
 
 GPS_FEATURES = 8  # [p_x, p_y, sin yaw, cos yaw, roll, V_x, V_y, yaw_rate]
@@ -40,7 +48,8 @@ PROFILES = {
 
 
 def model_spec(learner, profile="cpu", image_shape=IMAGE_SHAPE, track=None, min_p=0.0,
-               input_min_p=0.0, fixed_p=None, log_var_bounds=None, ensemble_members=1):
+               input_min_p=0.0, fixed_p=None, log_var_bounds=None, ensemble_members=1,
+               readings=1):
     """The architecture dict of a learner ("gps", "left" or "right") in a named profile.
     ``track`` (a TrackConfig as a dict) adds the GPS network's track-relative features;
     ``min_p`` is the dropout-probability floor of every layer but the first, which has
@@ -48,7 +57,8 @@ def model_spec(learner, profile="cpu", image_shape=IMAGE_SHAPE, track=None, min_
     when not at their defaults (so a default spec is the same as before they existed):
     ``fixed_p`` (MC dropout at that fixed p in every layer), ``log_var_bounds`` ([lo, hi],
     see _Heads) and ``ensemble_members`` (> 1: a DeepEnsemble of that many nets, each with
-    fixed_p 0, i.e. no dropout)."""
+    fixed_p 0, i.e. no dropout) and ``readings`` (> 1: how many of its sensor's last readings
+    the learner reads at once, see the module docstring)."""
     if learner not in LEARNERS:
         raise ValueError(f"learner must be one of {LEARNERS}, got {learner!r}")
     if profile not in PROFILES:
@@ -75,6 +85,10 @@ def model_spec(learner, profile="cpu", image_shape=IMAGE_SHAPE, track=None, min_
         spec["log_var_bounds"] = [float(b) for b in log_var_bounds]
     if ensemble_members > 1:
         spec["ensemble_members"] = int(ensemble_members)
+    if readings != int(readings) or readings < 1:
+        raise ValueError(f"readings must be an integer >= 1, got {readings!r}")
+    if readings > 1:
+        spec["readings"] = int(readings)
     return spec
 
 
@@ -85,7 +99,8 @@ def build_model(spec):
     if members > 1:
         member = {**spec, "ensemble_members": 1}
         return ENSEMBLES[spec["kind"]]([build_model(member) for _ in range(members)])
-    options = {"fixed_p": spec.get("fixed_p"), "log_var_bounds": spec.get("log_var_bounds")}
+    options = {"fixed_p": spec.get("fixed_p"), "log_var_bounds": spec.get("log_var_bounds"),
+               "readings": spec.get("readings", 1)}
     if spec["kind"] == "gps":
         return GpsNet(spec["hidden"], spec["track"], spec["min_p"], spec["input_min_p"],
                       **options)
@@ -168,13 +183,19 @@ class GpsNet(nn.Module):
     features matter for the uncertainty: normalised by the global spread of positions (~9 m
     and 5 m) a GPS jump 1-6 m off the track is well inside the input range, but its lateral
     error is 10+ standard deviations out, where the dropout sub-networks disagree.
+
+    With ``readings`` h > 1 the input is (N, 7h), the newest fix first, and the features also
+    hold the newest fix minus each older one (yaw wrapped to (-pi, pi]).
     """
 
     def __init__(self, hidden=(1024, 512, 256, 128), track=None, min_p=0.0, input_min_p=0.0,
-                 fixed_p=None, log_var_bounds=None):
+                 fixed_p=None, log_var_bounds=None, readings=1):
         super().__init__()
         self.track = dict(track) if track else None
-        n_features = GPS_FEATURES + (TRACK_FEATURES if track else 0)
+        self.readings = int(readings)
+        self.input_shape = (NUM_STATES * self.readings,)
+        n_features = (GPS_FEATURES + (TRACK_FEATURES if track else 0)
+                      + NUM_STATES * (self.readings - 1))
         self.register_buffer("feature_mean", torch.zeros(n_features))
         self.register_buffer("feature_std", torch.ones(n_features))
         self.body = nn.Sequential(*_fc_stack([n_features, *hidden], min_p, input_min_p,
@@ -183,16 +204,22 @@ class GpsNet(nn.Module):
         he_init(self.body)
 
     def features(self, gps):
-        """(N, 7) GPS tensor → (N, 8 or 11) unnormalised features."""
-        yaw = gps[:, 2:3]
-        parts = [gps[:, :2], torch.sin(yaw), torch.cos(yaw), gps[:, 3:]]
+        """(N, 7h) GPS tensor → (N, 8 or 11, + 7(h - 1)) unnormalised features."""
+        now = gps[:, :NUM_STATES]
+        yaw = now[:, 2:3]
+        parts = [now[:, :2], torch.sin(yaw), torch.cos(yaw), now[:, 3:]]
         if self.track:
             # OvalTrack.project in torch: offset from the oval's core segment.
             half = 0.5 * self.track["straight_length_m"]
-            dx, dy = gps[:, 0:1] - gps[:, 0:1].clamp(-half, half), gps[:, 1:2]
+            dx, dy = now[:, 0:1] - now[:, 0:1].clamp(-half, half), now[:, 1:2]
             lateral = self.track["radius_m"] - torch.hypot(dx, dy)
             heading_error = yaw - torch.atan2(dy, dx) - 0.5 * math.pi
             parts += [lateral, torch.sin(heading_error), torch.cos(heading_error)]
+        for j in range(1, self.readings):
+            change = now - gps[:, NUM_STATES * j:NUM_STATES * (j + 1)]
+            turn = change[:, 2:3]
+            parts.append(torch.cat([change[:, :2], torch.atan2(torch.sin(turn), torch.cos(turn)),
+                                    change[:, 3:]], 1))
         return torch.cat(parts, 1)
 
     def set_normalization(self, gps):
@@ -215,16 +242,22 @@ class CameraNet(nn.Module):
     layer, heads. ``forward(image (N, H, W, 3) uint8)`` → (mean, s), each (N, 2).
 
     ``width`` multiplies the VGG16 channel widths 64-128-256-512-512; ``fc`` is the FC width
-    (4096 in the paper profile).
+    (4096 in the paper profile). With ``readings`` h > 1 the input is (N, H, W, 3h), the
+    newest frame first, and the first convolution sees 3h channels: the newest frame and its
+    difference from each older one, each standardised with its training mean/std.
     """
 
     def __init__(self, width=1.0, fc=4096, image_shape=IMAGE_SHAPE, min_p=0.0, input_min_p=0.0,
-                 fixed_p=None, log_var_bounds=None):
+                 fixed_p=None, log_var_bounds=None, readings=1):
         super().__init__()
         height, img_width, channels = image_shape
+        self.readings = int(readings)
+        self.input_shape = (height, img_width, channels * self.readings)
         self.register_buffer("pixel_mean", torch.full((1, channels, 1, 1), 127.5))
         self.register_buffer("pixel_std", torch.full((1, channels, 1, 1), 64.0))
-        layers, c_in = [], channels
+        if self.readings > 1:
+            self.register_buffer("difference_std", torch.full((1, channels, 1, 1), 16.0))
+        layers, c_in = [], channels * self.readings
         for repeats, base in zip(VGG16_BLOCKS, VGG16_WIDTHS):
             c_out = max(1, round(base * width))
             for _ in range(repeats):
@@ -243,15 +276,31 @@ class CameraNet(nn.Module):
         he_init(self.classifier)
 
     def set_normalization(self, images):
-        """Sets the per-channel pixel mean/std from training images (N, H, W, 3) uint8."""
-        x = np.asarray(images, dtype=np.float64).reshape(-1, images.shape[-1])
+        """Sets the per-channel pixel mean/std (and the frame differences' std) from training
+        images (N, H, W, 3h) uint8."""
+        c = self.pixel_mean.shape[1]
+        x = np.asarray(images[..., :c], dtype=np.float64).reshape(-1, c)
         self.pixel_mean.copy_(torch.as_tensor(x.mean(0)).view_as(self.pixel_mean))
         self.pixel_std.copy_(torch.as_tensor(np.maximum(x.std(0), 1.0)).view_as(self.pixel_std))
+        if self.readings > 1:
+            now = images[..., :c].astype(np.float32)
+            d = np.concatenate([(now - images[..., c * j:c * (j + 1)]).reshape(-1, c)
+                                for j in range(1, self.readings)])
+            std = np.sqrt((d.astype(np.float64) ** 2).mean(0))  # Differences have mean ~0.
+            self.difference_std.copy_(torch.as_tensor(np.maximum(std, 1.0)).view_as(
+                self.difference_std))
 
     def normalized(self, image):
-        """(N, H, W, 3) uint8 → (N, 3, H, W) standardised float: the first layer's input.
-        The permuted view is already channels_last in memory."""
-        return (image.permute(0, 3, 1, 2).float() - self.pixel_mean) / self.pixel_std
+        """(N, H, W, 3h) uint8 → (N, 3h, H, W) standardised float: the first layer's input.
+        For h = 1 the permuted view is already channels_last in memory."""
+        x = image.permute(0, 3, 1, 2).float()
+        if self.readings == 1:
+            return (x - self.pixel_mean) / self.pixel_std
+        c = self.pixel_mean.shape[1]
+        now = x[:, :c]
+        return torch.cat([(now - self.pixel_mean) / self.pixel_std] + [
+            (now - x[:, c * j:c * (j + 1)]) / self.difference_std
+            for j in range(1, self.readings)], 1)
 
     def forward(self, image, noise=None):
         noise = None if noise is None else iter(noise)
@@ -297,6 +346,7 @@ class DeepEnsemble(nn.Module):
         # Not super().__init__(): the subclasses below also derive from the member class.
         nn.Module.__init__(self)
         self.members = nn.ModuleList(members)
+        self.readings, self.input_shape = members[0].readings, members[0].input_shape
 
     def set_normalization(self, inputs):
         for member in self.members:

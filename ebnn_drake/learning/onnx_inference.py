@@ -31,7 +31,7 @@ from ebnn_drake.learning.inference import (
     moments,
     threads,
 )
-from ebnn_drake.learning.models import IMAGE_SHAPE, GpsNet, mc_forward
+from ebnn_drake.learning.models import GpsNet, mc_forward
 
 
 def _hypot(g, x, y):
@@ -64,9 +64,8 @@ class _McPass(nn.Module):
 
 def observation_example(model):
     """A (1, ...) observation of the model's input type: GPS float32 or an image uint8."""
-    if isinstance(model, GpsNet):
-        return torch.zeros((1, 7))
-    return torch.zeros((1, *getattr(model, "image_shape", IMAGE_SHAPE)), dtype=torch.uint8)
+    dtype = torch.float32 if isinstance(model, GpsNet) else torch.uint8
+    return torch.zeros((1, *model.input_shape), dtype=dtype)
 
 
 def export_onnx(models, n_mc=DEFAULT_N_MC, features=False):

@@ -32,7 +32,7 @@ from ebnn_drake.learning.checkpoint import (
     save_checkpoint,
 )
 from ebnn_drake.learning.concrete_dropout import dropout_probabilities
-from ebnn_drake.learning.dataset import open_dataset
+from ebnn_drake.learning.dataset import open_dataset, stack_history
 from ebnn_drake.learning.density import FeatureDensity
 from ebnn_drake.learning.evaluate import prediction_metrics, variance_ratio
 from ebnn_drake.learning.inference import mc_predict_batch, set_threads, torch_device
@@ -82,6 +82,9 @@ class TrainConfig:
     fixed_p: float | None = None
     log_var_bounds: list[float] | None = None
     ensemble_members: int = 1
+    # Temporal context (models, docs/design.md §4): the learner reads its sensor's last
+    # ``readings`` readings at once (1: the paper's one reading).
+    readings: int = 1
 
     def __post_init__(self):
         if self.log_var_bounds is not None:  # A list, as it is saved and compared on resume.
@@ -142,20 +145,25 @@ def _val_nll(model, x, y, device, chunk=256):
     return total / max(len(x), 1)
 
 
-def _load_data(dataset, learner):
-    """(inputs, labels, laps, frames dropped) of clean, finite frames."""
-    data = dataset.load([learner, "label", "lap", f"{learner}_fault_present"])
-    keep = data[f"{learner}_fault_present"] == 0
+def _load_data(dataset, learner, readings=1):
+    """(inputs, labels, laps, frames dropped) of the frames whose ``readings`` last readings
+    (dataset.stack_history, within an episode) are all clean and finite."""
+    data = dataset.load([learner, "label", "lap", "episode", f"{learner}_fault_present"])
+    bad = data[f"{learner}_fault_present"] != 0
     if learner == "gps":
-        keep &= np.isfinite(data["gps"]).all(1)
-    return (data[learner][keep], data["label"][keep].astype(np.float32), data["lap"][keep],
+        bad |= ~np.isfinite(data["gps"]).all(1)
+    new = np.r_[True, data["episode"][1:] != data["episode"][:-1]]
+    keep = ~stack_history(bad[:, None], new, readings).any(1)
+    inputs = stack_history(data[learner], new, readings)
+    return (inputs[keep], data["label"][keep].astype(np.float32), data["lap"][keep],
             int((~keep).sum()))
 
 
-def held_out_frames(dataset, learner, val_fraction):
+def held_out_frames(dataset, learner, val_fraction, readings=1):
     """(inputs, lap of each) of the clean validation frames ``train`` holds out, in time
-    order within each lap, and the inputs of its training frames."""
-    inputs, _, laps, _ = _load_data(dataset, learner)
+    order within each lap, and the inputs of its training frames (each input its
+    ``readings`` last readings)."""
+    inputs, _, laps, _ = _load_data(dataset, learner, readings)
     train, val, _, _ = split_by_lap(laps, val_fraction)
     return inputs[val], laps[val], inputs[train]
 
@@ -185,7 +193,8 @@ def train(dataset_dir, learner="gps", profile="cpu", out_dir="runs/learner", epo
     """Trains (or resumes training) one learner; returns the metrics dict also written to
     ``out_dir/metrics.json``. ``dataset_dir`` may also be an opened Dataset. ``options`` are
     the other TrainConfig fields (length_scale, n_mc, check_frames, gps_track_features,
-    min_p, input_min_p, lr_final_fraction, fixed_p, log_var_bounds, ensemble_members).
+    min_p, input_min_p, lr_final_fraction, fixed_p, log_var_bounds, ensemble_members,
+    readings).
 
     ``device`` ("cpu", "cuda", "cuda:1") runs the training steps there; the held-out
     metrics, calibration and density are computed on the CPU afterwards, and checkpoints
@@ -201,15 +210,17 @@ def train(dataset_dir, learner="gps", profile="cpu", out_dir="runs/learner", epo
     out.mkdir(parents=True, exist_ok=True)
     dataset = (open_dataset(dataset_dir) if isinstance(dataset_dir, (str, os.PathLike))
                else dataset_dir)
-    inputs, labels, laps, dropped = _load_data(dataset, learner)
+    inputs, labels, laps, dropped = _load_data(dataset, learner, cfg.readings)
     train_mask, val_mask, val_laps, rule = split_by_lap(laps, val_fraction)
     x_train, y_train = inputs[train_mask], labels[train_mask]
     x_val, y_val = inputs[val_mask], labels[val_mask]
     run_config = _run_config(dataset)
     track = run_config.get("track", {}) if cfg.gps_track_features else None
-    spec = model_spec(learner, profile, image_shape=list(inputs.shape[1:]), track=track,
+    image_shape = [*inputs.shape[1:-1], inputs.shape[-1] // cfg.readings]
+    spec = model_spec(learner, profile, image_shape=image_shape, track=track,
                       min_p=cfg.min_p, input_min_p=cfg.input_min_p, fixed_p=cfg.fixed_p,
-                      log_var_bounds=cfg.log_var_bounds, ensemble_members=cfg.ensemble_members)
+                      log_var_bounds=cfg.log_var_bounds, ensemble_members=cfg.ensemble_members,
+                      readings=cfg.readings)
 
     model, optimizer, history, train_seconds = _start_or_resume(out / CHECKPOINT, spec, cfg,
                                                                 x_train, device)

@@ -5,9 +5,9 @@ from pydrake.common.value import AbstractValue
 from pydrake.systems.framework import LeafSystem
 
 from ebnn_drake.config import DEFAULT_INFERENCE, TICK_S
-from ebnn_drake.dynamics import NUM_CONTROLS, NUM_STATES
+from ebnn_drake.dynamics import NUM_CONTROLS
 from ebnn_drake.learning.inference import DEFAULT_N_MC, mc_predictor
-from ebnn_drake.learning.models import IMAGE_SHAPE, GpsNet
+from ebnn_drake.learning.models import GpsNet
 
 OUTPUTS = ("control", "variance", "epistemic", "aleatoric")
 DENSITY_OUTPUTS = ("density", "out_of_distribution")
@@ -30,7 +30,8 @@ class BnnPolicy(LeafSystem):
         - out_of_distribution (with a density)
 
     ``observation`` is the GPS 7-vector (GpsNet) or the camera's (64, 128, 3) uint8 image
-    (CameraNet). Each tick the observation is repeated ``n_mc`` times in one batch and passed
+    (CameraNet); for a learner with temporal context (``model.readings`` > 1) its sensor's
+    last readings stacked, as a ReadingHistory outputs them. Each tick the observation is repeated ``n_mc`` times in one batch and passed
     once through the network with fresh dropout masks per copy (ebnn_drake.learning.inference.
     mc_predictor, in ``runtime`` "onnx" (ONNX Runtime, its noise seeded by ``seed``) or
     "torch"): ``control`` is the mean control (paper eq. 4), ``variance`` = ``epistemic`` +
@@ -53,11 +54,10 @@ class BnnPolicy(LeafSystem):
         self._mc_predict = mc_predictor(model, self.n_mc, runtime, seed,
                                         features=density is not None)
         self.is_gps = isinstance(model, GpsNet)
+        self._shape = tuple(model.input_shape)
         if self.is_gps:
-            self._shape = (NUM_STATES,)
-            self._observation = self.DeclareVectorInputPort("observation", NUM_STATES)
+            self._observation = self.DeclareVectorInputPort("observation", self._shape[0])
         else:
-            self._shape = tuple(getattr(model, "image_shape", IMAGE_SHAPE))
             self._observation = self.DeclareAbstractInputPort(
                 "observation", AbstractValue.Make(np.zeros(self._shape, np.uint8)))
         self._held = {name: self.DeclareDiscreteState(NUM_CONTROLS) for name in OUTPUTS}

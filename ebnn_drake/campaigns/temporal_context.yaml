@@ -1,0 +1,41 @@
+# Temporal context (issue #9): learners that read their sensor's last two readings
+# (TrainConfig.readings: 2, docs/design.md §4) against the paper's one reading, all trained on
+# the same standing-start data (collect --random-start --start-offset 0.5 0.35: standing
+# starts anywhere on the lap, up to 0.5 m off the line and 0.35 rad turned).
+# Questions, settings fixed before measuring:
+#  1. does a camera net drive from rest at the start line (3 of 4 one-reading right nets so far
+#     left the track in lap 1; one frame does not show the speed, two do)?
+#  2. does the ensemble with context see a stale GPS fix or a frozen frame?
+#   ebnn-drake campaign --spec temporal_context --out runs/campaigns/temporal_context
+# The one-reading cameras are trained with 1 seed, the two-reading ones with 3 (seed 0 also
+# trains the GPS net; seeds 1-2 drive beside the shipped GPS net).
+name: temporal_context
+learner_sets:
+  - {name: shipped, models: shipped}
+  - name: context
+    seeds: [0]
+    train: {readings: 2}
+    dataset: {path: runs/datasets/expert100_offset, start_offset: [0.5, 0.35]}
+  - name: context_cameras
+    group: context
+    learners: [left, right]
+    models: shipped
+    seeds: [1, 2]
+    train: {readings: 2}
+    dataset: {path: runs/datasets/expert100_offset, start_offset: [0.5, 0.35]}
+  - name: single_cameras
+    learners: [left, right]
+    models: shipped
+    seeds: [0]
+    dataset: {path: runs/datasets/expert100_offset, start_offset: [0.5, 0.35]}
+drives:
+  # Experiment 1's start: each learner alone from rest at the start line, 2 clean laps.
+  - {name: from_rest, controllers: [gps, left, right], scenarios: [clean], laps: 2,
+     seeds: [0, 1, 2], replay: false}
+  # Stale readings, each sensor alone and all three (the stop and the restart after it).
+  - name: stale
+    learner_sets: [shipped, context]
+    scenarios: ["stretch:gps=freeze@1", "stretch:left=frozen@1", "stretch:right=frozen@1",
+                "stretch:gps=freeze,left=frozen,right=frozen@1"]
+    seeds: [0, 1, 2]
+  - {name: paper, learner_sets: [context], scenarios: [paper], seeds: [0]}
