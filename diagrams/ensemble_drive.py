@@ -47,14 +47,14 @@ def main():
 
     builder = DiagramBuilder()
     world = b.add_world(builder, config, args.scenario)   # plant, geometry, sensors, faults
-    policies, selector, _ = b.add_ensemble(  # a policy per sensor, the fail-safe thresholds
+    ensemble = b.add_ensemble(  # a policy per sensor, the selector, the fail-safe steering
         builder, world, models, selector_config,
         calibrated=b.calibrated_thresholds(models_dir, selector_config))
-    b.connect_controller(builder, world, selector.GetOutputPort("control"))
+    b.connect_controller(builder, world, ensemble.control)
     # 20 Hz logs of the selection and every policy; their image sink keeps the cameras rendering.
-    logs = b.add_logs(builder, world, {"control": selector.GetOutputPort("control"),
-                                       "selected": selector.GetOutputPort("selected"),
-                                       **b.policy_logs(policies)})
+    logs = b.add_logs(builder, world, {"control": ensemble.control,
+                                       "selected": ensemble.selector.GetOutputPort("selected"),
+                                       **b.policy_logs(ensemble.policies)})
     meshcat = StartMeshcat()
     visualizer = b.add_meshcat(builder, world, meshcat)
     diagram = builder.Build()

@@ -28,6 +28,7 @@ from ebnn_drake.learning.density import FeatureDensity
 from ebnn_drake.learning.inference import DEFAULT_N_MC, INFERENCE_THREADS, set_threads
 from ebnn_drake.systems.bnn_policy import OUTPUTS, BnnPolicy
 from ebnn_drake.systems.camera_sensor import CAMERA_SIDES, CameraSensor
+from ebnn_drake.systems.fail_safe_steering import FailSafeSteering
 from ebnn_drake.systems.fault_schedule import FaultSchedule
 from ebnn_drake.systems.frame_change_monitor import FrameChangeMonitor
 from ebnn_drake.systems.gps_innovation_monitor import GpsInnovationMonitor
@@ -196,13 +197,24 @@ def add_policy(builder, world, learner, model, n_mc=DEFAULT_N_MC, density=None):
     return policy
 
 
+@dataclass
+class Ensemble:
+    """The systems add_ensemble added, and the port whose control drives the car."""
+
+    policies: dict
+    selector: MinVarianceSelector
+    monitors: dict  # Empty without monitors.
+    control: object  # The selector's control, or FailSafeSteering's (stop_steering "track").
+
+
 def add_ensemble(builder, world, models, selector_config=None, n_mc=DEFAULT_N_MC,
                  calibrated=None, densities=None):
     """One BnnPolicy per learner in `models` (dict learner -> model, with its FeatureDensity
     from `densities` where given) feeding a MinVarianceSelector (with the learners'
-    `calibrated` fail-safe thresholds, dict learner -> variance) and, if the selector config
-    enables them, a monitor per sensor; returns (policies dict, selector, monitors dict: empty
-    without them). With the config's density gate every learner needs a density."""
+    `calibrated` fail-safe thresholds, dict learner -> variance), if the selector config
+    enables them a monitor per sensor, and with ``stop_steering`` "track" (and a GPS learner)
+    a FailSafeSteering after the selector; returns the Ensemble. With the config's density
+    gate every learner needs a density."""
     config = selector_config or SelectorConfig()
     densities = densities or {}
     if config.density_gate and set(models) - set(densities):
@@ -229,7 +241,16 @@ def add_ensemble(builder, world, models, selector_config=None, n_mc=DEFAULT_N_MC
             flags = [adder.get_output_port()]
         if flags:
             builder.Connect(flags[0], selector.GetInputPort(f"{learner}_suspect"))
-    return policies, selector, monitors
+    control = selector.GetOutputPort("control")
+    if config.stop_steering == "track" and "gps" in policies:
+        steering = builder.AddNamedSystem("fail_safe_steering", FailSafeSteering(
+            world.track, world.config.vehicle))
+        for name in ("control", "selected"):
+            builder.Connect(selector.GetOutputPort(name), steering.GetInputPort(name))
+        builder.Connect(selector.GetOutputPort("gps_trusted"), steering.GetInputPort("gps_trusted"))
+        builder.Connect(observation_port(world, "gps"), steering.GetInputPort("gps"))
+        control = steering.GetOutputPort("control")
+    return Ensemble(policies, selector, monitors, control)
 
 
 def add_monitors(builder, world, learners, monitor_config):
@@ -287,12 +308,13 @@ def add_controller(builder, world, controller, models_dir=None, selector_config=
         densities = load_densities(models_dir, learners)
         if controller == "ensemble":
             selector_config = selector_config or SelectorConfig()
-            policies, system, monitors = add_ensemble(
+            ensemble = add_ensemble(
                 builder, world, models, selector_config, n_mc,
                 calibrated_thresholds(models_dir, selector_config), densities)
-            logged = {"control": system.GetOutputPort("control"),
-                      "selected": system.GetOutputPort("selected"),
-                      **{f"{n}_suspect": m.GetOutputPort("suspect") for n, m in monitors.items()}}
+            policies, system = ensemble.policies, ensemble.selector
+            logged = {"control": ensemble.control, "selected": system.GetOutputPort("selected"),
+                      **{f"{n}_suspect": m.GetOutputPort("suspect")
+                         for n, m in ensemble.monitors.items()}}
         else:
             system = add_policy(builder, world, controller, models[controller], n_mc,
                                 densities.get(controller))

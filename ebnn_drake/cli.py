@@ -19,6 +19,7 @@ def _drive(args):
     config = load_config(args.config, **({"inference": args.inference} if args.inference else {}))
     try:
         selector = SelectorConfig(strategy=args.selector, fail_safe=args.fail_safe,
+                                  stop_steering=args.stop_steering,
                                   density_gate=args.density_gate == "on",
                                   monitors=MonitorConfig(enabled=args.monitors == "on")
                                   ).validate()
@@ -70,7 +71,7 @@ def _train(args):
             options["epochs"] = args.epochs
         out = Path(args.out) / learner if args.learner == "all" else Path(args.out)
         metrics = train(args.data, learner, args.profile, out, seed=args.seed,
-                        device=args.device, **options)
+                        device=args.device, readings=args.readings, **options)
         ratio = metrics["variance_ratio"]["ratio"]
         print(json.dumps({"learner": learner, "val_rmse": metrics["val_rmse"],
                           "variance_ratio": ratio, "epochs": metrics["epochs"],
@@ -183,6 +184,10 @@ def make_parser():
     drive.add_argument("--fail-safe", default="calibrated",
                        help="ensemble stop when no learner is below its threshold: calibrated "
                             "(the learners' calibration.json) or off")
+    drive.add_argument("--stop-steering", choices=("track", "hold"), default="track",
+                       help="how the ensemble's fail-safe stop steers: along the track from "
+                            "the state dead-reckoned from the last trusted GPS fix, or "
+                            "holding the last command")
     drive.add_argument("--density-gate", choices=("on", "off"), default="off",
                        help="ensemble passes over a learner whose observation is out of its "
                             "training distribution (its density.npz, see README)")
@@ -230,6 +235,9 @@ def make_parser():
     train.add_argument("--epochs", type=_positive_int,
                        help="default per learner: gps 150, left 15, right 15")
     train.add_argument("--seed", type=int, default=0)
+    train.add_argument("--readings", type=_positive_int, default=1,
+                       help="temporal context: how many of its sensor's last readings a "
+                            "learner reads at once (1, the paper's: this tick's only)")
     train.add_argument("--device", default="cpu",
                        help="where the training steps run: cpu (default), cuda, cuda:N")
     train.set_defaults(run=_train)

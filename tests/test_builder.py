@@ -38,10 +38,11 @@ def test_world_sensors_read_the_plant_and_their_own_fault(world_builder):
 def test_each_policy_reads_its_own_sensor_and_feeds_its_own_selector_inputs(
         world_builder, tiny_models):
     builder, world = world_builder
-    policies, selector, _ = b.add_ensemble(
+    ensemble = b.add_ensemble(
         builder, world, load_models(tiny_models, LEARNERS),
         calibrated=b.calibrated_thresholds(tiny_models, SelectorConfig()))
     diagram = builder.Build()
+    policies, selector = ensemble.policies, ensemble.selector
     assert producer_of(diagram, policies["gps"], "observation") == source("gps", "gps")
     for side in ("left", "right"):
         assert producer_of(diagram, policies[side], "observation") == source(f"{side}_camera", "image")
@@ -49,6 +50,13 @@ def test_each_policy_reads_its_own_sensor_and_feeds_its_own_selector_inputs(
         for port in ("control", "variance"):
             assert producer_of(diagram, selector, f"{learner}_{port}") == source(
                 f"{learner}_policy", port)
+    steering = diagram.GetSubsystemByName("fail_safe_steering")  # The stop's steering.
+    for port, producer in (("control", source("selector", "control")),
+                           ("selected", source("selector", "selected")),
+                           ("gps_trusted", source("selector", "gps_trusted")),
+                           ("gps", source("gps", "gps"))):
+        assert producer_of(diagram, steering, port) == producer
+    assert ensemble.control == steering.GetOutputPort("control")
 
 
 @pytest.mark.parametrize("monitors", [False, True])
@@ -56,10 +64,10 @@ def test_the_density_gate_flags_a_learner_alone_or_with_its_monitor(
         world_builder, tiny_models, monitors):
     builder, world = world_builder
     config = SelectorConfig(density_gate=True, monitors=MonitorConfig(enabled=monitors))
-    _, selector, _ = b.add_ensemble(
+    selector = b.add_ensemble(
         builder, world, load_models(tiny_models, LEARNERS), config,
         calibrated=b.calibrated_thresholds(tiny_models, config),
-        densities=b.load_densities(tiny_models, LEARNERS))
+        densities=b.load_densities(tiny_models, LEARNERS)).selector
     diagram = builder.Build()
     for learner in LEARNERS:
         flag = producer_of(diagram, selector, f"{learner}_suspect")
@@ -86,7 +94,7 @@ def test_the_density_gate_without_densities_is_a_config_error(world_builder, tin
     ("left", source("left_policy", "control"),
      {"control", "left_control", "left_variance", "left_epistemic", "left_aleatoric",
       "left_density"}),
-    ("ensemble", source("selector", "control"),
+    ("ensemble", source("fail_safe_steering", "control"),
      {"control", "selected"} | {f"{n}_{o}" for n in LEARNERS for o in
                                 ("control", "variance", "epistemic", "aleatoric", "density")}),
 ])

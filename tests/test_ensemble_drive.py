@@ -111,12 +111,12 @@ def test_the_density_gate_without_a_density_is_a_one_line_exit_2(tiny_models, tm
     assert "ebnn-drake calibrate" in err and not (tmp_path / "o").exists()
 
 
-def test_fail_safe_brakes_to_a_stop_on_the_arc_of_a_turn(tmp_path):
+def stop_in_a_turn(tmp_path, stop_steering):
     """The shipped learners from the middle of a turn at speed; GPS is the only learner below
-    its (here made-up) threshold until its fix drops out at 0.5 s: the car stops holding the
-    GPS net's last steering, on the track. (The car starts without the turn's yaw rate and
-    drifts outward at first: with the dropout at 1 s it was ~1 m out at the onset and one drive
-    seed in three left the track in either runtime, the start's doing, not the stop's.)"""
+    its (here made-up) threshold until its fix drops out at 0.5 s. (The car starts without
+    the turn's yaw rate and drifts outward at first: with the dropout at 1 s it was ~1 m out
+    at the onset, and holding the steering one drive seed in three left the track.) Returns
+    (config, summary, log)."""
     config = load_config()
     config.start_progress_m = config.track.straight_length_m + 3.0  # Into the first turn.
     config.initial_speed_mps = config.target_speed_mps
@@ -128,18 +128,33 @@ def test_fail_safe_brakes_to_a_stop_on_the_arc_of_a_turn(tmp_path):
         write_json(models / learner / CALIBRATION, {"fail_safe_variance": {"steer": threshold}})
     scenario = Scenario("gps_lost", 1, [FaultWindow("gps", "dropout", 0.5, 1e3, "seconds")])
     summary = drive(config, "ensemble", 1, scenario, tmp_path / "out", models_dir=models,
-                    progress=False, replay=False, max_time_s=6.0)
+                    progress=False, replay=False, max_time_s=6.0,
+                    selector_config=SelectorConfig(stop_steering=stop_steering))
     assert not summary["crashed"] and summary["stopped_safely"]
     assert summary["fail_safe_engaged_s"] == pytest.approx(0.5)
     assert summary["stopped_at_s"] < 0.5 + 3.0
-    log = np.load(tmp_path / "out" / "log.npz")
+    return config, summary, np.load(tmp_path / "out" / "log.npz")
+
+
+def test_fail_safe_holding_the_steering_stops_on_the_arc_of_a_turn(tmp_path):
+    config, summary, log = stop_in_a_turn(tmp_path, "hold")
     stopped = log["time"] > summary["stopped_at_s"]
     assert np.abs(log["frenet"][stopped, 1]).max() < config.track.width_m / 2
-    assert np.all(log["selected"][:-1, 0][log["time"][:-1] >= 1.0] == -1)
+    assert np.all(log["selected"][:-1, 0][log["time"][:-1] >= 0.5] == -1)
     steer = log["control"][:-1, 0]
-    engaged = np.flatnonzero(log["time"][:-1] >= 1.0)
+    engaged = np.flatnonzero(log["time"][:-1] >= 0.5)
     assert abs(steer[engaged[0] - 1]) > 0.1  # Steering into the turn...
     np.testing.assert_array_equal(steer[engaged], steer[engaged[0] - 1])  # ...held.
+
+
+def test_fail_safe_steering_along_the_track_stops_nearer_the_line(tmp_path):
+    """By default the stop steers from the state dead-reckoned from the last fix: holding the
+    steering this drive's car got 1.10 m off the line (0.36 m at the onset), steering 0.75 m."""
+    config, summary, log = stop_in_a_turn(tmp_path, "track")
+    after = log["time"] >= 0.5
+    assert np.abs(log["frenet"][after, 1]).max() < 0.9
+    steer = log["control"][:-1, 0][after[:-1]]
+    assert np.ptp(steer) > 0.1  # Steered, not held.
 
 
 def test_sensor_monitors_pass_over_a_stale_gps_fix(tmp_path):

@@ -176,7 +176,8 @@ def test_cosine_learning_rate_runs_from_lr_to_the_final_fraction():
     assert rates[5] == pytest.approx(0.55e-3) and all(np.diff(rates) < 0)
 
 
-ABLATIONS = {"fixed_p": 0.2, "log_var_bounds": [-5.0, 1.0], "ensemble_members": 2}
+ABLATIONS = {"fixed_p": 0.2, "log_var_bounds": [-5.0, 1.0], "ensemble_members": 2,
+             "readings": 2}
 
 
 @pytest.mark.parametrize("option", sorted(ABLATIONS))
@@ -195,7 +196,8 @@ def test_ablation_options_train_into_the_spec(dataset_dir, tmp_path, option):
 
 @pytest.mark.parametrize("learner, options", [
     ("gps", {"fixed_p": 0.2}), ("gps", {"log_var_bounds": [1.0, 3.0]}),
-    ("gps", {"ensemble_members": 3}), ("left", {"ensemble_members": 2, "fixed_p": 0})])
+    ("gps", {"ensemble_members": 3}), ("left", {"ensemble_members": 2, "fixed_p": 0}),
+    ("gps", {"readings": 2}), ("right", {"readings": 2})])
 def test_checkpoint_round_trip_of_each_ablation_predicts_the_same(tmp_path, learner, options):
     torch.manual_seed(0)
     spec = model_spec(learner, "tiny", **options)
@@ -203,8 +205,8 @@ def test_checkpoint_round_trip_of_each_ablation_predicts_the_same(tmp_path, lear
     save_checkpoint(tmp_path / "model.pt", model, spec, learner, epoch=1)
     loaded = load_policy(tmp_path / "model.pt")
     rng = np.random.default_rng(0)
-    x = (rng.normal(size=(3, 7)).astype(np.float32) if learner == "gps"
-         else rng.integers(0, 256, (2, 64, 128, 3), dtype=np.uint8))
+    x = (rng.normal(size=(3, *model.input_shape)).astype(np.float32) if learner == "gps"
+         else rng.integers(0, 256, (2, *model.input_shape), dtype=np.uint8))
     predictions = []
     for m in (model, loaded):
         torch.manual_seed(5)

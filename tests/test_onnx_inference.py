@@ -22,6 +22,8 @@ SPECS = {
     "gps_bounded": ("gps", {"log_var_bounds": [-8.0, 2.0]}),
     "gps_ensemble": ("gps", {"ensemble_members": 2}),
     "camera_ensemble": ("left", {"ensemble_members": 2}),
+    "gps_readings": ("gps", {"track": TRACK, "readings": 2}),
+    "camera_readings": ("left", {"readings": 3}),
 }
 
 
@@ -32,7 +34,10 @@ def model_for(name):
 
 
 def observation(model_name):
-    return GPS if SPECS[model_name][0] == "gps" else IMAGE
+    """One reading, or for temporal context that many different ones stacked."""
+    learner, options = SPECS[model_name]
+    x = GPS if learner == "gps" else IMAGE
+    return np.concatenate([np.roll(x, j, 0) for j in range(options.get("readings", 1))], -1)
 
 
 @pytest.mark.parametrize("name", SPECS)
@@ -52,7 +57,7 @@ def test_same_noise_same_outputs(name):
         assert not np.allclose(other, mean)
 
 
-@pytest.mark.parametrize("name", ["gps", "camera", "camera_ensemble"])
+@pytest.mark.parametrize("name", ["gps", "camera", "camera_ensemble", "camera_readings"])
 def test_features_from_the_mc_run_are_the_densitys_first_layer(name):
     """The feature density's activations come out of the same ONNX run as the MC samples."""
     model, x = model_for(name), observation(name)

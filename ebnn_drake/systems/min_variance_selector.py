@@ -10,6 +10,7 @@ from ebnn_drake.dynamics import NUM_CONTROLS
 
 STRATEGIES = ("min_variance", "inverse_variance", "hysteresis")
 FAIL_SAFE_MODES = ("calibrated", "fixed", "off")
+STOP_STEERING = ("track", "hold")
 FAIL_SAFE = -1  # The `selected` value while the fail-safe stop is engaged.
 
 
@@ -38,6 +39,10 @@ class SelectorConfig:
     fail_safe: str = "calibrated"
     fail_safe_variance: float = float("inf")
     stop_throttle: float = -0.5
+    # How the fail-safe stop steers: "track", along the track from the state dead-reckoned
+    # from the last trusted GPS fix (FailSafeSteering, after the selector); "hold", the last
+    # steering command (the selector alone).
+    stop_steering: str = "track"
     # The sensor-stream monitors: a learner whose sensor they flag is passed over.
     monitors: MonitorConfig = field(default_factory=MonitorConfig)
     # The feature-density gate: a learner whose observation is out of its training
@@ -54,6 +59,9 @@ class SelectorConfig:
             raise ValueError(f"unknown selector {self.strategy!r}; choose from {STRATEGIES}")
         if self.rank_by not in ("steer", "throttle", "sum"):
             raise ValueError(f"rank_by must be steer, throttle or sum, got {self.rank_by!r}")
+        if self.stop_steering not in STOP_STEERING:
+            raise ValueError(f"stop_steering must be one of {STOP_STEERING}, got "
+                             f"{self.stop_steering!r}")
         if self.fail_safe not in FAIL_SAFE_MODES:
             raise ValueError(f"fail_safe must be one of {FAIL_SAFE_MODES}, got "
                              f"{self.fail_safe!r}")
@@ -87,6 +95,8 @@ class MinVarianceSelector(LeafSystem):
         output_ports:
         - control
         - selected
+        - <name>_trusted
+        - ...
 
     One (``<name>_control``, ``<name>_variance``) pair of 2-vectors per learner, in ``names`` order.
     ``selected`` is the index of the learner driving (for ``inverse_variance``, the one of
@@ -100,8 +110,11 @@ class MinVarianceSelector(LeafSystem):
     (the sum of its sensor monitor's flag and its out_of_distribution flag; above 0.5 =
     suspect): a suspect learner is passed over as if its variance were inf.
 
-    ``control`` and ``selected`` are direct feedthrough of the learners' held outputs (no
-    extra tick of latency). The discrete state, updated at 20 Hz, remembers the previous
+    ``<name>_trusted`` is 1.0 on the ticks where that learner could drive (finite, below its
+    threshold, not suspect), else 0.0 (FailSafeSteering trusts the GPS fix by it).
+
+    ``control``, ``selected`` and the flags are direct feedthrough of the learners' held
+    outputs (no extra tick of latency). The discrete state, updated at 20 Hz, remembers the previous
     tick's choice, for how long a challenger has been better (for ``hysteresis``) and the
     last steering command.
     """
@@ -122,12 +135,19 @@ class MinVarianceSelector(LeafSystem):
                                      lambda c, out: out.SetFromVector(self._decide(c)[0]))
         self.DeclareVectorOutputPort("selected", 1,
                                      lambda c, out: out.SetAtIndex(0, self._decide(c)[1]))
+        for i, name in enumerate(self.names):
+            self.DeclareVectorOutputPort(
+                f"{name}_trusted", 1,
+                lambda c, out, i=i: out.SetAtIndex(0, float(self._trusted(c)[i])))
 
     def _read(self, context):
         u = np.array([p.Eval(context) for p, _ in self._inputs])
         var = np.array([p.Eval(context) for _, p in self._inputs])
         suspect = np.array([p.Eval(context)[0] > 0.5 for p in self._suspects], dtype=bool)
         return u, np.where(suspect[:, None], np.inf, var) if suspect.size else var
+
+    def _trusted(self, context):
+        return trusted(*self._read(context), self.config, self.fail_safe_thresholds)
 
     def _decide(self, context):
         """(control, selected, new memory) for the learners' current outputs."""
@@ -149,15 +169,26 @@ def ranking(variance, rank_by):
             "sum": variance.sum(axis=-1)}[rank_by]
 
 
+def _valid_ranking(u, variance, rank_by):
+    """(the ranking variance, inf where a learner's output is not finite; that validity)."""
+    rank = ranking(variance, rank_by)
+    valid = np.isfinite(u).all(axis=1) & np.isfinite(variance).all(axis=1) & (rank >= 0)
+    return np.where(valid, rank, np.inf), valid
+
+
+def trusted(u, variance, config, thresholds):
+    """Which learners could drive: valid outputs and ranking variance within the threshold."""
+    rank, _ = _valid_ranking(u, variance, config.rank_by)
+    return np.isfinite(rank) & (rank <= thresholds)
+
+
 def select(u, variance, memory, config, thresholds):
     """The selection rule on arrays u, variance (learners, 2) and the learners' fail-safe
     ``thresholds``; returns (control, selected, new memory). See MinVarianceSelector."""
     c = config
-    rank = ranking(variance, c.rank_by)
-    valid = np.isfinite(u).all(axis=1) & np.isfinite(variance).all(axis=1) & (rank >= 0)
-    rank = np.where(valid, rank, np.inf)
+    rank, valid = _valid_ranking(u, variance, c.rank_by)
     previous, steer = int(memory[0]), memory[3]
-    if not np.any(np.isfinite(rank) & (rank <= thresholds)):  # None valid and trusted.
+    if not np.any(trusted(u, variance, c, thresholds)):  # None valid and trusted.
         return np.array([steer, c.stop_throttle]), FAIL_SAFE, np.array([FAIL_SAFE, -1, 0, steer])
     best = int(np.argmin(rank))  # argmin takes the first of equal values: ties -> lower index.
     if c.strategy == "inverse_variance":
