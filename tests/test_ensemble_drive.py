@@ -150,7 +150,7 @@ def test_fail_safe_holding_the_steering_stops_on_the_arc_of_a_turn(tmp_path):
 def test_fail_safe_steering_along_the_track_stops_nearer_the_line(tmp_path):
     """By default the stop steers from the state dead-reckoned from the last fix: holding the
     steering this drive's car got 1.10 m off the line (0.36 m at the onset), steering 0.75 m."""
-    config, summary, log = stop_in_a_turn(tmp_path, "track")
+    _, _, log = stop_in_a_turn(tmp_path, "track")
     after = log["time"] >= 0.5
     assert np.abs(log["frenet"][after, 1]).max() < 0.9
     steer = log["control"][:-1, 0][after[:-1]]
