@@ -16,17 +16,40 @@ learner_sets:
     seeds: [0]
     train: {readings: 2}
     dataset: {path: runs/datasets/expert100_offset, start_offset: [0.5, 0.35]}
+  - name: single_cameras
+    learners: [left, right]
+    models: shipped
+    seeds: [0]
+    dataset: {path: runs/datasets/expert100_offset, start_offset: [0.5, 0.35]}
+  # More standing starts: 100 one-lap episodes (100 launches from rest, not 20), the same
+  # bounds; added after the first results (the two-reading right net still left the track
+  # in lap 1 from rest in 2 of 3 drives, its throttle from rest still the cruise value).
+  - name: launches
+    learners: [left, right]
+    models: shipped
+    seeds: [0]
+    dataset: {path: runs/datasets/expert100_launches, laps_per_shard: 1,
+              start_offset: [0.5, 0.35]}
+  # The one-reading GPS net on the standing-start data (the two-reading one left the track
+  # from rest in all 3 drives): which of the two changes did that?
+  - name: single_gps
+    learners: [gps]
+    models: shipped
+    seeds: [0]
+    dataset: {path: runs/datasets/expert100_offset, start_offset: [0.5, 0.35]}
+  - name: launches_context
+    learners: [right]
+    models: shipped
+    seeds: [0]
+    train: {readings: 2}
+    dataset: {path: runs/datasets/expert100_launches, laps_per_shard: 1,
+              start_offset: [0.5, 0.35]}
   - name: context_cameras
     group: context
     learners: [left, right]
     models: shipped
     seeds: [1, 2]
     train: {readings: 2}
-    dataset: {path: runs/datasets/expert100_offset, start_offset: [0.5, 0.35]}
-  - name: single_cameras
-    learners: [left, right]
-    models: shipped
-    seeds: [0]
     dataset: {path: runs/datasets/expert100_offset, start_offset: [0.5, 0.35]}
 drives:
   # Experiment 1's start: each learner alone from rest at the start line, 2 clean laps.
