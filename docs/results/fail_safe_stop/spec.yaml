@@ -18,4 +18,5 @@ drives:
                 docs/results/fail_safe_stop/stop_at_15_5s.yaml]
     selectors: [{stop_steering: track}, {stop_steering: hold}]
     seeds: [0, 1, 2]
+    laps: 2  # Lap 1 has the stop; lap 2 shows the restart.
     replay: false
