@@ -276,19 +276,21 @@ class CameraNet(nn.Module):
         he_init(self.classifier)
 
     def set_normalization(self, images):
-        """Sets the per-channel pixel mean/std (and the frame differences' std) from training
+        """Sets the per-channel pixel mean/std (and the frame differences' RMS) from training
         images (N, H, W, 3h) uint8."""
         c = self.pixel_mean.shape[1]
-        x = np.asarray(images[..., :c], dtype=np.float64).reshape(-1, c)
-        self.pixel_mean.copy_(torch.as_tensor(x.mean(0)).view_as(self.pixel_mean))
-        self.pixel_std.copy_(torch.as_tensor(np.maximum(x.std(0), 1.0)).view_as(self.pixel_std))
+        mean, mean_square = _channel_moments(images, lambda x: x[..., :c], c)
+        std = np.sqrt(np.maximum(mean_square - mean ** 2, 0.0))
+        self.pixel_mean.copy_(torch.as_tensor(mean).view_as(self.pixel_mean))
+        self.pixel_std.copy_(torch.as_tensor(np.maximum(std, 1.0)).view_as(self.pixel_std))
         if self.readings > 1:
-            now = images[..., :c].astype(np.float32)
-            d = np.concatenate([(now - images[..., c * j:c * (j + 1)]).reshape(-1, c)
-                                for j in range(1, self.readings)])
-            std = np.sqrt((d.astype(np.float64) ** 2).mean(0))  # Differences have mean ~0.
-            self.difference_std.copy_(torch.as_tensor(np.maximum(std, 1.0)).view_as(
-                self.difference_std))
+            def differences(x):
+                now = x[..., :c].astype(np.int16)
+                return np.concatenate([now - x[..., c * j:c * (j + 1)]
+                                       for j in range(1, self.readings)])
+            _, mean_square = _channel_moments(images, differences, c)  # Differences: mean ~0.
+            self.difference_std.copy_(torch.as_tensor(np.maximum(np.sqrt(mean_square), 1.0))
+                                      .view_as(self.difference_std))
 
     def normalized(self, image):
         """(N, H, W, 3h) uint8 → (N, 3h, H, W) standardised float: the first layer's input.
@@ -306,6 +308,18 @@ class CameraNet(nn.Module):
         noise = None if noise is None else iter(noise)
         return self.heads(run_layers([*self.features, *self.classifier],
                                      self.normalized(image), noise), noise)
+
+
+def _channel_moments(images, part, channels, chunk=512):
+    """Per-channel mean and mean square of ``part(images chunk)`` (..., channels), over chunks
+    of ``chunk`` images: a float64 copy of 28 000 frames at once is 5.5 GB."""
+    total, squares, count = np.zeros(channels), np.zeros(channels), 0
+    for start in range(0, len(images), chunk):
+        x = part(np.asarray(images[start:start + chunk])).reshape(-1, channels).astype(np.float64)
+        total += x.sum(0)
+        squares += (x * x).sum(0)
+        count += len(x)
+    return total / count, squares / count
 
 
 def mc_forward(net, x, n_mc, noise):
