@@ -105,8 +105,12 @@ def drive_metrics(arrays, summary, selector):
     if all(w["unit"] == "laps" for w in summary.get("fault_windows", [])):
         # Table I's lap blocks mean something only where every fault window is lap-indexed.
         result["table_i"] = usage_table([reached])
+    engaged = selected < 0
     result.update(
-        fail_safe_ticks=int(np.count_nonzero(selected < 0)),
+        fail_safe_ticks=int(np.count_nonzero(engaged)),
+        # How far off the line the car got while the fail-safe stopped it (None: never).
+        fail_safe_max_abs_lateral_m=float(np.abs(arrays["frenet"][:n, 1][engaged]).max())
+        if engaged.any() else None,
         stopped_safely=bool(summary.get("stopped_safely", False)),
         # From the first tick with a fault scheduled to the car standing in the fail-safe.
         stop_after_onset_s=None if stopped_at is None or not faulted.size

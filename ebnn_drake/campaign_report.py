@@ -106,6 +106,9 @@ def _condition(out, condition, spec):
         stops = [d["stop_after_onset_s"] for d in drives if d.get("stopped_safely")]
         row["stopped_safely"] = len(stops)
         row["stop_after_onset_s_max"] = max(stops, default=None)
+        widest = [d.get("fail_safe_max_abs_lateral_m") for d in drives]
+        row["fail_safe_max_abs_lateral_m"] = max((w for w in widest if w is not None),
+                                                 default=None)
     if "table_i" in drives[0]:
         blocks = list(dict.fromkeys(b for d in drives for b in d["table_i"]))
         row["table_i"] = {b: {n: ci(weighted_mean([d["table_i"].get(b, {}).get(n, np.nan)
@@ -159,7 +162,9 @@ def _stops(condition):
     if "stopped_safely" not in condition:
         return "–"
     slowest = condition["stop_after_onset_s_max"]
-    return f"{condition['stopped_safely']}" + ("" if slowest is None else f" ({slowest:.2f})")
+    widest = condition.get("fail_safe_max_abs_lateral_m")
+    return (f"{condition['stopped_safely']}" + ("" if slowest is None else f" ({slowest:.2f})")
+            + ("" if widest is None else f", {widest:.2f} m"))
 
 
 def _ci(e, digits=2, scale=1.0):
@@ -195,7 +200,7 @@ def _write_markdown(out, campaign, conditions):
     add("\n## Drives\n")
     add("| grid | learner sets | controller | scenario | selector | drives | crashes | crash rate "
         "| laps completed | RMS lateral m | false switches / min | fail-safe % | stopped "
-        "(slowest, s after the first fault) |")
+        "(slowest, s after the first fault; widest, m off the line in the fail-safe) |")
     add("|---|---|---|---|---|---|---|---|---|---|---|---|---|")
     for c in conditions:
         if not c["drives"]:

@@ -244,7 +244,7 @@ def fake_log(selected, gps_code, gps_present):
               "gps_fault": np.array(gps_code, float)[:, None],
               "gps_fault_present": np.array(gps_present, float)[:, None],
               "left_fault": zeros, "left_fault_present": zeros,
-              "right_fault": zeros, "right_fault_present": zeros}
+              "right_fault": zeros, "right_fault_present": zeros, "frenet": np.zeros((n, 3))}
     for learner in ("gps", "left", "right"):
         for part in ("variance", "epistemic", "aleatoric"):
             arrays[f"{learner}_{part}"] = np.ones((n, 2))
@@ -270,6 +270,15 @@ def test_drive_metrics_latency_time_on_corrupted_and_false_switches():
     assert m["corrupted"] == {"gps": {"jump": {"faulted": 5, "driven": 3, "immaterial": 0}}}
     assert m["clean_ticks"] == 6 and m["clean_switches"] == 2  # 0->1, 1->0; not across the window.
     assert m["ticks"] == 12 and m["fail_safe_ticks"] == 0
+    assert m["fail_safe_max_abs_lateral_m"] is None
+
+
+def test_drive_metrics_say_how_far_off_the_line_the_fail_safe_stop_went():
+    selected = [0, 0, -1, -1, -1, 0, 0]
+    arrays = fake_log(selected, [0] * 7, [0] * 7)
+    arrays["frenet"][:, 1] = [0.9, 0.1, -0.2, -0.6, -0.4, 0.0, -2.0]  # The last row: never.
+    m = drive_metrics(arrays, fake_summary(), SelectorConfig())
+    assert m["fail_safe_ticks"] == 3 and m["fail_safe_max_abs_lateral_m"] == pytest.approx(0.6)
 
 
 def test_only_material_ticks_count_as_faulted():

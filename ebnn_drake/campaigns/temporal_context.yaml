@@ -7,8 +7,10 @@
 #     left the track in lap 1; one frame does not show the speed, two do)?
 #  2. does the ensemble with context see a stale GPS fix or a frozen frame?
 #   ebnn-drake campaign --spec temporal_context --out runs/campaigns/temporal_context
-# The one-reading cameras are trained with 1 seed, the two-reading ones with 3 (seed 0 also
-# trains the GPS net; seeds 1-2 drive beside the shipped GPS net).
+# One training seed per set (the two-reading set trains all three learners; the others train
+# the learners named and drive beside the shipped ones). Planned at first: two more seeds of
+# the two-reading cameras; dropped after the first results, for the launches sets below.
+# Results: docs/results/temporal_context/README.md.
 name: temporal_context
 learner_sets:
   - {name: shipped, models: shipped}
@@ -44,13 +46,6 @@ learner_sets:
     train: {readings: 2}
     dataset: {path: runs/datasets/expert100_launches, laps_per_shard: 1,
               start_offset: [0.5, 0.35]}
-  - name: context_cameras
-    group: context
-    learners: [left, right]
-    models: shipped
-    seeds: [1, 2]
-    train: {readings: 2}
-    dataset: {path: runs/datasets/expert100_offset, start_offset: [0.5, 0.35]}
 drives:
   # Experiment 1's start: each learner alone from rest at the start line, 2 clean laps.
   - {name: from_rest, controllers: [gps, left, right], scenarios: [clean], laps: 2,
