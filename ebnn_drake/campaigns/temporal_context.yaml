@@ -32,6 +32,15 @@ learner_sets:
     seeds: [0]
     dataset: {path: runs/datasets/expert100_launches, laps_per_shard: 1,
               start_offset: [0.5, 0.35]}
+  # Two more training seeds of the one-reading right net on 100 standing starts (the one that
+  # failed from rest), pooled with launches_s0 in the report: added last.
+  - name: launches_right
+    group: launches
+    learners: [right]
+    models: shipped
+    seeds: [1, 2]
+    dataset: {path: runs/datasets/expert100_launches, laps_per_shard: 1,
+              start_offset: [0.5, 0.35]}
   # The one-reading GPS net on the standing-start data (the two-reading one left the track
   # from rest in all 3 drives): which of the two changes did that?
   - name: single_gps
