@@ -22,6 +22,16 @@ def small():
     return Config(track=SMALL_TRACK)
 
 
+@pytest.fixture
+def world_builder(small):
+    """A DiagramBuilder with the world (builder.add_world) on the small oval in it."""
+    from pydrake.systems.framework import DiagramBuilder
+
+    from ebnn_drake.builder import add_world
+    builder = DiagramBuilder()
+    return builder, add_world(builder, small)
+
+
 def save_tiny_learner(path, learner, seed=0):
     """An untrained tiny-profile learner's checkpoint at ``path``, recorded for ``learner``,
     with a fail-safe calibration from its variance and a feature density, both from random

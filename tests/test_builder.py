@@ -1,7 +1,6 @@
 """The builder helpers wire each component to the right ports (read off the built diagram)."""
 
 import pytest
-from pydrake.systems.framework import DiagramBuilder
 
 from ebnn_drake import builder as b
 from ebnn_drake.config import LEARNERS, ConfigError, MonitorConfig
@@ -13,12 +12,6 @@ from ebnn_drake.systems.min_variance_selector import SelectorConfig
 def source(name, port):
     """What producer_of says of output `port` of the system `name`."""
     return f"{name!r} (output {port!r})"
-
-
-@pytest.fixture
-def world_builder(small):
-    builder = DiagramBuilder()
-    return builder, b.add_world(builder, small)
 
 
 def test_world_sensors_read_the_plant_and_their_own_fault(world_builder):

@@ -77,8 +77,8 @@ def test_training_stacks_within_an_episode_as_the_system_does_in_a_run():
     assert stack_history(readings, new, 1) is readings
 
 
-def test_the_builder_puts_a_history_in_front_of_a_learner_with_context(world_builder_small):
-    builder, world = world_builder_small
+def test_the_builder_puts_a_history_in_front_of_a_learner_with_context(world_builder):
+    builder, world = world_builder
     torch.manual_seed(0)
     models = {learner: build_model(model_spec(learner, "tiny", readings=2))
               for learner in ("gps", "left")}
@@ -94,9 +94,3 @@ def test_the_builder_puts_a_history_in_front_of_a_learner_with_context(world_bui
     simulator.AdvanceTo(3 * TICK_S)  # The policies run on the stacked readings.
     context = policies["left"].GetMyContextFromRoot(simulator.get_context())
     assert np.isfinite(policies["left"].GetOutputPort("variance").Eval(context)).all()
-
-
-@pytest.fixture
-def world_builder_small(small):
-    builder = DiagramBuilder()
-    return builder, b.add_world(builder, small)

@@ -66,8 +66,8 @@ def corrupt(learner, inputs, run_config, rng, readings=1):
     ``run_config`` is the dataset's run Config as a dict (track and GPS geometry)."""
     if learner == "gps":
         track = OvalTrack(TrackConfig(**run_config.get("track", {})))
-        return each_reading(lambda x: gps_jump(x, track, GpsConfig(**run_config.get("gps", {})),
-                                               rng), inputs, readings)
+        gps = GpsConfig(**run_config.get("gps", {}))
+        return each_reading(lambda x: gps_jump(x, track, gps, rng), inputs, readings)
     return each_reading(lambda x: gray_bars(x, CameraConfig(), rng), inputs, readings)
 
 

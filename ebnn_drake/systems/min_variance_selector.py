@@ -176,10 +176,13 @@ def _valid_ranking(u, variance, rank_by):
     return np.where(valid, rank, np.inf), valid
 
 
+def _within(rank, thresholds):
+    return np.isfinite(rank) & (rank <= thresholds)
+
+
 def trusted(u, variance, config, thresholds):
     """Which learners could drive: valid outputs and ranking variance within the threshold."""
-    rank, _ = _valid_ranking(u, variance, config.rank_by)
-    return np.isfinite(rank) & (rank <= thresholds)
+    return _within(_valid_ranking(u, variance, config.rank_by)[0], thresholds)
 
 
 def select(u, variance, memory, config, thresholds):
@@ -188,7 +191,7 @@ def select(u, variance, memory, config, thresholds):
     c = config
     rank, valid = _valid_ranking(u, variance, c.rank_by)
     previous, steer = int(memory[0]), memory[3]
-    if not np.any(trusted(u, variance, c, thresholds)):  # None valid and trusted.
+    if not np.any(_within(rank, thresholds)):  # None valid and trusted.
         return np.array([steer, c.stop_throttle]), FAIL_SAFE, np.array([FAIL_SAFE, -1, 0, steer])
     best = int(np.argmin(rank))  # argmin takes the first of equal values: ties -> lower index.
     if c.strategy == "inverse_variance":
