@@ -188,9 +188,8 @@ def add_policy(builder, world, learner, model, n_mc=DEFAULT_N_MC, density=None):
         f"{learner}_policy", BnnPolicy(model, n_mc, world.config.inference, seed, density))
     observation = observation_port(world, learner)
     if model.readings > 1:
-        shape = (*model.input_shape[:-1], model.input_shape[-1] // model.readings)
         history = builder.AddNamedSystem(f"{learner}_history", ReadingHistory(
-            shape, model.readings, np.float64 if learner == "gps" else np.uint8))
+            model.reading_shape, model.readings, np.float64 if learner == "gps" else np.uint8))
         builder.Connect(observation, history.GetInputPort("reading"))
         observation = history.GetOutputPort("history")
     builder.Connect(observation, policy.GetInputPort("observation"))

@@ -388,7 +388,6 @@ def run_campaign(spec, out, address=None, workers=None, progress=True, run=True)
     ``out/campaign.json``). Without ``address`` a local Ray with ``workers`` CPUs (default:
     all) is started and shut down at the end."""
     import ray
-    from tqdm import tqdm
 
     from ebnn_drake.campaign_report import write_campaign
 
@@ -400,28 +399,50 @@ def run_campaign(spec, out, address=None, workers=None, progress=True, run=True)
     started = time.perf_counter()
     errors = {}
     if pending:
-        # "local": a new Ray of our own, even where `ray start` left one running here.
-        ray.init(address=address or "local",
-                 num_cpus=None if address else (workers or os.cpu_count()),
-                 include_dashboard=False, log_to_driver=False, configure_logging=False,
-                 runtime_env={"env_vars": {"EBNN_DRAKE_THREADS": "1"}})
-        # Ctrl-C and SIGTERM (a scheduler, `kill`; a background job ignores Ctrl-C) only ask
-        # to stop: the loop raises KeyboardInterrupt at its next turn (within a second), so a
-        # signal that lands inside a Ray call is not lost. Ray is shut down, nothing is left.
-        _STOP.clear()
-        previous = {s: signal.signal(s, _request_stop) for s in (signal.SIGINT, signal.SIGTERM)}
         try:
-            errors = _run_on_ray(ray, pending, out, tqdm(total=len(the_plan.tasks),
-                                 initial=len(the_plan.tasks) - len(pending), unit="task",
-                                 desc=f"campaign {spec.name}", disable=not progress))
-        finally:
-            ray.shutdown()
-            for s, handler in previous.items():
-                signal.signal(s, handler)
+            errors = _run_pending(ray, spec, the_plan, pending, out, address, workers, progress)
+        except BaseException:  # Interrupted: its time still counts in the campaign's wall time.
+            _record_invocation(out, time.perf_counter() - started, interrupted=True)
+            raise
+    wall_s = _record_invocation(out, time.perf_counter() - started)
     for task in the_plan.tasks.values():
         if task.key not in errors:
             errors.update(_read_error(task, out))
-    return write_campaign(out, spec, the_plan, errors, time.perf_counter() - started)
+    return write_campaign(out, spec, the_plan, errors, wall_s)
+
+
+def _record_invocation(out, wall_s, interrupted=False):
+    """Appends this invocation to ``out/invocations.json`` (the report sums them); returns
+    ``wall_s``."""
+    entry = {"finished": time.strftime("%Y-%m-%d %H:%M:%S"), "wall_time_s": round(wall_s, 1)}
+    if interrupted:
+        entry["interrupted"] = True
+    write_json(out / "invocations.json", (read_json(out / "invocations.json") or []) + [entry])
+    return wall_s
+
+
+def _run_pending(ray, spec, the_plan, pending, out, address, workers, progress):
+    """Runs ``pending`` on a Ray started (or joined, with ``--address``) for this call."""
+    from tqdm import tqdm
+
+    # "local": a new Ray of our own, even where `ray start` left one running here.
+    ray.init(address=address or "local",
+             num_cpus=None if address else (workers or os.cpu_count()),
+             include_dashboard=False, log_to_driver=False, configure_logging=False,
+             runtime_env={"env_vars": {"EBNN_DRAKE_THREADS": "1"}})
+    # Ctrl-C and SIGTERM (a scheduler, `kill`; a background job ignores Ctrl-C) only ask
+    # to stop: the loop raises KeyboardInterrupt at its next turn (within a second), so a
+    # signal that lands inside a Ray call is not lost. Ray is shut down, nothing is left.
+    _STOP.clear()
+    previous = {s: signal.signal(s, _request_stop) for s in (signal.SIGINT, signal.SIGTERM)}
+    try:
+        return _run_on_ray(ray, pending, out, tqdm(total=len(the_plan.tasks),
+                           initial=len(the_plan.tasks) - len(pending), unit="task",
+                           desc=f"campaign {spec.name}", disable=not progress))
+    finally:
+        ray.shutdown()
+        for s, handler in previous.items():
+            signal.signal(s, handler)
 
 
 _STOP = []  # The signals received while a campaign runs.

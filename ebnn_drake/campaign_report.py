@@ -7,7 +7,6 @@ learner sets and the drives within them (campaign_metrics).
 
 import dataclasses
 import platform
-import time
 from pathlib import Path
 
 import numpy as np
@@ -38,9 +37,7 @@ SWITCHES_PER_MINUTE = 60.0 / TICK_S  # Switches per tick -> per minute.
 def write_campaign(out, spec, plan, errors, wall_s):
     """Writes campaign.json and campaign.md (and the figures) into ``out``; returns the dict."""
     out = Path(out)
-    history = (read_json(out / "invocations.json") or []) + [
-        {"finished": time.strftime("%Y-%m-%d %H:%M:%S"), "wall_time_s": round(wall_s, 1)}]
-    write_json(out / "invocations.json", history)
+    history = read_json(out / "invocations.json") or []  # campaign.run_campaign writes it.
     conditions = [_condition(out, c, spec) for c in plan.conditions]
     done = sum(1 for c in conditions for _ in c["done"])
     campaign = {

@@ -41,8 +41,9 @@ def reproduce(out_dir, study=None, config=None, models_dir=None, progress=True, 
     if models_dir is None:
         models_dir = out / "models"
         started = time.perf_counter()
-        collect(config, study.collect_laps, out / "data", recovery_std=study.recovery_std,
-                progress=progress, random_start=study.random_start)
+        collect(config, study.collect_laps, out / "data", study.laps_per_shard,
+                recovery_std=study.recovery_std, progress=progress,
+                random_start=study.random_start, start_offset=tuple(study.start_offset))
         timings.setdefault("collect_s", time.perf_counter() - started)
         for learner in LEARNERS:
             started = time.perf_counter()

@@ -92,11 +92,15 @@ def test_killed_campaign_resumes_without_rerunning_finished_tasks(tmp_path):
     finished = results_of(out)
     assert 1 <= len(finished) < 5, "the kill should land mid-way"
     assert ray_processes() <= before, "the interrupted campaign left Ray running"
+    interrupted = json.loads((out / "invocations.json").read_text())
+    assert [i.get("interrupted") for i in interrupted] == [True]
+    assert interrupted[0]["wall_time_s"] > 0
 
     campaign = run_campaign(load_spec(spec), out, workers=2, progress=False)
     assert ray_processes() <= before
     assert campaign["errors"] == []
     assert campaign["tasks"]["drives_done"] == 5
+    assert campaign["wall_time_s"]["all_runs"] > campaign["wall_time_s"]["this_run"]
     assert all(results_of(out)[p] == mtime for p, mtime in finished.items())
     metrics = out / "models" / "tiny_s0" / "gps" / "metrics.json"
     trained, done = metrics.stat().st_mtime_ns, results_of(out)

@@ -17,7 +17,8 @@ from ebnn_drake.weights import ship
 def tiny_study(**overrides):
     return StudyConfig(profile="tiny", collect_laps=2, recovery_std=0.1,
                        epochs={"gps": 1, "left": 1, "right": 1}, laps=1, corrupted_trials=1,
-                       ensemble_trials=1, **overrides)
+                       ensemble_trials=1, laps_per_shard=1, start_offset=[0.3, 0.2],
+                       **overrides)
 
 
 @pytest.fixture(scope="module")
@@ -29,7 +30,8 @@ def study_dir(tmp_path_factory, small):
 
 @pytest.mark.slow
 def test_study_writes_every_stage_and_the_report(study_dir):
-    assert (study_dir / "data" / "manifest.json").exists()
+    settings = json.loads((study_dir / "data" / "manifest.json").read_text())["settings"]
+    assert (settings["laps_per_shard"], settings["start_offset"]) == (1, [0.3, 0.2])
     for learner in ("gps", "left", "right"):
         assert (study_dir / "models" / learner / "metrics.json").exists()
     names = [r.name for r in planned_runs(tiny_study())]

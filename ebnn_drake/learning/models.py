@@ -193,6 +193,7 @@ class GpsNet(nn.Module):
         super().__init__()
         self.track = dict(track) if track else None
         self.readings = int(readings)
+        self.reading_shape = (NUM_STATES,)  # One reading; input_shape holds them all.
         self.input_shape = (NUM_STATES * self.readings,)
         n_features = (GPS_FEATURES + (TRACK_FEATURES if track else 0)
                       + NUM_STATES * (self.readings - 1))
@@ -252,6 +253,7 @@ class CameraNet(nn.Module):
         super().__init__()
         height, img_width, channels = image_shape
         self.readings = int(readings)
+        self.reading_shape = (height, img_width, channels)
         self.input_shape = (height, img_width, channels * self.readings)
         self.register_buffer("pixel_mean", torch.full((1, channels, 1, 1), 127.5))
         self.register_buffer("pixel_std", torch.full((1, channels, 1, 1), 64.0))
@@ -361,6 +363,7 @@ class DeepEnsemble(nn.Module):
         nn.Module.__init__(self)
         self.members = nn.ModuleList(members)
         self.readings, self.input_shape = members[0].readings, members[0].input_shape
+        self.reading_shape = members[0].reading_shape
 
     def set_normalization(self, inputs):
         for member in self.members:
