@@ -313,7 +313,8 @@ def add_controller(builder, world, controller, models_dir=None, selector_config=
             policies, system = ensemble.policies, ensemble.selector
             logged = {"control": ensemble.control, "selected": system.GetOutputPort("selected"),
                       **{f"{n}_suspect": m.GetOutputPort("suspect")
-                         for n, m in ensemble.monitors.items()}}
+                         for n, m in ensemble.monitors.items()},
+                      **{f"{n}_trusted": system.GetOutputPort(f"{n}_trusted") for n in models}}
         else:
             system = add_policy(builder, world, controller, models[controller], n_mc,
                                 densities.get(controller))

@@ -38,10 +38,13 @@ from ebnn_drake.study import usage_table
 from ebnn_drake.systems.min_variance_selector import ranking
 
 SCORES = ("variance", "epistemic", "aleatoric")
-# Scores logged only by some drives: the learner's feature density (learning/density.py) and
-# a sensor monitor's ``suspect`` flag.
-DENSITY, MONITOR = "density", "monitor"
-OPTIONAL_SCORES = (DENSITY, MONITOR)
+# Scores logged only by some drives: the learner's feature density (learning/density.py), a
+# sensor monitor's ``suspect`` flag, and the ensemble's ``selector`` score: the variance it
+# ranks by where it trusted the learner (``<learner>_trusted``), the largest value where it
+# passed the learner over (suspect to the density gate or a monitor, above its fail-safe
+# threshold, not finite). That last one is the detector the selector acts on.
+DENSITY, MONITOR, SELECTOR = "density", "monitor", "selector"
+OPTIONAL_SCORES = (DENSITY, MONITOR, SELECTOR)
 
 
 # The fault_deviation beyond which a fault materially changes a reading: GPS, 4 standard
@@ -64,8 +67,8 @@ def fault_codes(arrays, sensor, n):
 
 def detection_ticks(arrays, rank_by):
     """{learner: {"fault": (ticks,) fault_codes of its sensor, score: (ticks,)}} for the
-    SCORES and, where the drive logged them, DENSITY and MONITOR. A non-finite score (NaN
-    input) counts as the largest: the selector never picks it."""
+    SCORES and, where the drive logged them, DENSITY, MONITOR and SELECTOR. A non-finite score
+    (NaN input) counts as the largest: the selector never picks it."""
     n = len(arrays["time"]) - 1
     ticks = {}
     for learner in logged_learners(arrays):
@@ -78,6 +81,9 @@ def detection_ticks(arrays, rank_by):
                                            nan=np.finfo(float).max, posinf=np.finfo(float).max)
         if f"{learner}_suspect" in arrays:
             entry[MONITOR] = arrays[f"{learner}_suspect"][:n, 0]
+        if f"{learner}_trusted" in arrays:
+            entry[SELECTOR] = np.where(arrays[f"{learner}_trusted"][:n, 0] > 0.5,
+                                       entry["variance"], np.finfo(float).max)
         ticks[learner] = entry
     return ticks
 

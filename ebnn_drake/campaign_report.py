@@ -224,11 +224,13 @@ def _write_markdown(out, campaign, conditions):
         "learner's material faulted ticks on which it drove. AUROC density: of the learner's "
         "feature density (learning/density.py), where it was logged. AUROC monitor: of the "
         "sensor monitor's suspect flag, for drives with monitors (a separate component, not "
-        "the learner's own uncertainty).\n")
+        "the learner's own uncertainty). AUROC selector: of the score the ensemble's selector "
+        "acts on, the variance where it trusted the learner and the largest value where it "
+        "passed it over (density gate, monitor, fail-safe threshold).\n")
     add("| grid | learner sets | controller | learner | fault | AUROC variance | AUROC epistemic "
-        "| AUROC aleatoric | AUROC density | AUROC monitor | latency ticks (median) "
-        "| windows driving / all | time on corrupted % |")
-    add("|---|---|---|---|---|---|---|---|---|---|---|---|---|")
+        "| AUROC aleatoric | AUROC density | AUROC monitor | AUROC selector "
+        "| latency ticks (median) | windows driving / all | time on corrupted % |")
+    add("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|")
     for c in conditions:
         for d in c.get("detection", []):
             windows = (f"{d['windows_driving_at_onset']}/{d['windows']}" if "windows" in d

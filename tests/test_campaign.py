@@ -115,6 +115,7 @@ def test_killed_campaign_resumes_without_rerunning_finished_tasks(tmp_path):
     assert gps["fault"] == "jump" and gps["positive_ticks"] > 100
     # The shipped GPS net sees a fix metres off the track: a near-perfect detector.
     assert gps["auroc"]["variance"]["mean"] > 0.95
+    assert gps["auroc"]["selector"]["mean"] > 0.95  # The ensemble logs <learner>_trusted.
     assert gps["windows"] == 2
     # Table I's lap blocks need lap-indexed windows; these are in seconds.
     assert "table_i" not in faulted and "false_switches_per_min" in faulted
@@ -307,6 +308,16 @@ def test_only_material_ticks_count_as_faulted():
     auroc = pooled_auroc(labels, ticks["variance"][keep], np.zeros(keep.sum(), int))
     assert auroc(np.ones(1)) < 1.0  # Ticks 10, 11 (clean) outrank the fault: not perfect...
     assert roc_auc_score(labels, ticks["variance"][keep]) == pytest.approx(auroc(np.ones(1)))
+
+
+def test_the_selector_score_is_the_variance_where_trusted_and_the_largest_where_passed_over():
+    arrays = fake_log([0] * 6, [0] * 6, [0] * 6)
+    arrays["gps_variance"][:, 0] = [1.0, 2.0, 3.0, 4.0, 5.0, 6.0]
+    arrays["gps_trusted"] = np.array([1, 0, 1, 0, 1, 1], float)[:, None]
+    ticks = detection_ticks(arrays, "steer")["gps"]
+    big = np.finfo(float).max
+    assert ticks["selector"].tolist() == [1.0, big, 3.0, big, 5.0]
+    assert "selector" not in detection_ticks(fake_log([0] * 6, [0] * 6, [0] * 6), "steer")["gps"]
 
 
 def test_bootstrap_weights_resample_sets_then_drives():
