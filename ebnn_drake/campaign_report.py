@@ -29,6 +29,7 @@ from ebnn_drake.faults import FaultWindow, Scenario, fault_name
 from ebnn_drake.files import read_json, write_json
 from ebnn_drake.plots import plot_roc, plot_table_i, plot_trajectory_blocks
 from ebnn_drake.study import BLOCK_NAMES, PAPER_TABLE_I
+from ebnn_drake.survival_criteria import MIN_AUROC, survival_criteria
 from ebnn_drake.track import OvalTrack
 
 SWITCHES_PER_MINUTE = 60.0 / TICK_S  # Switches per tick -> per minute.
@@ -48,7 +49,8 @@ def write_campaign(out, spec, plan, errors, wall_s):
         "tasks": {"total": len(plan.tasks), "drives_done": done, "failed": len(errors)},
         "errors": list(errors.values()),
         "learner_sets": {name: _learner_metrics(learners) for name, learners in plan.sets.items()},
-        "conditions": [{k: v for k, v in c.items() if k != "done"} for c in conditions]}
+        "conditions": [{k: v for k, v in c.items() if k != "done"} for c in conditions],
+        "survival_criteria": survival_criteria(out, conditions)}
     write_json(out / "campaign.json", campaign)
     _write_markdown(out, campaign, conditions)
     return campaign
@@ -248,10 +250,42 @@ def _write_markdown(out, campaign, conditions):
                 (f"{c['group']}, {c['controller']}: {d['learner']} / {d['fault']}", d["roc"])
                 for c, d in rows])
             add(f"![ROC {grid}](roc_{grid}.png)\n")
+    if campaign["survival_criteria"]:
+        _survival(add, campaign["survival_criteria"])
     for c in conditions:
         if c.get("table_i"):
             _table_i(out, add, c, pct)
     (out / "campaign.md").write_text("\n".join(lines))
+
+
+def _survival(add, criteria):
+    verdict = lambda ok: "–" if ok is None else ("**yes**" if ok else "**no**")
+    add("## Survival criteria (issue #9; ebnn_drake/survival_criteria.py)\n")
+    add("Over the ensemble's finished drives.\n")
+    add("| criterion | drives | holds | value | broken by |")
+    add("|---|---|---|---|---|")
+    for r in criteria["drives"]:
+        broken = "; ".join(r["broken"][:6]) + (f"; … ({len(r['broken'])})"
+                                                if len(r["broken"]) > 6 else "")
+        add(f"| {r['criterion']} | {r['drives']} | {verdict(r['pass'])} | {r['value']} | "
+            f"{broken} |")
+    add(f"\nPer learner and fault type on its own sensor, the worst condition's estimate "
+        f"(every condition must have AUROC ≥ {MIN_AUROC} for the score the selector acts on, "
+        "median latency ≤ 2 ticks and ≤ 1% of the material ticks on the faulted learner; "
+        "the learner's own variance is checked against the same AUROC apart).\n")
+    add("| learner | fault | conditions | AUROC selector (worst; the variance where the drives "
+        "logged no selector score) | AUROC own variance (worst) "
+        "| latency ticks (worst median) | time on corrupted % (worst) | holds | own variance "
+        "holds |")
+    add("|---|---|---|---|---|---|---|---|---|")
+    worst = lambda r, name, digits: "–" if name not in r else (
+        f"{r[name][0]:.{digits}f} ({r[name][1]})")
+    for r in criteria["detection"]:
+        add(f"| {r['learner']} | {r['fault']} | {r['conditions']} | "
+            f"{worst(r, 'auroc_selector', 3)} | {worst(r, 'auroc_variance', 3)} | "
+            f"{worst(r, 'latency_ticks', 1)} | {worst(r, 'time_on_corrupted_pct', 1)} | "
+            f"{verdict(r['pass'])} | {verdict(r['variance_pass'])} |")
+    add("")
 
 
 def _table_i(out, add, c, pct):

@@ -123,8 +123,15 @@ def test_killed_campaign_resumes_without_rerunning_finished_tasks(tmp_path):
     alone = by_scenario[("alone", "short_faults")]
     assert "table_i" not in alone and alone["drives"] == 1
     report = (out / "campaign.md").read_text()
-    for text in ("## Fault detection", "## Table I", "tiny_s0", "roc_mix.png"):
+    for text in ("## Fault detection", "## Table I", "tiny_s0", "roc_mix.png",
+                 "## Survival criteria"):
         assert text in report
+    survival = campaign["survival_criteria"]
+    crashes = sum(c.get("crashes", 0) for c in campaign["conditions"]
+                  if c["controller"] == "ensemble")
+    assert survival["drives"][0]["value"].startswith(f"{crashes} of ")
+    assert [(r["learner"], r["fault"], r["score"]) for r in survival["detection"]] == [
+        ("gps", "jump", "selector"), ("left", "bars", "selector")]
     for figure in ("roc_mix.png", "table_i_mix_shipped_ensemble_clean_min_variance.png",
                    "trajectory_mix_shipped_ensemble_clean_min_variance.png"):
         assert (out / figure).stat().st_size > 10_000

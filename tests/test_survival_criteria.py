@@ -1,0 +1,67 @@
+"""Issue #9's survival criteria on hand-made drive results: each criterion holds or breaks
+where it should."""
+
+from ebnn_drake.files import write_json
+from ebnn_drake.survival_criteria import survival_criteria
+
+
+def result(scenario, crashed=False, laps=3, stopped=None, fail_safe_ticks=0):
+    return {"scenario": scenario, "crashed": crashed, "laps_completed": laps, "laps_target": 3,
+            "ticks": 1000, "fail_safe_ticks": fail_safe_ticks,
+            "stopped_safely": stopped is not None, "stop_after_onset_s": stopped}
+
+
+def condition(tmp_path, name, results, detection=()):
+    keys = []
+    for i, r in enumerate(results):
+        key = f"drives/{name}/set/drive_s{i}"
+        (tmp_path / key).mkdir(parents=True)
+        write_json(tmp_path / key / "result.json", r)
+        keys.append(key)
+    return {"grid": name, "scenario": name, "selector": "min_variance",
+            "controller": "ensemble", "done": keys, "detection": list(detection)}
+
+
+def auroc(value):
+    return {"mean": value, "low": value, "high": value}
+
+
+def test_each_criterion_holds_or_breaks_on_the_drives_that_decide_it(tmp_path):
+    three = "stretch:gps=jump,left=bars,right=bars"
+    conditions = [
+        condition(tmp_path, "clean", [result("clean"), result("clean", fail_safe_ticks=3)]),
+        condition(tmp_path, "one", [result("stretch:gps=jump@1", fail_safe_ticks=10)],
+                  [{"learner": "gps", "fault": "jump", "auroc": {
+                      "variance": auroc(0.95), "selector": auroc(0.999)},
+                    "latency_ticks": auroc(1.0), "time_on_corrupted_pct": auroc(0.5)}]),
+        condition(tmp_path, "pair", [result("stretch:left=bars,right=bars@1", crashed=True,
+                                            laps=1)],
+                  [{"learner": "left", "fault": "bars", "auroc": {"variance": auroc(0.999)},
+                    "latency_ticks": auroc(5.0), "time_on_corrupted_pct": auroc(0.0)}]),
+        condition(tmp_path, "all", [result(f"{three}@1", stopped=1.5),
+                                    result(f"{three}@1", stopped=3.5)]),
+        condition(tmp_path, "some", [result(f"{three}@0.7", stopped=2.0),
+                                     result(f"{three}@0.7"), result(f"{three}@0.7", laps=2)]),
+    ]
+    criteria = survival_criteria(tmp_path, conditions)
+    rows = {r["criterion"].split(":")[0]: r for r in criteria["drives"]}
+    assert not rows["no drive leaves the track"]["pass"]
+    assert rows["no drive leaves the track"]["value"] == "1 of 9 crashed"
+    stop = rows["all three faulted at p = 1"]
+    assert (stop["drives"], stop["pass"]) == (2, False) and "3.50 s" in stop["broken"][0]
+    some = rows["all three faulted at p < 1"]
+    assert (some["drives"], len(some["broken"])) == (3, 1)  # Neither stopped nor 3 laps.
+    clean = rows["no clean drive engages the fail-safe"]
+    assert (clean["drives"], clean["pass"]) == (2, False)
+    left = rows["a clean sensor left"]
+    assert left["drives"] == 2 and len(left["broken"]) == 1  # The crash; 1% fail-safe is fine.
+    gps, cam = criteria["detection"]
+    assert (gps["learner"], gps["score"], gps["pass"], gps["variance_pass"]) == (
+        "gps", "selector", True, False)
+    assert (cam["learner"], cam["score"], cam["pass"], cam["variance_pass"]) == (
+        "left", "variance", False, True)  # Its latency breaks it.
+    assert cam["latency_ticks"] == (5.0, "pair: pair (min_variance)")
+
+
+def test_no_criteria_without_faulted_ensemble_drives(tmp_path):
+    assert survival_criteria(tmp_path, [condition(tmp_path, "clean", [result("clean")])]) is None
