@@ -34,6 +34,7 @@ from ebnn_drake.faults import ScenarioError, load_scenario
 from ebnn_drake.files import read_json, write_json
 from ebnn_drake.learning.models import PROFILES
 from ebnn_drake.learning.train import LEARNER_DEFAULTS, TrainConfig
+from ebnn_drake.study import StudyConfig
 from ebnn_drake.systems.min_variance_selector import SelectorConfig
 
 SPECS_DIR = Path(__file__).parent / "campaigns"
@@ -48,18 +49,22 @@ TrainOverrides = dataclasses.make_dataclass(
      if f.name not in ("learner", "profile", "seed")])
 
 
+_RECIPE = StudyConfig()  # A dataset's defaults are what `ebnn-drake reproduce` collects.
+
+
 @dataclass
 class DatasetSpec:
     """Expert demonstrations (ebnn-drake collect), collected by the campaign into ``path``
-    (relative to the working directory) unless they are there already."""
+    (relative to the working directory) unless they are there already; by default the
+    study's recipe (study.StudyConfig)."""
 
-    path: str = "runs/datasets/expert100"
-    laps: int = 100
-    laps_per_shard: int = 5
-    recovery_std: float = 0.15
-    random_start: bool = True
+    path: str = "runs/datasets/expert100_launches"
+    laps: int = _RECIPE.collect_laps
+    laps_per_shard: int = _RECIPE.laps_per_shard
+    recovery_std: float = _RECIPE.recovery_std
+    random_start: bool = _RECIPE.random_start
     # Standing starts off the line: lateral (m) and heading (rad) bounds (collect.collect).
-    start_offset: list[float] = field(default_factory=lambda: [0.0, 0.0])
+    start_offset: list[float] = field(default_factory=lambda: list(_RECIPE.start_offset))
     config: Config = field(default_factory=Config)  # The world the expert drives in.
 
 

@@ -52,9 +52,11 @@ class StudyConfig:
     collect_laps: int = 100
     recovery_std: float = 0.15
     random_start: bool = True      # See collect.collect.
-    laps_per_shard: int = 5        # Laps per episode: each episode is one standing start.
-    # Standing starts off the line: lateral (m) and heading (rad) bounds (collect.collect).
-    start_offset: list[float] = field(default_factory=lambda: [0.0, 0.0])
+    # One lap per episode: 100 standing starts, off the line and turned within these bounds
+    # (lateral m, heading rad; collect.collect), so that the learners see launches from rest
+    # in every state (docs/design.md §8).
+    laps_per_shard: int = 1
+    start_offset: list[float] = field(default_factory=lambda: [0.5, 0.35])
     # Per learner; batch size and learning rate are learning.train.LEARNER_DEFAULTS'.
     epochs: dict[str, int] = field(default_factory=lambda: {
         n: d["epochs"] for n, d in LEARNER_DEFAULTS.items()})

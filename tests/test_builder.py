@@ -89,7 +89,8 @@ def test_the_density_gate_without_densities_is_a_config_error(world_builder, tin
       "left_density"}),
     ("ensemble", source("fail_safe_steering", "control"),
      {"control", "selected"} | {f"{n}_{o}" for n in LEARNERS for o in
-                                ("control", "variance", "epistemic", "aleatoric", "density")}),
+                                ("control", "variance", "epistemic", "aleatoric", "density",
+                                 "trusted")}),
 ])
 def test_add_controller_drives_the_plant_and_names_what_to_log(
         world_builder, tiny_models, controller, driver, logged):

@@ -232,7 +232,7 @@ def test_the_shipped_specs_plan(tmp_path, monkeypatch):
         "baseline_s0", "baseline_s1", "baseline_s2"]
     assert ablations.sets["baseline_s2"]["gps"].parent.name == "cpu_s2"
     trains = [t for t in ablations.tasks.values() if t.kind == "train"]
-    assert len(trains) == 6 * 3 + 4 * 2 + 3
+    assert len(trains) == 6 * 3 + 4 * 2 + 3 + 3  # ... and the five-lap-episode data.
     # Every fault type on every sensor, p = 1 and 0.7, with and without the monitors, and
     # the mild severities; and the two runtimes side by side.
     matrix = plan(load_spec("fault_matrix"), "out")

@@ -15,7 +15,7 @@ LAYERS = [
     {"simulation", "results", "plots"},
     {"run"},
     {"collect", "study", "study_report", "reproduce", "bench", "campaign", "campaign_metrics",
-     "campaign_report"},
+     "campaign_report", "survival_criteria"},
     {"cli"},
 ]
 PACKAGE = Path(ebnn_drake.__file__).parent

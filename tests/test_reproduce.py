@@ -90,6 +90,10 @@ def test_ship_keeps_weights_and_provenance_only(study_dir, tmp_path):
     state = load_checkpoint(tmp_path / "gps" / "checkpoint.pt")
     assert "optimizer" not in state and state["epoch"] == 1 and state["sensor"] == "gps"
     load_policy(tmp_path / "left" / "checkpoint.pt")
+    for learner in ("gps", "left", "right"):  # What the fail-safe and the density gate need.
+        for name in ("calibration.json", "density.npz"):
+            assert ((tmp_path / learner / name).read_bytes()
+                    == (study_dir / "models" / learner / name).read_bytes())
     provenance = json.loads((tmp_path / "provenance.json").read_text())
     assert len(provenance["dataset_manifest_sha256"]) == 64
     assert provenance["learners"]["gps"]["seed"] == 0

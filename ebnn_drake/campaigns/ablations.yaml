@@ -1,7 +1,8 @@
 # The departures from the paper that the shipped learners use, each switched off in turn.
 #   ebnn-drake campaign --spec ablations --out runs/campaigns/ablations
-# The baseline is the paper campaign's three training seeds, shipped (cpu = seed 0; cpu_s1 and
-# cpu_s2 trained by `ebnn-drake campaign --spec paper`, see their provenance.json). A GPS variant is trained with 3
+# The baseline is the three shipped training seeds (cpu = seed 0, from `ebnn-drake
+# reproduce`; cpu_s1 and cpu_s2, see their provenance.json), all trained on the study's data
+# (100 standing starts; a learner set's default dataset). A GPS variant is trained with 3
 # seeds and drives beside the shipped cameras; a camera variant (both cameras) with 1 seed
 # beside the shipped GPS net. Settings fixed before measuring: nothing here is tuned.
 name: ablations
@@ -39,21 +40,24 @@ learner_sets:
   # All three learners without the DART-style recovery data (the expert's own line only).
   - name: no_recovery_data
     seeds: [0]
-    dataset: {path: runs/datasets/expert100_no_recovery, laps: 100, recovery_std: 0.0,
-              random_start: true}
+    dataset: {path: runs/datasets/expert100_launches_no_recovery, recovery_std: 0.0}
+  # The data before the standing starts: 20 five-lap episodes from rest on the line.
+  - name: five_lap_episodes
+    seeds: [0]
+    dataset: {path: runs/datasets/expert100, laps_per_shard: 5, start_offset: [0.0, 0.0]}
 drives:
   # One drive seed per trained set: the spread that matters here is over training seeds.
   - {name: paper, controllers: [ensemble], scenarios: [paper], seeds: [0]}
   - name: gps_after_4
     learner_sets: [baseline, gps_raw_state, gps_learned_p, gps_fixed_p005, gps_fixed_p01,
-                   gps_bounded_log_var, gps_deep_ensemble, no_recovery_data]
+                   gps_bounded_log_var, gps_deep_ensemble, no_recovery_data, five_lap_episodes]
     controllers: [gps]
     scenarios: [gps_after_4]
     laps: 6
     seeds: [0, 1, 2]
   - name: camera_after_4
     learner_sets: [baseline, cam_learned_p, cam_fixed_p005, cam_fixed_p01, cam_bounded_log_var,
-                   no_recovery_data]
+                   no_recovery_data, five_lap_episodes]
     controllers: [left, right]
     scenarios: ["{controller}_after_4"]
     laps: 6

@@ -6,7 +6,7 @@
 #   ebnn-drake campaign --spec onnx_check --out runs/campaigns/onnx_check
 name: onnx_check
 learner_sets:
-  - {name: s0, group: shipped, models: shipped}
+  - {name: s0, group: shipped, models: shipped/cpu_expert100}
 drives:
   - {name: paper_torch, scenarios: [paper], seeds: [0, 1, 2, 3, 4, 5, 6, 7, 8, 9],
      config: {inference: torch}}

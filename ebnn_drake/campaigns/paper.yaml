@@ -7,12 +7,11 @@ learner_sets:
   # Training seed 0: the shipped learners (ebnn_drake/weights/cpu/provenance.json), trained
   # with the same settings on the dataset below (its manifest SHA-256 is in provenance.json).
   - {name: shipped, group: paper, models: shipped}
-  # Seeds 1 and 2, trained here: 100 expert laps, half with DART-style recovery noise,
-  # episodes starting at random places on the lap (what `ebnn-drake reproduce` collects).
-  - name: trained
-    group: paper
-    seeds: [1, 2]
-    dataset: {path: runs/datasets/expert100, laps: 100, recovery_std: 0.15, random_start: true}
+  # Seeds 1 and 2, trained here on the study's data (a learner set's default dataset: 100
+  # expert laps, one-lap episodes, each a standing start at a random place on the lap, off
+  # the line and turned, half with DART-style recovery noise; what `ebnn-drake reproduce`
+  # collects). Shipped as cpu_s1 and cpu_s2.
+  - {name: trained, group: paper, seeds: [1, 2]}
 drives:
   - {name: paper, controllers: [ensemble], scenarios: [paper], seeds: [0, 1, 2, 3, 4]}
   - {name: alone_clean, controllers: [gps, left, right], scenarios: [clean], laps: 17,

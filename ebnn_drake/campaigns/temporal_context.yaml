@@ -13,22 +13,22 @@
 # Results: docs/results/temporal_context/README.md.
 name: temporal_context
 learner_sets:
-  - {name: shipped, models: shipped}
+  - {name: shipped, models: shipped/cpu_expert100}
   - name: context
     seeds: [0]
     train: {readings: 2}
-    dataset: {path: runs/datasets/expert100_offset, start_offset: [0.5, 0.35]}
+    dataset: {path: runs/datasets/expert100_offset, laps_per_shard: 5, start_offset: [0.5, 0.35]}
   - name: single_cameras
     learners: [left, right]
-    models: shipped
+    models: shipped/cpu_expert100
     seeds: [0]
-    dataset: {path: runs/datasets/expert100_offset, start_offset: [0.5, 0.35]}
+    dataset: {path: runs/datasets/expert100_offset, laps_per_shard: 5, start_offset: [0.5, 0.35]}
   # More standing starts: 100 one-lap episodes (100 launches from rest, not 20), the same
   # bounds; added after the first results (the two-reading right net still left the track
   # in lap 1 from rest in 2 of 3 drives, its throttle from rest still the cruise value).
   - name: launches
     learners: [left, right]
-    models: shipped
+    models: shipped/cpu_expert100
     seeds: [0]
     dataset: {path: runs/datasets/expert100_launches, laps_per_shard: 1,
               start_offset: [0.5, 0.35]}
@@ -37,7 +37,7 @@ learner_sets:
   - name: launches_right
     group: launches
     learners: [right]
-    models: shipped
+    models: shipped/cpu_expert100
     seeds: [1, 2]
     dataset: {path: runs/datasets/expert100_launches, laps_per_shard: 1,
               start_offset: [0.5, 0.35]}
@@ -45,12 +45,12 @@ learner_sets:
   # from rest in all 3 drives): which of the two changes did that?
   - name: single_gps
     learners: [gps]
-    models: shipped
+    models: shipped/cpu_expert100
     seeds: [0]
-    dataset: {path: runs/datasets/expert100_offset, start_offset: [0.5, 0.35]}
+    dataset: {path: runs/datasets/expert100_offset, laps_per_shard: 5, start_offset: [0.5, 0.35]}
   - name: launches_context
     learners: [right]
-    models: shipped
+    models: shipped/cpu_expert100
     seeds: [0]
     train: {readings: 2}
     dataset: {path: runs/datasets/expert100_launches, laps_per_shard: 1,

@@ -13,8 +13,9 @@ WEIGHTS_DIR = Path(__file__).parent / "cpu"
 
 def shipped_models(name="cpu"):
     """The directory of a shipped learner set (the layout ``ebnn-drake train`` writes):
-    ``cpu`` (training seed 0, the default everywhere), ``cpu_s1``, ``cpu_s2`` (seeds 1 and 2,
-    trained by the paper campaign)."""
+    ``cpu`` (training seed 0, the default everywhere), ``cpu_s1``, ``cpu_s2`` (seeds 1 and 2),
+    all trained on the study's standing-start data; ``cpu_expert100`` (the seed-0 set before
+    it, on 20 five-lap episodes: the earlier reports in docs/results ran on it)."""
     directory = WEIGHTS_DIR.parent / name
     missing = [n for n in LEARNERS if not (directory / n / "checkpoint.pt").exists()]
     if missing:
@@ -50,20 +51,21 @@ def ship(study_dir, dest=WEIGHTS_DIR):
     return dest
 
 
-def ship_campaign_set(campaign_dir, set_name, dest):
-    """Copies one learner set trained by ``ebnn-drake campaign --out CAMPAIGN_DIR`` into
-    ``dest`` (weights only, metrics, provenance.json naming the campaign, its spec entry and
-    the dataset manifest's SHA-256)."""
+def ship_campaign_set(campaign_dir, set_name, dest, spec=None):
+    """Copies one learner set trained by ``ebnn-drake campaign [--spec SPEC] --out
+    CAMPAIGN_DIR`` into ``dest`` (weights only, metrics, provenance.json naming the campaign,
+    its spec entry and the dataset manifest's SHA-256); ``spec``: the spec as given to the
+    command (default: the spec's name, for a shipped spec)."""
     import json
 
     from ebnn_drake.files import write_json
 
     campaign_dir, dest = Path(campaign_dir), Path(dest)
-    spec = json.loads((campaign_dir / "campaign.json").read_text())["spec"]
-    entry = next(e for e in spec["learner_sets"]
+    planned = json.loads((campaign_dir / "campaign.json").read_text())["spec"]
+    entry = next(e for e in planned["learner_sets"]
                  if any(set_name == f"{e['name']}_s{seed}" for seed in e["seeds"]))
     provenance = {
-        "command": f"ebnn-drake campaign --spec {spec['name']} --out {campaign_dir}",
+        "command": f"ebnn-drake campaign --spec {spec or planned['name']} --out {campaign_dir}",
         "learner_set": set_name, "spec_entry": entry,
         "learners": _copy_learners(campaign_dir / "models" / set_name, dest),
         **_dataset_provenance(Path(entry["dataset"]["path"]))}
@@ -72,16 +74,19 @@ def ship_campaign_set(campaign_dir, set_name, dest):
 
 
 def _copy_learners(models_dir, dest):
-    """Weights-only copies of ``models_dir/<learner>`` (checkpoint and metrics) in ``dest``;
-    returns {learner: epochs, seed, train_config}."""
+    """Weights-only copies of ``models_dir/<learner>`` (checkpoint, metrics, and the fail-safe
+    calibration and feature density where it has them) in ``dest``; returns {learner: epochs,
+    seed, train_config}."""
     import shutil
 
+    from ebnn_drake.learning.calibration import CALIBRATION
     from ebnn_drake.learning.checkpoint import (
         check_sensor,
         load_checkpoint,
         model_from_checkpoint,
         save_checkpoint,
     )
+    from ebnn_drake.learning.density import DENSITY
 
     learners = {}
     for learner in LEARNERS:
@@ -93,6 +98,9 @@ def _copy_learners(models_dir, dest):
                         state["spec"], learner, epoch=state["epoch"],
                         train_config=state["train_config"])
         shutil.copy(source / "metrics.json", dest / learner / "metrics.json")
+        for name in (CALIBRATION, DENSITY):  # For the fail-safe and the density gate.
+            if (source / name).exists():
+                shutil.copy(source / name, dest / learner / name)
         learners[learner] = {"epochs": state["epoch"], "seed": state["train_config"]["seed"],
                              "train_config": state["train_config"]}
     return learners

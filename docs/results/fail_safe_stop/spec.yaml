@@ -7,7 +7,7 @@
 #   ebnn-drake campaign --spec docs/results/fail_safe_stop/spec.yaml --out runs/campaigns/fail_safe_stop
 name: fail_safe_stop
 learner_sets:
-  - {name: shipped, models: shipped}
+  - {name: shipped, models: shipped/cpu_expert100}
 drives:
   - name: stop
     scenarios: [docs/results/fail_safe_stop/stop_at_11_0s.yaml,

@@ -3,7 +3,7 @@
 #   ebnn-drake campaign --spec docs/results/fault_matrix_first_look/density_gate.yaml --out runs/campaigns/fault_matrix_density
 name: fault_matrix
 learner_sets:
-  - {name: shipped, models: shipped}
+  - {name: shipped, models: shipped/cpu_expert100}
 drives:
   - name: constant_density_monitors
     selectors: [{density_gate: true, monitors: {enabled: true}}]

@@ -4,7 +4,7 @@
 #   ebnn-drake campaign --spec docs/results/fault_matrix_first_look/density_paper.yaml --out runs/campaigns/density_paper
 name: density_paper
 learner_sets:
-  - {name: shipped, models: shipped}
+  - {name: shipped, models: shipped/cpu_expert100}
 drives:
   - name: paper_density_monitors
     controllers: [ensemble]

@@ -3,7 +3,7 @@
 #   ebnn-drake campaign --spec docs/results/fault_matrix_first_look/monitors.yaml --out runs/campaigns/fault_matrix_monitors
 name: fault_matrix
 learner_sets:
-  - {name: shipped, models: shipped}
+  - {name: shipped, models: shipped/cpu_expert100}
 drives:
   - name: constant_monitors
     selectors: [{monitors: {enabled: true}}]

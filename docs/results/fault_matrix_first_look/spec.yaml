@@ -14,7 +14,7 @@
 # gray levels (cameras).
 name: fault_matrix
 learner_sets:
-  - {name: shipped, models: shipped}
+  - {name: shipped, models: shipped/cpu_expert100}
 drives:
   - name: constant
     seeds: [0]
