@@ -67,14 +67,21 @@ def shipped():
 
 @pytest.mark.parametrize("runtime", ["torch", "onnx"])
 def test_shipped_gps_learner_knows_when_the_fix_is_off_the_track(shipped, runtime):
-    """On the line at speed the shipped GPS net is confident and steers straight; a fix 3 m
-    outside the track raises its variance 20x+."""
+    """On the line at speed the shipped GPS net is confident and steers straight; with the fix
+    3 m outside the track its steering variance is above its calibrated fail-safe threshold
+    (the median of 9 MC predictions; at this state, ≈ 20x the clean median for the shipped
+    seed 0, ≥ 300x for cpu_s1, cpu_s2 and the earlier cpu_expert100)."""
+    from ebnn_drake.learning.calibration import fail_safe_thresholds
+    from ebnn_drake.weights import shipped_models
+
+    threshold = fail_safe_thresholds({"gps": shipped_models() / "gps"}, "steer")["gps"]
     torch.manual_seed(0)
     gps = BnnPolicy(shipped["gps"], runtime=runtime)
+    steering = lambda fix: np.median([gps.predict(fix)["variance"][0] for _ in range(9)])
     clean = gps.predict(np.array([1.0, -6.0, 0.0, 0.0, 5.0, 0.0, 0.0]))
-    jump = gps.predict(np.array([1.0, -10.5, 0.0, 0.0, 5.0, 0.0, 0.0]))
-    assert abs(clean["control"][0]) < 0.15 and clean["variance"][0] < 0.01
-    assert jump["variance"][0] > 20 * clean["variance"][0]
+    assert abs(clean["control"][0]) < 0.15
+    assert steering(np.array([1.0, -6.0, 0.0, 0.0, 5.0, 0.0, 0.0])) < threshold / 5
+    assert steering(np.array([1.0, -10.5, 0.0, 0.0, 5.0, 0.0, 0.0])) > threshold
 
 
 @pytest.mark.parametrize("runtime", ["torch", "onnx"])
