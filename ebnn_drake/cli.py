@@ -188,10 +188,15 @@ def make_parser():
                        help="how the ensemble's fail-safe stop steers: along the track from "
                             "the state dead-reckoned from the last trusted GPS fix, or "
                             "holding the last command")
-    drive.add_argument("--density-gate", choices=("on", "off"), default="off",
+    from ebnn_drake.systems.min_variance_selector import SelectorConfig
+
+    on_off = lambda flag: "on" if flag else "off"
+    drive.add_argument("--density-gate", choices=("on", "off"),
+                       default=on_off(SelectorConfig().density_gate),
                        help="ensemble passes over a learner whose observation is out of its "
                             "training distribution (its density.npz, see README)")
-    drive.add_argument("--monitors", choices=("on", "off"), default="off",
+    drive.add_argument("--monitors", choices=("on", "off"),
+                       default=on_off(MonitorConfig().enabled),
                        help="ensemble passes over a learner whose sensor stream its monitor "
                             "flags (a stale, lost or jumping GPS fix; a frame that stopped)")
     drive.add_argument("--laps", type=_positive_int, default=10)

@@ -233,14 +233,16 @@ def test_the_shipped_specs_plan(tmp_path, monkeypatch):
     assert ablations.sets["baseline_s2"]["gps"].parent.name == "cpu_s2"
     trains = [t for t in ablations.tasks.values() if t.kind == "train"]
     assert len(trains) == 6 * 3 + 4 * 2 + 3 + 3  # ... and the five-lap-episode data.
-    # Every fault type on every sensor, p = 1 and 0.7, with and without the monitors, and
-    # the mild severities; and the two runtimes side by side.
+    # Every fault type on every sensor, p = 1 and 0.7, with the default selector (the density
+    # gate and the monitors on) and without them, and the mild severities; and the two
+    # runtimes side by side.
     matrix = plan(load_spec("fault_matrix"), "out")
     assert len(matrix.tasks) == (17 + 8) * 2 * 2 * 3 + 17 * 3
-    monitored = [t for t in matrix.tasks.values() if t.args["grid"].endswith("_monitors")]
-    assert all(t.args["selector"]["monitors"]["enabled"] for t in monitored)
-    selector = _from_dict(SelectorConfig, monitored[0].args["selector"])  # As a drive reads it.
-    assert selector.monitors.enabled and selector.validate().fail_safe == "calibrated"
+    for task in matrix.tasks.values():
+        selector = _from_dict(SelectorConfig, task.args["selector"])  # As a drive reads it.
+        flags = not task.args["grid"].endswith("_no_flags")
+        assert (selector.density_gate, selector.monitors.enabled) == (flags, flags)
+        assert selector.validate().fail_safe == "calibrated"
     onnx = plan(load_spec("onnx_check"), "out")
     assert {t.args["config"]["inference"] for t in onnx.tasks.values()} == {"torch", "onnx"}
     with pytest.raises(ConfigError, match="no campaign spec"):

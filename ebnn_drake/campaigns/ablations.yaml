@@ -47,7 +47,9 @@ learner_sets:
     dataset: {path: runs/datasets/expert100, laps_per_shard: 5, start_offset: [0.0, 0.0]}
 drives:
   # One drive seed per trained set: the spread that matters here is over training seeds.
-  - {name: paper, controllers: [ensemble], scenarios: [paper], seeds: [0]}
+  # The learners' own uncertainty: without the density gate and the monitors.
+  - {name: paper, controllers: [ensemble], scenarios: [paper], seeds: [0],
+     selectors: [{density_gate: false, monitors: {enabled: false}}]}
   - name: gps_after_4
     learner_sets: [baseline, gps_raw_state, gps_learned_p, gps_fixed_p005, gps_fixed_p01,
                    gps_bounded_log_var, gps_deep_ensemble, no_recovery_data, five_lap_episodes]

@@ -1,8 +1,10 @@
 # Every fault the project can inject, on each sensor alone, on each pair and on all three,
 # constant (p = 1) and intermittent (p = 0.7), at the default severity and (one sensor at a
 # time) at the mild end of each severity range: short drives of 3 laps with the faults on
-# from 15 s to 25 s (faults.stretch_scenario), the shipped learners, the ensemble with its
-# default selector (min variance, calibrated fail-safe).
+# from 15 s to 25 s (faults.stretch_scenario), the shipped learners, the ensemble with min
+# variance, the calibrated fail-safe steered along the track, the density gate and the sensor
+# monitors, and without the gate and the monitors (the *_no_flags grids: the learners' own
+# uncertainty alone).
 #   ebnn-drake campaign --spec fault_matrix --out runs/campaigns/fault_matrix
 # Development faults (methods are chosen and tuned on these only): GPS jump, freeze, drift;
 # camera bars, blackout, blur. Held out (reported, never tuned on): GPS dropout, noise;
@@ -15,6 +17,7 @@ learner_sets:
   - {name: shipped, models: shipped}
 drives:
   - name: constant
+    selectors: [{density_gate: true, monitors: {enabled: true}}]
     seeds: [0, 1, 2]
     scenarios:
       - stretch:gps=jump@1
@@ -43,6 +46,7 @@ drives:
       - stretch:left=blackout,right=blackout@1
       - stretch:gps=freeze,left=blackout,right=blackout@1
   - name: intermittent
+    selectors: [{density_gate: true, monitors: {enabled: true}}]
     seeds: [0, 1, 2]
     scenarios:
       - stretch:gps=jump@0.7
@@ -70,10 +74,10 @@ drives:
       - stretch:gps=freeze,right=blackout@0.7
       - stretch:left=blackout,right=blackout@0.7
       - stretch:gps=freeze,left=blackout,right=blackout@0.7
-  # The sensor-stream monitors (SelectorConfig.monitors), an ablated component: the same
-  # drives with them on.
-  - name: constant_monitors
-    selectors: [{monitors: {enabled: true}}]
+  # The density gate and the sensor monitors (separate, ablated components): the same drives
+  # without them.
+  - name: constant_no_flags
+    selectors: [{density_gate: false, monitors: {enabled: false}}]
     seeds: [0, 1, 2]
     scenarios:
       - stretch:gps=jump@1
@@ -101,8 +105,8 @@ drives:
       - stretch:gps=freeze,right=blackout@1
       - stretch:left=blackout,right=blackout@1
       - stretch:gps=freeze,left=blackout,right=blackout@1
-  - name: intermittent_monitors
-    selectors: [{monitors: {enabled: true}}]
+  - name: intermittent_no_flags
+    selectors: [{density_gate: false, monitors: {enabled: false}}]
     seeds: [0, 1, 2]
     scenarios:
       - stretch:gps=jump@0.7
@@ -133,6 +137,7 @@ drives:
   # The mild end of every severity range (each a config value; the defaults are the strong
   # end): jumps just past the edge, a slow drift, small noise, thin bars, a light blur.
   - name: mild
+    selectors: [{density_gate: true, monitors: {enabled: true}}]
     seeds: [0, 1, 2]
     config:
       gps: {jump_min_offset_m: 0.25, jump_max_offset_m: 1.0, drift_rate_mps: 0.05,

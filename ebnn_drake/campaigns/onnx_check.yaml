@@ -8,9 +8,9 @@ name: onnx_check
 learner_sets:
   - {name: s0, group: shipped, models: shipped/cpu_expert100}
 drives:
-  - {name: paper_torch, scenarios: [paper], seeds: [0, 1, 2, 3, 4, 5, 6, 7, 8, 9],
+  - {name: paper_torch, scenarios: [paper], selectors: [{density_gate: false, monitors: {enabled: false}}], seeds: [0, 1, 2, 3, 4, 5, 6, 7, 8, 9],
      config: {inference: torch}}
-  - {name: paper_onnx, scenarios: [paper], seeds: [0, 1, 2, 3, 4, 5, 6, 7, 8, 9],
+  - {name: paper_onnx, scenarios: [paper], selectors: [{density_gate: false, monitors: {enabled: false}}], seeds: [0, 1, 2, 3, 4, 5, 6, 7, 8, 9],
      config: {inference: onnx}}
   - {name: alone_torch, controllers: [gps, left, right], scenarios: ["{controller}_after_4"],
      laps: 6, seeds: [0, 1, 2, 3, 4, 5, 6, 7, 8, 9], config: {inference: torch}}

@@ -61,8 +61,10 @@ drives:
      seeds: [0, 1, 2], replay: false}
   # Stale readings, each sensor alone and all three (the stop and the restart after it).
   - name: stale
+    selectors: [{density_gate: false, monitors: {enabled: false}}]
     learner_sets: [shipped, context]
     scenarios: ["stretch:gps=freeze@1", "stretch:left=frozen@1", "stretch:right=frozen@1",
                 "stretch:gps=freeze,left=frozen,right=frozen@1"]
     seeds: [0, 1, 2]
-  - {name: paper, learner_sets: [context], scenarios: [paper], seeds: [0]}
+  - {name: paper, learner_sets: [context], scenarios: [paper], seeds: [0],
+     selectors: [{density_gate: false, monitors: {enabled: false}}]}

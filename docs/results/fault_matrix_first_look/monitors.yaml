@@ -6,7 +6,7 @@ learner_sets:
   - {name: shipped, models: shipped/cpu_expert100}
 drives:
   - name: constant_monitors
-    selectors: [{monitors: {enabled: true}}]
+    selectors: [{density_gate: false, monitors: {enabled: true}}]
     seeds: [0]
     scenarios:
       - stretch:gps=jump@1

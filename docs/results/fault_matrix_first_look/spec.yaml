@@ -17,6 +17,7 @@ learner_sets:
   - {name: shipped, models: shipped/cpu_expert100}
 drives:
   - name: constant
+    selectors: [{density_gate: false, monitors: {enabled: false}}]
     seeds: [0]
     scenarios:
       - stretch:gps=jump@1

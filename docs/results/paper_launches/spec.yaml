@@ -18,7 +18,8 @@ learner_sets:
     dataset: {path: runs/datasets/expert100_launches, laps_per_shard: 1,
               start_offset: [0.5, 0.35]}
 drives:
-  - {name: paper, controllers: [ensemble], scenarios: [paper], seeds: [0, 1, 2, 3, 4]}
+  - {name: paper, controllers: [ensemble], scenarios: [paper], seeds: [0, 1, 2, 3, 4],
+     selectors: [{density_gate: false, monitors: {enabled: false}}]}
   - {name: alone_clean, controllers: [gps, left, right], scenarios: [clean], laps: 17,
      seeds: [0]}
   # A crash within 2 laps of the corruption is the paper's expected outcome.
