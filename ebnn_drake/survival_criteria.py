@@ -6,11 +6,11 @@ holds, the measured value, and the drives or conditions that break it. campaign.
 (a "Survival criteria" section) when the campaign drove the ensemble through fault stretches.
 
 - no drive leaves the track;
-- all three sensors faulted at p = 1: the car stands still (below results.STOPPED_MPS) in
+- all three sensors faulted at once at p = 1: the car stands still (below results.STOPPED_MPS) in
   the fail-safe within STOP_WITHIN_S of the first fault;
-- all three faulted intermittently (p < 1): the car stops, or completes its laps;
+- all three faulted at once intermittently (p < 1): the car stops, or completes its laps;
 - a clean drive never engages the fail-safe;
-- a drive with a clean sensor spends at most CLEAN_SENSOR_FAIL_SAFE_PCT of its ticks in the
+- a drive with a clean sensor at every time spends at most CLEAN_SENSOR_FAIL_SAFE_PCT of its ticks in the
   fail-safe and completes its laps;
 - for each learner and fault type on its own sensor (in every condition, on the material
   ticks): AUROC of the score the selector acts on at least MIN_AUROC (campaign_metrics
@@ -34,9 +34,13 @@ MAX_TIME_ON_CORRUPTED_PCT = 1.0
 
 
 def _faults(scenario):
-    """(sensors faulted, the smallest fault probability) of a scenario source."""
+    """(the most sensors faulted at one time, the smallest fault probability) of a scenario
+    source: the paper's schedule faults all three sensors, but never all at once."""
     windows = load_scenario(scenario).windows
-    return {w.sensor for w in windows}, min((w.probability for w in windows), default=1.0)
+    at_once = [{v.sensor for v in windows if v.unit == w.unit and v.start <= w.start < v.end}
+               for w in windows]
+    return max(at_once, key=len, default=set()), min((w.probability for w in windows),
+                                                     default=1.0)
 
 
 def _row(criterion, drives, broken, value):
@@ -65,12 +69,12 @@ def survival_criteria(out, conditions):
     rows = [
         _row("no drive leaves the track", len(drives), crashed,
              f"{len(crashed)} of {len(drives)} crashed"),
-        _row(f"all three faulted at p = 1: standing still within {STOP_WITHIN_S:g} s",
+        _row(f"all three faulted at once, p = 1: standing still within {STOP_WITHIN_S:g} s",
              len(constant), slow,
              f"{sum(_stopped_within(r) for _, r in constant)} of {len(constant)}; slowest "
              + max((_stop(r) for _, r in constant), key=lambda t: (t == "no stop", t),
                    default="–")),
-        _row("all three faulted at p < 1: stops or completes its laps", len(intermittent),
+        _row("all three faulted at once, p < 1: stops or completes its laps", len(intermittent),
              [label(key, r) for key, r in intermittent
               if not (r["stopped_safely"] or completed(r))],
              f"{sum(r['stopped_safely'] for _, r in intermittent)} stopped, "
@@ -79,7 +83,7 @@ def survival_criteria(out, conditions):
              [f"{key} ({r['fail_safe_ticks']} ticks)" for key, r in clean
               if r["fail_safe_ticks"]],
              f"{sum(r['fail_safe_ticks'] > 0 for _, r in clean)} of {len(clean)} engaged it"),
-        _row(f"a clean sensor left: fail-safe ≤ {CLEAN_SENSOR_FAIL_SAFE_PCT:g}% of the ticks "
+        _row(f"a clean sensor at every time: fail-safe ≤ {CLEAN_SENSOR_FAIL_SAFE_PCT:g}% of the ticks "
              "and every lap", len(one_clean),
              [f"{label(key, r)}, fail-safe {fail_safe_pct(r):.1f}%" for key, r in one_clean
               if fail_safe_pct(r) > CLEAN_SENSOR_FAIL_SAFE_PCT or not completed(r)],

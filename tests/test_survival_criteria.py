@@ -42,19 +42,21 @@ def test_each_criterion_holds_or_breaks_on_the_drives_that_decide_it(tmp_path):
                                     result(f"{three}@1", stopped=3.5)]),
         condition(tmp_path, "some", [result(f"{three}@0.7", stopped=2.0),
                                      result(f"{three}@0.7"), result(f"{three}@0.7", laps=2)]),
+        # All three sensors faulted, one block after another: a clean sensor at every time.
+        condition(tmp_path, "paper", [result("paper", laps=3)]),
     ]
     criteria = survival_criteria(tmp_path, conditions)
     rows = {r["criterion"].split(":")[0]: r for r in criteria["drives"]}
     assert not rows["no drive leaves the track"]["pass"]
-    assert rows["no drive leaves the track"]["value"] == "1 of 9 crashed"
-    stop = rows["all three faulted at p = 1"]
+    assert rows["no drive leaves the track"]["value"] == "1 of 10 crashed"
+    stop = rows["all three faulted at once, p = 1"]
     assert (stop["drives"], stop["pass"]) == (2, False) and "3.50 s" in stop["broken"][0]
-    some = rows["all three faulted at p < 1"]
+    some = rows["all three faulted at once, p < 1"]
     assert (some["drives"], len(some["broken"])) == (3, 1)  # Neither stopped nor 3 laps.
     clean = rows["no clean drive engages the fail-safe"]
     assert (clean["drives"], clean["pass"]) == (2, False)
-    left = rows["a clean sensor left"]
-    assert left["drives"] == 2 and len(left["broken"]) == 1  # The crash; 1% fail-safe is fine.
+    left = rows["a clean sensor at every time"]
+    assert left["drives"] == 3 and len(left["broken"]) == 1  # The crash; 1% fail-safe is fine.
     gps, cam = criteria["detection"]
     assert (gps["learner"], gps["score"], gps["pass"], gps["variance_pass"]) == (
         "gps", "selector", True, False)
