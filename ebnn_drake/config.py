@@ -73,11 +73,12 @@ class MonitorConfig:
     """The sensor-stream monitors beside the ensemble (GpsInnovationMonitor,
     FrameChangeMonitor): each flags its sensor's reading as suspect when it does not follow
     from the previous one as a healthy stream does; the selector then passes that learner
-    over. Off by default (an ablated component, docs/design.md §6). The thresholds were set
+    over. On by default (an ablated component, docs/design.md §6; measured with the density
+    gate in docs/results/fault_matrix_gate). The thresholds were set
     from the clean dataset (docs/design.md §6 has the measurement); the GPS window was added
     after the first look saw a drift (a development fault) leave the track."""
 
-    enabled: bool = False
+    enabled: bool = True
     # A fix this far (m) from where any fix of the last gps_window_s seconds predicts it by
     # dead reckoning; clean fixes (27 291 ticks, every lag up to 2 s): median of the largest
     # lag's distance 19 mm, largest 39 mm.

@@ -31,9 +31,10 @@ def test_world_sensors_read_the_plant_and_their_own_fault(world_builder):
 def test_each_policy_reads_its_own_sensor_and_feeds_its_own_selector_inputs(
         world_builder, tiny_models):
     builder, world = world_builder
+    plain = SelectorConfig(density_gate=False, monitors=MonitorConfig(enabled=False))
     ensemble = b.add_ensemble(
-        builder, world, load_models(tiny_models, LEARNERS),
-        calibrated=b.calibrated_thresholds(tiny_models, SelectorConfig()))
+        builder, world, load_models(tiny_models, LEARNERS), plain,
+        calibrated=b.calibrated_thresholds(tiny_models, plain))
     diagram = builder.Build()
     policies, selector = ensemble.policies, ensemble.selector
     assert producer_of(diagram, policies["gps"], "observation") == source("gps", "gps")
@@ -90,7 +91,7 @@ def test_the_density_gate_without_densities_is_a_config_error(world_builder, tin
     ("ensemble", source("fail_safe_steering", "control"),
      {"control", "selected"} | {f"{n}_{o}" for n in LEARNERS for o in
                                 ("control", "variance", "epistemic", "aleatoric", "density",
-                                 "trusted")}),
+                                 "trusted", "suspect")}),
 ])
 def test_add_controller_drives_the_plant_and_names_what_to_log(
         world_builder, tiny_models, controller, driver, logged):

@@ -115,7 +115,9 @@ def test_killed_campaign_resumes_without_rerunning_finished_tasks(tmp_path):
     assert gps["fault"] == "jump" and gps["positive_ticks"] > 100
     # The shipped GPS net sees a fix metres off the track: a near-perfect detector.
     assert gps["auroc"]["variance"]["mean"] > 0.95
-    assert gps["auroc"]["selector"]["mean"] > 0.95  # The ensemble logs <learner>_trusted.
+    # The ensemble logs <learner>_trusted. Lower than the variance's: after a jumped fix the
+    # GPS monitor keeps the sensor suspect for its window, clean ticks between faulted ones too.
+    assert 0.9 < gps["auroc"]["selector"]["mean"] <= gps["auroc"]["variance"]["mean"] + 0.01
     assert gps["windows"] == 2
     # Table I's lap blocks need lap-indexed windows; these are in seconds.
     assert "table_i" not in faulted and "false_switches_per_min" in faulted

@@ -88,9 +88,8 @@ def test_a_learner_without_calibration_is_a_one_line_exit_2(tiny_models, tmp_pat
     models = tmp_path / "models"
     for learner in LEARNERS:
         (models / learner).mkdir(parents=True)
-        (models / learner / "checkpoint.pt").symlink_to(tiny_models / learner / "checkpoint.pt")
-        if learner != "right":
-            (models / learner / CALIBRATION).symlink_to(tiny_models / learner / CALIBRATION)
+        for name in ("checkpoint.pt", DENSITY, *([CALIBRATION] if learner != "right" else [])):
+            (models / learner / name).symlink_to(tiny_models / learner / name)
     assert main(drive_args(models, tmp_path, "ensemble")) == 2
     err = capsys.readouterr().err.strip()
     assert len(err.splitlines()) == 1 and "ebnn-drake calibrate --models" in err
@@ -129,7 +128,9 @@ def stop_in_a_turn(tmp_path, stop_steering):
     scenario = Scenario("gps_lost", 1, [FaultWindow("gps", "dropout", 0.5, 1e3, "seconds")])
     summary = drive(config, "ensemble", 1, scenario, tmp_path / "out", models_dir=models,
                     progress=False, replay=False, max_time_s=6.0,
-                    selector_config=SelectorConfig(stop_steering=stop_steering))
+                    selector_config=SelectorConfig(  # The stop alone: the thresholds force it.
+                        stop_steering=stop_steering, density_gate=False,
+                        monitors=MonitorConfig(enabled=False)))
     assert not summary["crashed"] and summary["stopped_safely"]
     assert summary["fail_safe_engaged_s"] == pytest.approx(0.5)
     assert summary["stopped_at_s"] < 0.5 + 3.0

@@ -81,7 +81,11 @@ def test_the_selector_says_which_learners_it_trusts():
     for name, u, var in (("gps", [0.1, 0.2], [0.5, 0.5]), ("left", [np.nan, 0.2], [0.1, 0.1])):
         selector.GetInputPort(f"{name}_control").FixValue(context, u)
         selector.GetInputPort(f"{name}_variance").FixValue(context, var)
+        selector.GetInputPort(f"{name}_suspect").FixValue(context, [0.0])  # The default flags.
     assert selector.GetOutputPort("gps_trusted").Eval(context)[0] == 1.0
     assert selector.GetOutputPort("left_trusted").Eval(context)[0] == 0.0
+    selector.GetInputPort("gps_suspect").FixValue(context, [1.0])  # Its monitor or density.
+    assert selector.GetOutputPort("gps_trusted").Eval(context)[0] == 0.0
+    selector.GetInputPort("gps_suspect").FixValue(context, [0.0])
     selector.GetInputPort("gps_variance").FixValue(context, [2.0, 0.5])
     assert selector.GetOutputPort("gps_trusted").Eval(context)[0] == 0.0

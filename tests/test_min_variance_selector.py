@@ -5,12 +5,17 @@ from ebnn_drake.config import TICK_S, MonitorConfig
 from ebnn_drake.systems.min_variance_selector import FAIL_SAFE, MinVarianceSelector, SelectorConfig
 
 NAMES = ("gps", "left", "right")
+
+
+def plain(**config):
+    """The selection rule alone: no density gate, no monitors (tested apart below)."""
+    return SelectorConfig(**{"density_gate": False, "monitors": MonitorConfig(enabled=False),
+                             **config})
 U = {"gps": [0.1, 0.3], "left": [0.2, 0.4], "right": [-0.3, 0.5]}
 
 
 def make(variances, u=U, calibrated=None, **config):
-    config = SelectorConfig(**{"fail_safe": "off" if calibrated is None else "calibrated",
-                               **config})
+    config = plain(**{"fail_safe": "off" if calibrated is None else "calibrated", **config})
     selector = MinVarianceSelector(NAMES, config, calibrated)
     context = selector.CreateDefaultContext()
     set_inputs(selector, context, variances, u)
@@ -79,7 +84,7 @@ def test_calibrated_fail_safe_holds_the_last_steering_and_drives_on():
     # Left is back below its threshold: driving on, by the least variance (GPS's).
     assert tick(selector, context, {"gps": [0.05, 0], "left": [0.15, 0], "right": [0.4, 0]}) == 0
     with pytest.raises(ValueError, match="calibrated thresholds of \\['right'\\]"):
-        MinVarianceSelector(NAMES, SelectorConfig(), {"gps": 1.0, "left": 1.0})
+        MinVarianceSelector(NAMES, plain(), {"gps": 1.0, "left": 1.0})
     with pytest.raises(ValueError, match="fail_safe must be"):
         SelectorConfig(fail_safe="sometimes").validate()
 
@@ -93,7 +98,7 @@ def tick(selector, context, variances):
 
 
 def test_hysteresis_needs_a_margin_or_a_dwell_time():
-    selector = MinVarianceSelector(NAMES, SelectorConfig(strategy="hysteresis", margin=0.3,
+    selector = MinVarianceSelector(NAMES, plain(strategy="hysteresis", margin=0.3,
                                                          dwell_s=0.2, fail_safe="off"))
     context = selector.CreateDefaultContext()
     gps_best = {"gps": [0.10, 0], "left": [0.5, 0], "right": [0.5, 0]}
@@ -105,21 +110,21 @@ def test_hysteresis_needs_a_margin_or_a_dwell_time():
     assert tick(selector, context, gps_best) == 0  # GPS beats left by > 30%: switch back.
     assert tick(selector, context, left_much) == 1   # 50% better: switch at once.
     # Plain min_variance switches on the first tick.
-    plain = MinVarianceSelector(NAMES, SelectorConfig(fail_safe="off"))
-    plain_context = plain.CreateDefaultContext()
-    assert [tick(plain, plain_context, v) for v in (gps_best, left_slightly)] == [0, 1]
+    at_once = MinVarianceSelector(NAMES, plain(fail_safe="off"))
+    at_once_context = at_once.CreateDefaultContext()
+    assert [tick(at_once, at_once_context, v) for v in (gps_best, left_slightly)] == [0, 1]
 
 
 def test_unknown_strategy():
     with pytest.raises(ValueError, match="unknown selector"):
-        MinVarianceSelector(NAMES, SelectorConfig(strategy="vote"))
+        MinVarianceSelector(NAMES, plain(strategy="vote"))
 
 
 @pytest.mark.parametrize("flags", [{"monitors": MonitorConfig(enabled=True)},
                                    {"density_gate": True}])
 def test_a_suspect_learner_is_passed_over(flags):
     """Flagged by its sensor's monitor or by its density gate, or both (their sum)."""
-    selector = MinVarianceSelector(NAMES, SelectorConfig(fail_safe="off", **flags))
+    selector = MinVarianceSelector(NAMES, plain(fail_safe="off", **flags))
     context = selector.CreateDefaultContext()
     set_inputs(selector, context, {"gps": [0.1, 0], "left": [0.2, 0], "right": [0.3, 0]})
     for name, flag in (("gps", 2.0), ("left", 0.0), ("right", 0.0)):
@@ -128,5 +133,5 @@ def test_a_suspect_learner_is_passed_over(flags):
     for name in NAMES:
         selector.GetInputPort(f"{name}_suspect").FixValue(context, [1.0])
     assert outputs(selector, context)[1] == FAIL_SAFE  # Every sensor suspect: stop.
-    assert not MinVarianceSelector(NAMES, SelectorConfig(fail_safe="off")).HasInputPort(
+    assert not MinVarianceSelector(NAMES, plain(fail_safe="off")).HasInputPort(
         "gps_suspect")

@@ -47,7 +47,8 @@ class SelectorConfig:
     monitors: MonitorConfig = field(default_factory=MonitorConfig)
     # The feature-density gate: a learner whose observation is out of its training
     # distribution (BnnPolicy's out_of_distribution, learning/density.py) is passed over.
-    density_gate: bool = False
+    # On by default, with the monitors: measured in docs/results/fault_matrix_gate.
+    density_gate: bool = True
 
     @property
     def flags(self):
