@@ -50,7 +50,7 @@ def write_campaign(out, spec, plan, errors, wall_s):
         "errors": list(errors.values()),
         "learner_sets": {name: _learner_metrics(learners) for name, learners in plan.sets.items()},
         "conditions": [{k: v for k, v in c.items() if k != "done"} for c in conditions],
-        "survival_criteria": survival_criteria(out, conditions)}
+        "survival_criteria": survival_criteria(conditions)}
     write_json(out / "campaign.json", campaign)
     _write_markdown(out, campaign, conditions)
     return campaign
@@ -75,7 +75,7 @@ def _condition(out, condition, spec):
     results.sort(key=lambda kr: sets.index(kr[1]["set"]))  # Drives numbered set after set.
     row = {k: condition[k] for k in ("grid", "group", "controller", "scenario", "selector")}
     row.update(planned=len(condition["drives"]), drives=len(results), learner_sets=sets,
-               done=[k for k, _ in results])
+               done=dict(results))  # key -> result.json
     if not results:
         return row
     weights = bootstrap_weights([sum(r["set"] == s for _, r in results) for s in sets],
@@ -305,7 +305,8 @@ def _table_i(out, add, c, pct):
                  f"Table I: {c['grid']}, {c['group']} ({c['selector']}), {c['drives']} drives "
                  f"of {len(c['learner_sets'])} learner set(s), {pct}% CI")
     add(f"\n![Table I](table_i_{name}.png)\n")
-    first = out / c["done"][0]
+    key = next(iter(c["done"]))
+    first = out / key
     summary = read_json(first / "summary.json")
     track = OvalTrack(TrackConfig(**summary["track"]))
     blocks = load_scenario_blocks(summary)
@@ -314,7 +315,7 @@ def _table_i(out, add, c, pct):
                            f"{c['group']}, first drive: the path per lap block")
     add(f"![trajectory per lap block](trajectory_{name}.png)\n")
     if (first / "replay.html").exists():
-        add(f"Replay: [{c['done'][0]}/replay.html]({c['done'][0]}/replay.html)\n")
+        add(f"Replay: [{key}/replay.html]({key}/replay.html)\n")
 
 
 def load_scenario_blocks(summary):

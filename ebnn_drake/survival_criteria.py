@@ -1,7 +1,7 @@
 """Issue #9's "survive every fault" criteria, checked on a campaign's ensemble drives.
 
-``survival_criteria(out, conditions)`` reads the finished drives of a campaign (its
-conditions as campaign_report computes them) and returns one row per criterion: whether it
+``survival_criteria(conditions)`` takes the finished drives of a campaign (its conditions as
+campaign_report computes them, each with its drives' results in ``done``) and returns one row per criterion: whether it
 holds, the measured value, and the drives or conditions that break it. campaign.md shows them
 (a "Survival criteria" section) when the campaign drove the ensemble through fault stretches.
 
@@ -19,12 +19,9 @@ holds, the measured value, and the drives or conditions that break it. campaign.
   learner's own variance is checked against MIN_AUROC separately.
 """
 
-from pathlib import Path
-
 from ebnn_drake.campaign_metrics import SELECTOR
 from ebnn_drake.config import LEARNERS
 from ebnn_drake.faults import load_scenario
-from ebnn_drake.files import read_json
 
 STOP_WITHIN_S = 3.0
 CLEAN_SENSOR_FAIL_SAFE_PCT = 2.0
@@ -48,12 +45,13 @@ def _row(criterion, drives, broken, value):
             "value": value, "broken": broken}
 
 
-def survival_criteria(out, conditions):
+def survival_criteria(conditions):
     """{"drives": criteria rows, "detection": a row per learner and fault type} (see the
     module docstring); None when no ensemble drive has faults."""
-    drives = [(c, key, read_json(Path(out) / key / "result.json"))
-              for c in conditions if c["controller"] == "ensemble" for key in c.get("done", [])]
-    drives = [(c, key, r, *_faults(r["scenario"])) for c, key, r in drives if r]
+    ensemble = [c for c in conditions if c["controller"] == "ensemble" and c.get("done")]
+    drives = [(c, key, r, *faults) for c in ensemble
+              for faults in [_faults(next(iter(c["done"].values()))["scenario"])]
+              for key, r in c["done"].items()]
     if not any(sensors for *_, sensors, _ in drives):
         return None
     label = lambda key, r: f"{key} ({r['laps_completed']}/{r['laps_target']} laps)"
@@ -72,8 +70,7 @@ def survival_criteria(out, conditions):
         _row(f"all three faulted at once, p = 1: standing still within {STOP_WITHIN_S:g} s",
              len(constant), slow,
              f"{sum(_stopped_within(r) for _, r in constant)} of {len(constant)}; slowest "
-             + max((_stop(r) for _, r in constant), key=lambda t: (t == "no stop", t),
-                   default="–")),
+             + max((_stop(r) for _, r in constant), key=_stop_order, default="–")),
         _row("all three faulted at once, p < 1: stops or completes its laps", len(intermittent),
              [label(key, r) for key, r in intermittent
               if not (r["stopped_safely"] or completed(r))],
@@ -90,16 +87,30 @@ def survival_criteria(out, conditions):
              f"fail-safe at most {max((fail_safe_pct(r) for _, r in one_clean), default=0):.1f}%"
              f", {sum(completed(r) for _, r in one_clean)} of {len(one_clean)} completed"),
     ]
-    return {"drives": rows,
-            "detection": _detection([c for c in conditions if c["controller"] == "ensemble"])}
+    return {"drives": rows, "detection": _detection(ensemble)}
 
 
 def _stop(result):
     return f"{result['stop_after_onset_s']:.2f} s" if result["stopped_safely"] else "no stop"
 
 
+def _stop_order(text):
+    """Orders _stop's texts: a drive that never stopped is the slowest."""
+    return float("inf") if text == "no stop" else float(text.split()[0])
+
+
 def _stopped_within(result):
     return result["stopped_safely"] and result["stop_after_onset_s"] <= STOP_WITHIN_S
+
+
+# Each criterion of _detection's rows: whether a value meets it.
+_LIMITS = {"auroc_selector": lambda v: v >= MIN_AUROC,
+           "latency_ticks": lambda v: v <= MAX_LATENCY_TICKS,
+           "time_on_corrupted_pct": lambda v: v <= MAX_TIME_ON_CORRUPTED_PCT}
+
+
+def _mean(estimate):
+    return None if not estimate or estimate["mean"] is None else estimate["mean"]
 
 
 def _detection(conditions):
@@ -113,20 +124,16 @@ def _detection(conditions):
                 "learner": d["learner"], "fault": d["fault"], "conditions": 0,
                 "score": SELECTOR if SELECTOR in d["auroc"] else "variance"})
             row["conditions"] += 1
-            mean = lambda e: None if not e or e["mean"] is None else e["mean"]
-            values = {"auroc_selector": mean(d["auroc"].get(row["score"])),
-                      "auroc_variance": mean(d["auroc"].get("variance")),
-                      "latency_ticks": mean(d.get("latency_ticks")),
-                      "time_on_corrupted_pct": mean(d.get("time_on_corrupted_pct"))}
+            values = {"auroc_selector": _mean(d["auroc"].get(row["score"])),
+                      "auroc_variance": _mean(d["auroc"].get("variance")),
+                      "latency_ticks": _mean(d.get("latency_ticks")),
+                      "time_on_corrupted_pct": _mean(d.get("time_on_corrupted_pct"))}
             for name, value in values.items():
-                worse = (lambda a, b: a < b) if name.startswith("auroc") else (
-                    lambda a, b: a > b)
-                if value is not None and (name not in row or worse(value, row[name][0])):
+                if value is not None and (name not in row or (
+                        value < row[name][0] if name.startswith("auroc")
+                        else value > row[name][0])):  # The worst: lowest AUROC, else highest.
                     row[name] = (value, where)
     for row in rows.values():
-        limits = {"auroc_selector": lambda v: v >= MIN_AUROC,
-                  "latency_ticks": lambda v: v <= MAX_LATENCY_TICKS,
-                  "time_on_corrupted_pct": lambda v: v <= MAX_TIME_ON_CORRUPTED_PCT}
-        row["pass"] = all(ok(row[name][0]) for name, ok in limits.items() if name in row)
+        row["pass"] = all(ok(row[name][0]) for name, ok in _LIMITS.items() if name in row)
         row["variance_pass"] = "auroc_variance" in row and row["auroc_variance"][0] >= MIN_AUROC
     return sorted(rows.values(), key=lambda r: (LEARNERS.index(r["learner"]), r["fault"]))

@@ -1,7 +1,6 @@
 """Issue #9's survival criteria on hand-made drive results: each criterion holds or breaks
 where it should."""
 
-from ebnn_drake.files import write_json
 from ebnn_drake.survival_criteria import survival_criteria
 
 
@@ -11,41 +10,36 @@ def result(scenario, crashed=False, laps=3, stopped=None, fail_safe_ticks=0):
             "stopped_safely": stopped is not None, "stop_after_onset_s": stopped}
 
 
-def condition(tmp_path, name, results, detection=()):
-    keys = []
-    for i, r in enumerate(results):
-        key = f"drives/{name}/set/drive_s{i}"
-        (tmp_path / key).mkdir(parents=True)
-        write_json(tmp_path / key / "result.json", r)
-        keys.append(key)
+def condition(name, results, detection=()):
+    done = {f"drives/{name}/set/drive_s{i}": r for i, r in enumerate(results)}
     return {"grid": name, "scenario": name, "selector": "min_variance",
-            "controller": "ensemble", "done": keys, "detection": list(detection)}
+            "controller": "ensemble", "done": done, "detection": list(detection)}
 
 
 def auroc(value):
     return {"mean": value, "low": value, "high": value}
 
 
-def test_each_criterion_holds_or_breaks_on_the_drives_that_decide_it(tmp_path):
+def test_each_criterion_holds_or_breaks_on_the_drives_that_decide_it():
     three = "stretch:gps=jump,left=bars,right=bars"
     conditions = [
-        condition(tmp_path, "clean", [result("clean"), result("clean", fail_safe_ticks=3)]),
-        condition(tmp_path, "one", [result("stretch:gps=jump@1", fail_safe_ticks=10)],
+        condition("clean", [result("clean"), result("clean", fail_safe_ticks=3)]),
+        condition("one", [result("stretch:gps=jump@1", fail_safe_ticks=10)],
                   [{"learner": "gps", "fault": "jump", "auroc": {
                       "variance": auroc(0.95), "selector": auroc(0.999)},
                     "latency_ticks": auroc(1.0), "time_on_corrupted_pct": auroc(0.5)}]),
-        condition(tmp_path, "pair", [result("stretch:left=bars,right=bars@1", crashed=True,
+        condition("pair", [result("stretch:left=bars,right=bars@1", crashed=True,
                                             laps=1)],
                   [{"learner": "left", "fault": "bars", "auroc": {"variance": auroc(0.999)},
                     "latency_ticks": auroc(5.0), "time_on_corrupted_pct": auroc(0.0)}]),
-        condition(tmp_path, "all", [result(f"{three}@1", stopped=1.5),
+        condition("all", [result(f"{three}@1", stopped=1.5),
                                     result(f"{three}@1", stopped=3.5)]),
-        condition(tmp_path, "some", [result(f"{three}@0.7", stopped=2.0),
+        condition("some", [result(f"{three}@0.7", stopped=2.0),
                                      result(f"{three}@0.7"), result(f"{three}@0.7", laps=2)]),
         # All three sensors faulted, one block after another: a clean sensor at every time.
-        condition(tmp_path, "paper", [result("paper", laps=3)]),
+        condition("paper", [result("paper", laps=3)]),
     ]
-    criteria = survival_criteria(tmp_path, conditions)
+    criteria = survival_criteria(conditions)
     rows = {r["criterion"].split(":")[0]: r for r in criteria["drives"]}
     assert not rows["no drive leaves the track"]["pass"]
     assert rows["no drive leaves the track"]["value"] == "1 of 10 crashed"
@@ -65,5 +59,13 @@ def test_each_criterion_holds_or_breaks_on_the_drives_that_decide_it(tmp_path):
     assert cam["latency_ticks"] == (5.0, "pair: pair (min_variance)")
 
 
-def test_no_criteria_without_faulted_ensemble_drives(tmp_path):
-    assert survival_criteria(tmp_path, [condition(tmp_path, "clean", [result("clean")])]) is None
+def test_no_criteria_without_faulted_ensemble_drives():
+    assert survival_criteria([condition("clean", [result("clean")])]) is None
+
+
+def test_the_slowest_stop_is_the_longest_time_and_a_missing_stop_is_slower():
+    three = "stretch:gps=jump,left=bars,right=bars@1"
+    stop = lambda *stops: survival_criteria([condition("all", [
+        result(three, stopped=s) for s in stops])])["drives"][1]["value"]
+    assert stop(9.0, 12.0).endswith("slowest 12.00 s")
+    assert stop(9.0, None).endswith("slowest no stop")
