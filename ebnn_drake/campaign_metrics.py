@@ -20,7 +20,14 @@ row, whose control was never computed, left out):
 A fault is *material* on a tick when the sensor's ``fault_deviation`` exceeds
 MATERIAL_DEVIATION (docs/design.md §3): a fix frozen a tick ago, or a drift still inside the
 GPS noise, changes nothing a detector could see, and is counted neither as a fault nor as
-clean. Logs from before ``fault_deviation`` count every faulted tick as material.
+clean; so is a tick of a fault window on which an intermittent fault is absent (the reading
+is unchanged, but the sensor is not in healthy operation). Logs from before
+``fault_deviation`` count every faulted tick as material.
+
+Where the selector passed a learner over on a clean tick (a false alarm of its score),
+``detection_ticks`` says whether the car was standing (a camera of a standing car cannot show
+that it is live) or the tick came within RECOVERY_S after a fault window on the sensor (a
+monitor compares a reading with the last seconds of its stream).
 
 Across drives the statistics are weighted by drive: a bootstrap resample is a weight vector
 (how often each drive was drawn), so one function per metric serves the estimate (all weights
@@ -32,8 +39,9 @@ import numpy as np
 from scipy.stats import mannwhitneyu
 from sklearn.metrics import roc_curve
 
+from ebnn_drake.config import TICK_S, MonitorConfig
 from ebnn_drake.faults import SENSORS, fault_name
-from ebnn_drake.results import logged_learners, mean_lap_time_s
+from ebnn_drake.results import STOPPED_MPS, logged_learners, mean_lap_time_s
 from ebnn_drake.study import usage_table
 from ebnn_drake.systems.min_variance_selector import ranking
 
@@ -52,25 +60,39 @@ OPTIONAL_SCORES = (DENSITY, MONITOR, SELECTOR)
 # 2 gray levels (of 255) over the frame. Fixed before any method was compared.
 MATERIAL_DEVIATION = {"gps": 4.0, "left": 2.0, "right": 2.0}
 IMMATERIAL = -1  # detection_ticks' code of a faulted tick that is not material.
+RECOVERY_S = MonitorConfig().gps_window_s
 
 
 def fault_codes(arrays, sensor, n):
     """(ticks,) per tick: the fault code where a fault materially changes ``sensor``'s
-    reading, IMMATERIAL where one is present but not material, 0 where none is present."""
+    reading, IMMATERIAL where one is scheduled but absent or not material, 0 where none is
+    scheduled."""
     present = arrays[f"{sensor}_fault_present"][:n, 0] > 0
     deviation = arrays.get(f"{sensor}_fault_deviation")
     material = present if deviation is None else present & (
         deviation[:n, 0] > MATERIAL_DEVIATION[sensor])
     codes = arrays[f"{sensor}_fault"][:n, 0].astype(int)
-    return np.where(material, codes, np.where(present, IMMATERIAL, 0))
+    return np.where(material, codes, np.where(present | (codes != 0), IMMATERIAL, 0))
+
+
+def _after_window(scheduled, ticks):
+    """(len(scheduled),) bool: within ``ticks`` after the end of a run of non-zero codes."""
+    ended = np.flatnonzero((scheduled[:-1] != 0) & (scheduled[1:] == 0)) + 1
+    after = np.zeros(len(scheduled), bool)
+    for end in ended:
+        after[end:end + ticks] = True
+    return after & (scheduled == 0)
 
 
 def detection_ticks(arrays, rank_by):
     """{learner: {"fault": (ticks,) fault_codes of its sensor, score: (ticks,)}} for the
-    SCORES and, where the drive logged them, DENSITY, MONITOR and SELECTOR. A non-finite score
-    (NaN input) counts as the largest: the selector never picks it."""
+    SCORES and, where the drive logged them, DENSITY, MONITOR and SELECTOR (then also the
+    ticks the car was ``standing`` and those ``after_window``). A non-finite score (NaN input)
+    counts as the largest: the selector never picks it."""
     n = len(arrays["time"]) - 1
     ticks = {}
+    standing = np.hypot(*arrays["state"][:n, 4:6].T) < STOPPED_MPS if "state" in arrays \
+        else np.zeros(n, bool)
     for learner in logged_learners(arrays):
         entry = {"fault": fault_codes(arrays, learner, n)}
         for score in SCORES:
@@ -84,6 +106,9 @@ def detection_ticks(arrays, rank_by):
         if f"{learner}_trusted" in arrays:
             entry[SELECTOR] = np.where(arrays[f"{learner}_trusted"][:n, 0] > 0.5,
                                        entry["variance"], np.finfo(float).max)
+            entry["standing"] = standing
+            entry["after_window"] = _after_window(arrays[f"{learner}_fault"][:n, 0],
+                                                  round(RECOVERY_S / TICK_S))
         ticks[learner] = entry
     return ticks
 

@@ -14,7 +14,9 @@ import numpy as np
 from ebnn_drake.bench import machine
 from ebnn_drake.campaign_metrics import (
     OPTIONAL_SCORES,
+    RECOVERY_S,
     SCORES,
+    SELECTOR,
     bootstrap_weights,
     detection_ticks,
     estimate,
@@ -138,6 +140,9 @@ def _detection(drives, ticks, ci):
             keep = np.unique(np.linspace(0, len(fpr) - 1, min(len(fpr), 200)).astype(int))
             row["roc"][score] = {"fpr": fpr[keep].round(5).tolist(),
                                  "tpr": tpr[keep].round(5).tolist()}
+        if all(SELECTOR in e for _, e in kept):
+            row["selector_errors"] = _selector_errors(kept, mask, labels, drive_of,
+                                                      len(ticks), ci)
         if "windows" in drives[0]:
             windows = [(i, w) for i, d in enumerate(drives) for w in d["windows"]
                        if w["learner"] == learner and w["fault"] == fault]
@@ -153,6 +158,24 @@ def _detection(drives, ticks, ci):
                 [c["driven"] for c in cells], [c["faulted"] for c in cells], 100.0))
         rows.append(row)
     return rows
+
+
+def _selector_errors(kept, mask, labels, drive_of, drives, ci):
+    """Where the score the selector acts on errs, in % of the positive (material) or negative
+    (clean) ticks: faulted ticks on which the learner was trusted (missed), and clean ticks on
+    which it was passed over (false alarms), those with the car standing and those within
+    RECOVERY_S after a fault window on the sensor."""
+    column = lambda name: np.concatenate([e[name] for _, e in kept])[mask]
+    passed = column(SELECTOR) == np.finfo(float).max
+    count = lambda ticks: np.bincount(drive_of, weights=ticks, minlength=drives)
+    positives, negatives = count(labels), count(~labels)
+    false_alarms = ~labels & passed
+    return {"missed_pct": ci(pooled_ratio(count(labels & ~passed), positives, 100.0)),
+            "false_alarm_pct": ci(pooled_ratio(count(false_alarms), negatives, 100.0)),
+            "false_alarm_standing_pct": ci(pooled_ratio(
+                count(false_alarms & column("standing")), negatives, 100.0)),
+            "false_alarm_after_window_pct": ci(pooled_ratio(
+                count(false_alarms & column("after_window")), negatives, 100.0))}
 
 
 # --- campaign.md ------------------------------------------------------------------------------
@@ -285,6 +308,22 @@ def _survival(add, criteria):
             f"{worst(r, 'auroc_selector', 3)} | {worst(r, 'auroc_variance', 3)} | "
             f"{worst(r, 'latency_ticks', 1)} | {worst(r, 'time_on_corrupted_pct', 1)} | "
             f"{verdict(r['pass'])} | {verdict(r['variance_pass'])} |")
+    rows = [r for r in criteria["detection"] if "false_alarm_pct" in r]
+    if rows:
+        add(f"\nWhere the score the selector acts on errs, in the worst condition: the "
+            "material faulted ticks on which it still trusted the learner (missed), and the "
+            "clean ticks on which it passed the learner over (false alarms), with those on which "
+            f"the car was standing and those within {RECOVERY_S:g} s after a fault window on the "
+            "sensor (% of the clean ticks).\n")
+        add("| learner | fault | missed % (worst) | false alarms % (worst) | of them: car "
+            f"standing | ≤ {RECOVERY_S:g} s after a window |")
+        add("|---|---|---|---|---|---|")
+        part = lambda r, name: "–" if r["false_alarm_parts"][name] is None else (
+            f"{r['false_alarm_parts'][name]:.2f}")
+        for r in rows:
+            add(f"| {r['learner']} | {r['fault']} | {worst(r, 'missed_pct', 2)} | "
+                f"{worst(r, 'false_alarm_pct', 2)} | {part(r, 'false_alarm_standing_pct')} | "
+                f"{part(r, 'false_alarm_after_window_pct')} |")
     add("")
 
 

@@ -16,7 +16,8 @@ holds, the measured value, and the drives or conditions that break it. campaign.
   ticks): AUROC of the score the selector acts on at least MIN_AUROC (campaign_metrics
   SELECTOR; the variance where a drive did not log it), median detection latency at most
   MAX_LATENCY_TICKS, time on the corrupted learner at most MAX_TIME_ON_CORRUPTED_PCT. The
-  learner's own variance is checked against MIN_AUROC separately.
+  learner's own variance is checked against MIN_AUROC separately. Beside them, where the
+  selector's score errs (ERRORS): faulted ticks it trusted, clean ticks it passed over.
 """
 
 from ebnn_drake.campaign_metrics import SELECTOR
@@ -103,6 +104,10 @@ def _stopped_within(result):
     return result["stopped_safely"] and result["stop_after_onset_s"] <= STOP_WITHIN_S
 
 
+# Where the selector's score errs (campaign_report._selector_errors), worst condition each.
+ERRORS = ("missed_pct", "false_alarm_pct", "false_alarm_standing_pct",
+          "false_alarm_after_window_pct")
+
 # Each criterion of _detection's rows: whether a value meets it.
 _LIMITS = {"auroc_selector": lambda v: v >= MIN_AUROC,
            "latency_ticks": lambda v: v <= MAX_LATENCY_TICKS,
@@ -124,15 +129,19 @@ def _detection(conditions):
                 "learner": d["learner"], "fault": d["fault"], "conditions": 0,
                 "score": SELECTOR if SELECTOR in d["auroc"] else "variance"})
             row["conditions"] += 1
+            errors = d.get("selector_errors", {})
             values = {"auroc_selector": _mean(d["auroc"].get(row["score"])),
                       "auroc_variance": _mean(d["auroc"].get("variance")),
                       "latency_ticks": _mean(d.get("latency_ticks")),
-                      "time_on_corrupted_pct": _mean(d.get("time_on_corrupted_pct"))}
+                      "time_on_corrupted_pct": _mean(d.get("time_on_corrupted_pct")),
+                      **{name: _mean(errors.get(name)) for name in ERRORS[:2]}}
             for name, value in values.items():
                 if value is not None and (name not in row or (
                         value < row[name][0] if name.startswith("auroc")
                         else value > row[name][0])):  # The worst: lowest AUROC, else highest.
                     row[name] = (value, where)
+                    if name == "false_alarm_pct":  # And where that condition's fell.
+                        row["false_alarm_parts"] = {e: _mean(errors.get(e)) for e in ERRORS[2:]}
     for row in rows.values():
         row["pass"] = all(ok(row[name][0]) for name, ok in _LIMITS.items() if name in row)
         row["variance_pass"] = "auroc_variance" in row and row["auroc_variance"][0] >= MIN_AUROC

@@ -24,6 +24,7 @@ from ebnn_drake.campaign_metrics import (
     pooled_ratio,
     weighted_median,
 )
+from ebnn_drake.campaign_report import _detection
 from ebnn_drake.cli import main
 from ebnn_drake.config import ConfigError
 from ebnn_drake.faults import CameraFault, GpsFault
@@ -283,7 +284,8 @@ def test_drive_metrics_latency_time_on_corrupted_and_false_switches():
     m = drive_metrics(fake_log(selected, codes, present), fake_summary(), SelectorConfig())
     assert m["windows"] == [{"learner": "gps", "fault": "jump", "onset_tick": 4, "ticks": 6,
                              "driving_at_onset": True, "latency_ticks": 2}]
-    assert m["corrupted"] == {"gps": {"jump": {"faulted": 5, "driven": 3, "immaterial": 0}}}
+    # Tick 7, in the window with the intermittent fault absent, is neither faulted nor clean.
+    assert m["corrupted"] == {"gps": {"jump": {"faulted": 5, "driven": 3, "immaterial": 1}}}
     assert m["clean_ticks"] == 6 and m["clean_switches"] == 2  # 0->1, 1->0; not across the window.
     assert m["ticks"] == 12 and m["fail_safe_ticks"] == 0
     assert m["fail_safe_max_abs_lateral_m"] is None
@@ -329,6 +331,31 @@ def test_the_selector_score_is_the_variance_where_trusted_and_the_largest_where_
     big = np.finfo(float).max
     assert ticks["selector"].tolist() == [1.0, big, 3.0, big, 5.0]
     assert "selector" not in detection_ticks(fake_log([0] * 6, [0] * 6, [0] * 6), "steer")["gps"]
+
+
+def test_the_selector_score_errors_say_where_its_false_alarms_fell():
+    jump = int(GpsFault.JUMP)
+    # A GPS jump window over ticks 3-6 (absent on tick 4), the car standing on ticks 0-1; the
+    # GPS learner passed over on ticks 1 (standing), 3, 4, 6 (the window), 7, 8 (after it),
+    # and trusted on tick 5 (a miss) and everywhere else.
+    codes = [0, 0, 0, jump, jump, jump, jump, 0, 0, 0, 0, 0, 0]
+    present = [0, 0, 0, 1, 0, 1, 1, 0, 0, 0, 0, 0, 0]
+    arrays = fake_log([0] * 13, codes, present)
+    arrays["gps_trusted"] = np.array([1, 0, 1, 0, 0, 1, 0, 0, 0, 1, 1, 1, 1], float)[:, None]
+    arrays["state"] = np.zeros((13, 7))
+    arrays["state"][2:, 4] = 5.0
+    ticks = detection_ticks(arrays, "steer")["gps"]
+    assert ticks["fault"].tolist() == [0, 0, 0, jump, -1, jump, jump, 0, 0, 0, 0, 0]
+    assert ticks["standing"][:3].tolist() == [True, True, False]
+    assert np.flatnonzero(ticks["after_window"]).tolist() == list(range(7, 12))
+    errors = _detection([drive_metrics(arrays, fake_summary(), SelectorConfig())],
+                        [{"gps": ticks}],
+                        lambda statistic: {"mean": statistic(np.ones(1))})[0]
+    errors = {k: v["mean"] for k, v in errors["selector_errors"].items()}
+    # 8 clean ticks (0-2, 7-11), false alarms on 1, 7, 8; 3 material ticks, tick 5 missed.
+    assert errors == pytest.approx({
+        "missed_pct": 100 / 3, "false_alarm_pct": 300 / 8, "false_alarm_standing_pct": 100 / 8,
+        "false_alarm_after_window_pct": 200 / 8})
 
 
 def test_bootstrap_weights_resample_sets_then_drives():

@@ -27,7 +27,11 @@ def test_each_criterion_holds_or_breaks_on_the_drives_that_decide_it():
         condition("one", [result("stretch:gps=jump@1", fail_safe_ticks=10)],
                   [{"learner": "gps", "fault": "jump", "auroc": {
                       "variance": auroc(0.95), "selector": auroc(0.999)},
-                    "latency_ticks": auroc(1.0), "time_on_corrupted_pct": auroc(0.5)}]),
+                    "latency_ticks": auroc(1.0), "time_on_corrupted_pct": auroc(0.5),
+                    "selector_errors": {
+                        "missed_pct": auroc(0.0), "false_alarm_pct": auroc(0.2),
+                        "false_alarm_standing_pct": auroc(0.05),
+                        "false_alarm_after_window_pct": auroc(0.15)}}]),
         condition("pair", [result("stretch:left=bars,right=bars@1", crashed=True,
                                             laps=1)],
                   [{"learner": "left", "fault": "bars", "auroc": {"variance": auroc(0.999)},
@@ -57,6 +61,10 @@ def test_each_criterion_holds_or_breaks_on_the_drives_that_decide_it():
     assert (cam["learner"], cam["score"], cam["pass"], cam["variance_pass"]) == (
         "left", "variance", False, True)  # Its latency breaks it.
     assert cam["latency_ticks"] == (5.0, "pair: pair (min_variance)")
+    assert gps["false_alarm_pct"] == (0.2, "one: one (min_variance)")
+    assert gps["false_alarm_parts"] == {"false_alarm_standing_pct": 0.05,
+                                        "false_alarm_after_window_pct": 0.15}
+    assert "false_alarm_pct" not in cam  # Its drives logged no selector score.
 
 
 def test_no_criteria_without_faulted_ensemble_drives():
