@@ -18,6 +18,7 @@ import sys
 
 import numpy as np
 import torch
+from torch import nn
 from torch.func import functional_call, stack_module_state, vmap
 
 from ebnn_drake.learning.inference import mc_predict, moments, set_threads, torch_device
@@ -70,6 +71,25 @@ def training_samples_per_s(model, learner, batch, batches, rng, device):
     return batch / (np.median(timings_ms(step, batches, warmup=1)) * 1e-3)
 
 
+def time_by_op(model, x, flops, repeats=3):
+    """Where an MC pass's time goes on the CPU (torch's profiler, self time per op): the
+    shares of the convolutions, the linear layers and the rest (dropout masks, ReLU,
+    pooling, copies), and the convolutions' own GFLOP/s (``flops``: theirs per pass)."""
+    from torch.profiler import ProfilerActivity, profile
+
+    mc_predict(model, x, N_MC)
+    with profile(activities=[ProfilerActivity.CPU]) as prof:
+        for _ in range(repeats):
+            mc_predict(model, x, N_MC)
+    us = {e.key: e.self_cpu_time_total for e in prof.key_averages()}
+    total = sum(us.values())
+    conv = sum(t for k, t in us.items() if "convolution" in k)
+    linear = sum(t for k, t in us.items() if k in ("aten::addmm", "aten::mm", "aten::bmm"))
+    return {"conv_share": conv / total, "linear_share": linear / total,
+            "other_share": 1.0 - (conv + linear) / total,
+            "conv_gflops": flops / (conv / repeats * 1e-6) / 1e9 if conv else None}
+
+
 def bench_profile(profile, quick, rng, device="cpu"):
     repeats = {"paper": 8 if quick else 20}.get(profile, 30 if quick else 200)
     batch, batches = (16, 2) if profile == "paper" else (64, 5 if quick else 20)
@@ -92,6 +112,10 @@ def bench_profile(profile, quick, rng, device="cpu"):
             "mc_latency": summary(latency),
             "gflop_per_tick": flops / 1e9,
             "achieved_gflops": flops / (np.percentile(latency, 50) * 1e-3) / 1e9}
+        if device == "cpu":
+            conv_flops = conv_linear_flops(model, obs[learner].shape, (nn.Conv2d,)) * N_MC
+            result["learners"][learner]["time_by_op"] = time_by_op(model, obs[learner],
+                                                                   conv_flops)
     pair = vmapped_pair(models["left"], models["right"])
 
     def sequential():
@@ -118,6 +142,11 @@ def main(quick=False, device="cpu"):
     paper = profiles["paper"]
     goals = {"paper_fraction_of_matmul": {
         "target": ">= 0.8", "measured": paper["all_three_achieved_gflops"] / peak}}
+    if device == "cpu":  # The measured limit: the camera convolutions' own rate.
+        camera = paper["learners"]["left"]["time_by_op"]
+        goals["paper_fraction_of_matmul"]["camera_conv_share"] = camera["conv_share"]
+        goals["paper_fraction_of_matmul"]["camera_conv_fraction_of_matmul"] = (
+            camera["conv_gflops"] / peak)
     if device.startswith("cuda"):
         goals["paper_tick_ms_p50"] = {"target": "<= 5",
                                       "measured": paper["all_three_sequential"]["p50_ms"]}

@@ -73,8 +73,52 @@ def run_benchmark(config, quick=False):
         "expert_laps": laps,
         "expert_mean_speed_mps": summary["mean_speed_mps"],
         "expert_rms_lateral_error_m": summary["rms_lateral_error_m"],
+        "ddp_breakdown": ddp_breakdown(config, 50 if quick else 400),
     }
     return {**result, "goals": goals(result)}
+
+
+def ddp_breakdown(config, solves):
+    """Where a warm DDP solve's time goes, the measured limit under its goal: ``solves`` warm
+    solves along a lap at speed (each from the previous plan's next state), then one
+    iteration's kernels timed alone on the last plan, and the vehicle steps (RK4, ``substeps``
+    each) that a solve evaluates, at this machine's time per step."""
+    from ebnn_drake import ddp
+    from ebnn_drake.dynamics import NUM_CONTROLS, NUM_STATES, vehicle_step
+
+    solver = ddp.DdpSolver(config)
+    x = solver.track.start_state(config.target_speed_mps)
+    solver.solve(x)  # The cold start.
+    solve_ms, iterations = [], []
+    for _ in range(solves):
+        x = solver.plan.states[1]
+        solve_ms += timings_ms(partial(solver.solve, x), 1, warmup=0)
+        iterations.append(solver.iterations)
+    (X, U, _), c = solver.plan, solver.cost_params
+    model = solver._params, TICK_S, solver.substeps
+    A, B = ddp._jacobians(X, U, *model)
+    lx, lxx = ddp._cost_derivatives(X, c)
+    _, k, K = ddp._backward_pass(A, B, lx, lxx, U, c.control, 0.0)
+    kernels = {
+        "jacobians": lambda: ddp._jacobians(X, U, *model),
+        "cost_derivatives": lambda: ddp._cost_derivatives(X, c),
+        "backward_pass": lambda: ddp._backward_pass(A, B, lx, lxx, U, c.control, 0.0),
+        "line_search_rollouts": lambda: ddp._rollout(x, X, U, k, K, solver.alphas, *model, c),
+    }
+    iteration_ms = {n: float(np.median(timings_ms(f, 200))) for n, f in kernels.items()}
+    rows = np.repeat(X[:-1], 100, axis=0)
+    step_us = 1e3 * float(np.median(timings_ms(
+        lambda: vehicle_step(rows, np.repeat(U, 100, axis=0), *model), 50))) / len(rows)
+    horizon = solver.horizon
+    # Per iteration: a forward difference per state and control plus the nominal row, at every
+    # step of the horizon, and a rollout per line-search step size; per solve one more rollout.
+    steps_per_iteration = horizon * (NUM_STATES + NUM_CONTROLS + 1 + len(solver.alphas))
+    steps_per_solve = horizon + float(np.mean(iterations)) * steps_per_iteration
+    return {"solves": solves, "solve_ms_p50": float(np.percentile(solve_ms, 50)),
+            "iterations_mean": float(np.mean(iterations)), "iteration_ms": iteration_ms,
+            "vehicle_step_us": step_us, "vehicle_steps_per_iteration": steps_per_iteration,
+            "vehicle_steps_per_solve": steps_per_solve,
+            "vehicle_steps_ms_per_solve": 1e-3 * step_us * steps_per_solve}
 
 
 def conv_kernel_gflops(model, n_mc=10, repeats=30):

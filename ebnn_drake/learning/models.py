@@ -404,9 +404,10 @@ class CameraEnsemble(DeepEnsemble, CameraNet):
 ENSEMBLES = {"gps": GpsEnsemble, "camera": CameraEnsemble}
 
 
-def conv_linear_flops(model, input_shape):
-    """Multiply-add FLOPs (2 per MAC) of the conv and linear layers for one input of
-    ``input_shape`` (without the batch dimension), counted analytically."""
+def conv_linear_flops(model, input_shape, layers=(nn.Conv2d, nn.Linear)):
+    """Multiply-add FLOPs (2 per MAC) of the conv and linear layers (or those of ``layers``'
+    types) for one input of ``input_shape`` (without the batch dimension), counted
+    analytically."""
     flops = []
 
     def hook(module, inputs, output):
@@ -417,7 +418,7 @@ def conv_linear_flops(model, input_shape):
             flops.append(2 * module.in_features * module.out_features)
 
     handles = [m.register_forward_hook(hook) for m in model.modules()
-               if isinstance(m, (nn.Conv2d, nn.Linear))]
+               if isinstance(m, tuple(layers))]
     dtype = torch.uint8 if isinstance(model, CameraNet) else torch.float32
     with torch.inference_mode():
         model(torch.zeros((1, *input_shape), dtype=dtype))
