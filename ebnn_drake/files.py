@@ -17,3 +17,13 @@ def read_json(path):
     """The JSON at ``path``, or None if there is no such file."""
     path = Path(path)
     return json.loads(path.read_text()) if path.exists() else None
+
+
+def shown(path):
+    """``path`` as a record names it: relative to the working directory where it lies inside
+    it (so a shipped record does not carry one machine's directories), else absolute."""
+    path = Path(path).resolve()
+    try:
+        return str(path.relative_to(Path.cwd()))
+    except ValueError:
+        return str(path)

@@ -26,7 +26,7 @@ from pydrake.common.yaml import yaml_load_typed
 
 from ebnn_drake.config import LEARNERS, YAML_ERRORS, ConfigError
 from ebnn_drake.faults import load_scenario
-from ebnn_drake.files import read_json
+from ebnn_drake.files import read_json, shown
 from ebnn_drake.learning.train import LEARNER_DEFAULTS
 from ebnn_drake.results import mean_lap_time_s
 
@@ -111,7 +111,7 @@ def evaluate(out, runs, models_dir, study):
     """The numbers and pass/fail checks of each experiment from the runs' summaries."""
     summaries = {r.name: read_json(out / "runs" / r.name / "summary.json") for r in runs}
     by_experiment = {e: [r for r in runs if r.experiment == e] for e in (1, 2, 3, 4)}
-    results = {"study": dataclasses.asdict(study), "models_dir": str(models_dir),
+    results = {"study": dataclasses.asdict(study), "models_dir": shown(models_dir),
                "learners": _learner_metrics(Path(models_dir)), "experiments": {}}
     ex = results["experiments"]
     if by_experiment[1]:

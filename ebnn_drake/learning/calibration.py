@@ -15,7 +15,7 @@ import numpy as np
 import torch
 
 from ebnn_drake.config import ConfigError
-from ebnn_drake.files import read_json, write_json
+from ebnn_drake.files import read_json, shown, write_json
 
 CALIBRATION = "calibration.json"
 # Chosen before any fault was driven: a clean learner is above it on 1 tick in 1000.
@@ -61,7 +61,7 @@ def calibrate(models_dir, dataset_dir, learners, n_mc=10, seed=0):
         variance = mc_predict_batch(model, frames, n_mc).variance
         laps = np.unique(laps).tolist()
         records[learner] = calibration(variance, f"{len(laps)} held-out laps {laps} of "
-                                       f"{Path(dataset_dir).resolve()}")
+                                       f"{shown(dataset_dir)}")
         write_json(directory / CALIBRATION, records[learner])
         FeatureDensity.fit(model, train_frames, frames, seed).save(directory)
     return records

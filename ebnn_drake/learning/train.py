@@ -23,7 +23,7 @@ import torch
 from tqdm import tqdm
 
 from ebnn_drake.config import LEARNERS
-from ebnn_drake.files import write_json
+from ebnn_drake.files import shown, write_json
 from ebnn_drake.learning.calibration import CALIBRATION, calibration
 from ebnn_drake.learning.checkpoint import (
     CheckpointError,
@@ -246,7 +246,7 @@ def train(dataset_dir, learner="gps", profile="cpu", out_dir="runs/learner", epo
     model.cpu()
     metrics, val_variance = _final_metrics(model, run_config, cfg, x_val, y_val, spec)
     write_json(out / CALIBRATION, calibration(
-        val_variance, f"{len(val_laps)} held-out laps {val_laps} of {dataset.directory}"))
+        val_variance, f"{len(val_laps)} held-out laps {val_laps} of {shown(dataset.directory)}"))
     FeatureDensity.fit(model, x_train, x_val, cfg.seed).save(out)
     samples = len(x_train) * len(history)
     metrics.update({
