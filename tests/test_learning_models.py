@@ -8,6 +8,7 @@ from torch import nn
 from ebnn_drake.learning.concrete_dropout import ConcreteDropout, concrete_layers, noise_shapes
 from ebnn_drake.learning.loss import dropout_regularizer, heteroscedastic_nll, imitation_loss
 from ebnn_drake.learning.models import (
+    PROFILES,
     CameraNet,
     DeepEnsemble,
     GpsNet,
@@ -201,6 +202,15 @@ def test_bounded_log_variance_stays_inside_the_bounds(bounds, start):
     assert unbounded.min() < bounds[0] and unbounded.max() > bounds[1]
     with pytest.raises(ValueError, match="log_var_bounds"):
         build_model(model_spec("gps", "tiny", log_var_bounds=[2.0, 1.0]))
+
+
+def test_camera_width_replaces_the_profiles_channel_widths():
+    narrow, wide = (build_model(model_spec("left", "tiny", camera_width=w)) for w in (None, 1 / 8))
+    convs = lambda m: [c.out_channels for c in m.modules() if isinstance(c, torch.nn.Conv2d)]
+    assert convs(narrow)[0] == 2 and convs(wide)[0] == 8  # VGG16's 64 at 1/32 and at 1/8.
+    assert model_spec("left", "tiny")["width"] == PROFILES["tiny"]["camera_width"]
+    with pytest.raises(ValueError, match="camera_width"):
+        model_spec("left", "tiny", camera_width=0)
 
 
 def test_deep_ensemble_members_differ_and_are_dropout_free():

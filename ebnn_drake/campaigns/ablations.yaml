@@ -37,6 +37,9 @@ learner_sets:
      train: {fixed_p: 0.1}}
   - {name: cam_bounded_log_var, learners: [left, right], models: shipped, seeds: [0],
      train: {log_var_bounds: [-13.8, 2.0]}}
+  # Wider camera nets, toward the paper's VGG16 (shipped: 1/16 of its channel widths).
+  - {name: cam_width_1_8, learners: [left, right], models: shipped, seeds: [0],
+     train: {camera_width: 0.125}}
   # All three learners without the DART-style recovery data (the expert's own line only).
   - name: no_recovery_data
     seeds: [0]
@@ -59,7 +62,7 @@ drives:
     seeds: [0, 1, 2]
   - name: camera_after_4
     learner_sets: [baseline, cam_learned_p, cam_fixed_p005, cam_fixed_p01, cam_bounded_log_var,
-                   no_recovery_data, five_lap_episodes]
+                   cam_width_1_8, no_recovery_data, five_lap_episodes]
     controllers: [left, right]
     scenarios: ["{controller}_after_4"]
     laps: 6

@@ -49,7 +49,7 @@ PROFILES = {
 
 def model_spec(learner, profile="cpu", image_shape=IMAGE_SHAPE, track=None, min_p=0.0,
                input_min_p=0.0, fixed_p=None, log_var_bounds=None, ensemble_members=1,
-               readings=1):
+               readings=1, camera_width=None):
     """The architecture dict of a learner ("gps", "left" or "right") in a named profile.
     ``track`` (a TrackConfig as a dict) adds the GPS network's track-relative features;
     ``min_p`` is the dropout-probability floor of every layer but the first, which has
@@ -58,7 +58,8 @@ def model_spec(learner, profile="cpu", image_shape=IMAGE_SHAPE, track=None, min_
     ``fixed_p`` (MC dropout at that fixed p in every layer), ``log_var_bounds`` ([lo, hi],
     see _Heads) and ``ensemble_members`` (> 1: a DeepEnsemble of that many nets, each with
     fixed_p 0, i.e. no dropout) and ``readings`` (> 1: how many of its sensor's last readings
-    the learner reads at once, see the module docstring)."""
+    the learner reads at once, see the module docstring); ``camera_width`` replaces the
+    profile's width multiplier of a camera net's VGG16 channels."""
     if learner not in LEARNERS:
         raise ValueError(f"learner must be one of {LEARNERS}, got {learner!r}")
     if profile not in PROFILES:
@@ -76,7 +77,9 @@ def model_spec(learner, profile="cpu", image_shape=IMAGE_SHAPE, track=None, min_
         spec = {"kind": "gps", "profile": profile, "hidden": list(p["gps_hidden"]),
                 "track": oval, "min_p": min_p, "input_min_p": input_min_p}
     else:
-        spec = {"kind": "camera", "profile": profile, "width": p["camera_width"],
+        if camera_width is not None and not camera_width > 0:
+            raise ValueError(f"camera_width must be > 0, got {camera_width!r}")
+        spec = {"kind": "camera", "profile": profile, "width": camera_width or p["camera_width"],
                 "fc": p["camera_fc"], "image_shape": list(image_shape), "min_p": min_p,
                 "input_min_p": input_min_p}
     if fixed_p is not None:

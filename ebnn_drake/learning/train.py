@@ -85,6 +85,8 @@ class TrainConfig:
     # Temporal context (models, docs/design.md §4): the learner reads its sensor's last
     # ``readings`` readings at once (1: the paper's one reading).
     readings: int = 1
+    # The camera nets' width multiplier of VGG16's channels (None: the profile's, 1/16 in cpu).
+    camera_width: float | None = None
 
     def __post_init__(self):
         if self.log_var_bounds is not None:  # A list, as it is saved and compared on resume.
@@ -220,7 +222,7 @@ def train(dataset_dir, learner="gps", profile="cpu", out_dir="runs/learner", epo
     spec = model_spec(learner, profile, image_shape=image_shape, track=track,
                       min_p=cfg.min_p, input_min_p=cfg.input_min_p, fixed_p=cfg.fixed_p,
                       log_var_bounds=cfg.log_var_bounds, ensemble_members=cfg.ensemble_members,
-                      readings=cfg.readings)
+                      readings=cfg.readings, camera_width=cfg.camera_width)
 
     model, optimizer, history, train_seconds = _start_or_resume(out / CHECKPOINT, spec, cfg,
                                                                 x_train, device)
