@@ -249,15 +249,18 @@ def add_ensemble(builder, world, models, selector_config=None, n_mc=DEFAULT_N_MC
         builder.Connect(selector.GetOutputPort("gps_trusted"), steering.GetInputPort("gps_trusted"))
         builder.Connect(observation_port(world, "gps"), steering.GetInputPort("gps"))
         control = steering.GetOutputPort("control")
+    if "gps" in monitors:  # It carries the last fix it passed through the applied control.
+        builder.Connect(control, monitors["gps"].GetInputPort("control"))
     return Ensemble(policies, selector, monitors, control)
 
 
 def add_monitors(builder, world, learners, monitor_config):
     """A GpsInnovationMonitor or FrameChangeMonitor on each learner's sensor (dict learner ->
-    monitor), named ``<learner>_monitor``."""
+    monitor), named ``<learner>_monitor``; the caller connects the GPS monitor's ``control``
+    (the control applied to the car)."""
     monitors = {}
     for learner in learners:
-        system = (GpsInnovationMonitor(monitor_config) if learner == "gps" else
+        system = (GpsInnovationMonitor(monitor_config, world.config.vehicle) if learner == "gps" else
                   FrameChangeMonitor(monitor_config, world.config.cameras))
         monitors[learner] = builder.AddNamedSystem(f"{learner}_monitor", system)
         builder.Connect(observation_port(world, learner), system.get_input_port(0))

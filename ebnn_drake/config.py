@@ -84,6 +84,13 @@ class MonitorConfig:
     # lag's distance 19 mm, largest 39 mm.
     gps_max_innovation_m: float = 0.06
     gps_window_s: float = 2.0
+    # The state carried from the last passed fix through the applied controls (the vehicle
+    # model) may part from the clean fixes by the limit plus this much per second since; it
+    # anchors the check for at most gps_reckoning_max_s. Clean fixes (384 starts on 30
+    # episodes, the model from one noisy fix): largest distance 31 mm after a tick, 60 mm
+    # after 2 s, 101 mm after 5 s, 185 mm after 10 s.
+    gps_reckoning_growth_mps: float = 0.02
+    gps_reckoning_max_s: float = 20.0
     # A frame that changed by less than this mean (gray levels) from the previous one;
     # clean consecutive frames while moving above 1 m/s: at least 3.7.
     frame_min_change_levels: float = 0.5
