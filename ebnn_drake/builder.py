@@ -264,6 +264,10 @@ def add_monitors(builder, world, learners, monitor_config):
                   FrameChangeMonitor(monitor_config, world.config.cameras))
         monitors[learner] = builder.AddNamedSystem(f"{learner}_monitor", system)
         builder.Connect(observation_port(world, learner), system.get_input_port(0))
+    if "gps" in monitors:  # The car's speed as the GPS monitor estimates it.
+        for learner in set(monitors) - {"gps"}:
+            builder.Connect(monitors["gps"].GetOutputPort("speed"),
+                            monitors[learner].GetInputPort("speed"))
     return monitors
 
 

@@ -94,6 +94,10 @@ class MonitorConfig:
     # A frame that changed by less than this mean (gray levels) from the previous one;
     # clean consecutive frames while moving above 1 m/s: at least 3.7.
     frame_min_change_levels: float = 0.5
+    # Below this speed (the GPS monitor's estimate) a frame that does not change is not
+    # flagged: a standing car's frames do not (0 to 0.7 gray levels) and show it truly. 0: the
+    # frames of a standing car are flagged too (the rule before).
+    frame_min_speed_mps: float = 0.5
 
 
 @dataclass

@@ -8,13 +8,15 @@ from ebnn_drake.systems.frame_change_monitor import FrameChangeMonitor
 SHAPE = (CameraConfig().height_px, CameraConfig().width_px, 3)
 
 
-def suspects(frames):
+def suspects(frames, speeds=None):
     monitor = FrameChangeMonitor(MonitorConfig(enabled=True))
     context = monitor.CreateDefaultContext()
     simulator = Simulator(monitor, context)
     out = []
     for k, frame in enumerate(frames):
         monitor.GetInputPort("image").FixValue(context, AbstractValue.Make(frame))
+        if speeds is not None:
+            monitor.GetInputPort("speed").FixValue(context, [speeds[k]])
         simulator.AdvanceTo(k * TICK_S + 1e-9)  # The 20 Hz update of tick k.
         out.append(monitor.GetOutputPort("suspect").Eval(context)[0])
     return out
@@ -31,3 +33,11 @@ def test_a_frame_that_stops_changing_is_suspect():
     nearly = frame(10)
     nearly[0, 0, 0] = 11  # One pixel: a mean change far below half a gray level.
     assert suspects([frame(10), nearly]) == [0.0, 1.0]
+
+
+def test_the_frames_of_a_standing_car_are_not_judged():
+    """Given the car's speed (the GPS monitor's estimate), a repeated frame is suspect only
+    while the car moves (or its speed is unknown)."""
+    frames = [frame(0), frame(2)] + [frame(2)] * 4
+    speeds = [5.0, 5.0, 5.0, 0.2, 0.0, np.nan]
+    assert suspects(frames, speeds) == [0.0, 0.0, 1.0, 0.0, 0.0, 1.0]

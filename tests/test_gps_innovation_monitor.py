@@ -102,3 +102,20 @@ def test_no_reckoning_is_the_window_alone():
     clean = fixes(10)
     stale = clean[:2] + [clean[1]] * 3 + clean[5:]
     assert suspects(stale, gps_reckoning_max_s=0.0) == [0.0, 0.0] + [1.0] * 7 + [0.0]
+
+
+def test_the_speed_is_the_last_passed_fix_carried_through_the_controls():
+    monitor = GpsInnovationMonitor(MonitorConfig(enabled=True))
+    context = monitor.CreateDefaultContext()
+    assert np.isnan(monitor.GetOutputPort("speed").Eval(context)[0])  # No fix yet.
+    braking = np.array([0.0, -1.0])
+    monitor.GetInputPort("control").FixValue(context, braking)
+    clean = fixes(2)
+    for k, reading in enumerate([clean[0]] + [np.full(7, np.nan)] * 20):
+        context.SetTime(k * TICK_S)
+        monitor.GetInputPort("gps").FixValue(context, reading)
+        context.SetDiscreteState(monitor.EvalUniquePeriodicDiscreteUpdate(context).value())
+        if k == 0:
+            assert monitor.GetOutputPort("speed").Eval(context)[0] == 5.0
+    # One second of full braking from 5 m/s without a fix: the model has the car standing.
+    assert monitor.GetOutputPort("speed").Eval(context)[0] < 0.5

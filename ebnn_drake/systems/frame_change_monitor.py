@@ -15,6 +15,7 @@ class FrameChangeMonitor(LeafSystem):
         name: FrameChangeMonitor
         input_ports:
         - image
+        - speed (optional)
         output_ports:
         - suspect
 
@@ -22,15 +23,21 @@ class FrameChangeMonitor(LeafSystem):
     tick's: ``suspect`` (held, like the learners' outputs) is 1.0 when their mean absolute
     difference is below ``frame_min_change_levels`` gray levels, else 0.0 (0.0 on the first
     tick). The camera of a moving car sees a new frame every tick; one that repeats itself is
-    stale (a car standing still is suspect too: its camera cannot show that it is live).
+    stale. A standing car's camera cannot show that it is live, nor does a stale frame of a
+    standing car mislead: so where ``speed`` (the GpsInnovationMonitor's estimate of the car's
+    speed) is connected, a frame is judged only while that speed is at least
+    ``frame_min_speed_mps`` or unknown (NaN); unconnected, always.
     """
 
     def __init__(self, config=None, camera_config=None):
         super().__init__()
-        self._limit = (config or MonitorConfig()).frame_min_change_levels
+        config = config or MonitorConfig()
+        self._limit = config.frame_min_change_levels
+        self._min_speed = config.frame_min_speed_mps
         c = camera_config or CameraConfig()
         self._image = self.DeclareAbstractInputPort(
             "image", AbstractValue.Make(np.zeros((c.height_px, c.width_px, 3), np.uint8)))
+        self._speed = self.DeclareVectorInputPort("speed", 1)
         self._previous = self.DeclareAbstractState(AbstractValue.Make(None))
         self._suspect = self.DeclareDiscreteState(1)
         self.DeclarePeriodicUnrestrictedUpdateEvent(TICK_S, 0.0, self._update)
@@ -39,6 +46,8 @@ class FrameChangeMonitor(LeafSystem):
     def _update(self, context, state):
         frame = np.array(self._image.Eval(context), dtype=np.int16)
         previous = context.get_abstract_state(self._previous).get_value()
-        suspect = previous is not None and np.abs(frame - previous).mean() < self._limit
+        speed = self._speed.Eval(context)[0] if self._speed.HasValue(context) else np.nan
+        suspect = (previous is not None and not speed < self._min_speed
+                   and np.abs(frame - previous).mean() < self._limit)
         state.get_mutable_abstract_state(self._previous).set_value(frame)
         state.get_mutable_discrete_state(self._suspect).set_value([float(suspect)])

@@ -47,6 +47,7 @@ class GpsInnovationMonitor(LeafSystem):
         - control
         output_ports:
         - suspect
+        - speed
 
     ``control`` is the control applied to the car (the ensemble's, after the fail-safe
     steering). At each 20 Hz tick the fix read on ``gps`` is compared with
@@ -61,7 +62,9 @@ class GpsInnovationMonitor(LeafSystem):
       since that fix.
 
     ``suspect`` (held, like the learners' outputs) is 1.0 when either distance is too large
-    or the fix is not finite, else 0.0. A stale fix of a moving car (it does not move), a jump
+    or the fix is not finite, else 0.0; ``speed`` is the carried state's speed (m/s; NaN
+    before the first passed fix): the car's motion as far as the monitor can tell, which the
+    FrameChangeMonitors use. A stale fix of a moving car (it does not move), a jump
     and large noise are suspect from their first material tick, a drift once its bias has
     grown by the limit within the window; the first fix that agrees with both again is passed
     (the returned stream is not held suspect until the corrupted fixes have left the window,
@@ -86,6 +89,8 @@ class GpsInnovationMonitor(LeafSystem):
             np.r_[np.full(self._rows * ROW + NUM_STATES, np.nan), 0.0, 0.0])
         self.DeclarePeriodicDiscreteUpdateEvent(TICK_S, 0.0, self._update)
         self.DeclareVectorOutputPort("suspect", BasicVector(1), self._calc_suspect,
+                                     {self.discrete_state_ticket(self._state)})
+        self.DeclareVectorOutputPort("speed", BasicVector(1), self._calc_speed,
                                      {self.discrete_state_ticket(self._state)})
 
     def _update(self, context, discrete_state):
@@ -114,3 +119,7 @@ class GpsInnovationMonitor(LeafSystem):
 
     def _calc_suspect(self, context, output):
         output.SetAtIndex(0, context.get_discrete_state(self._state).get_value()[-1])
+
+    def _calc_speed(self, context, output):
+        carried = context.get_discrete_state(self._state).get_value()[self._rows * ROW:-2]
+        output.SetAtIndex(0, np.hypot(carried[4], carried[5]))
