@@ -5,11 +5,11 @@ from pydrake.systems.framework import BasicVector, LeafSystem
 
 from ebnn_drake.config import TICK_S, MonitorConfig
 from ebnn_drake.dynamics import NUM_CONTROLS, NUM_STATES, vehicle_params, vehicle_step
+from ebnn_drake.systems.fail_safe_steering import SUBSTEPS  # The same dead reckoning.
 
 # A history row: the fix, the dead-reckoned displacement (x, y) accumulated up to it, and
 # whether the monitor passed it (1.0) or flagged it (0.0).
 ROW = NUM_STATES + 3
-SUBSTEPS = 5  # Integration steps of the vehicle model per tick (as FailSafeSteering's).
 
 
 def world_velocity(fix):
