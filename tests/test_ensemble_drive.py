@@ -170,10 +170,9 @@ def test_sensor_monitors_pass_over_a_stale_gps_fix(tmp_path):
     log = np.load(tmp_path / "log.npz")
     suspect, selected = log["gps_suspect"][:-1, 0] > 0, log["selected"][:-1, 0]
     frozen = log["gps_fault_present"][:-1, 0] > 0
-    # Suspect from (at the latest) the second frozen fix on, never before, and passed again
-    # from the first fresh fix on: it agrees with the car's motion from the last passed fix.
-    first, last = np.flatnonzero(frozen)[[0, -1]]
-    assert suspect[frozen][1:].all() and not suspect[:first].any()
-    assert not suspect[last + 2:].any()
+    # Suspect from (at the latest) the second frozen fix on, and after the freeze while stale
+    # fixes are in the monitor's 2 s window (to the end of this 4 s drive); never before.
+    assert suspect[frozen][1:].all() and suspect[np.flatnonzero(frozen)[-1]:].all()
+    assert not suspect[:np.flatnonzero(frozen)[0]].any()
     assert not np.any(selected[suspect] == 0)
     assert {"left_suspect", "right_suspect"} <= set(log)

@@ -27,6 +27,8 @@ def shifted(fix, dy):
 
 
 def suspects(readings, window_s=0.2, **config):
+    """The monitor's flags, with the reckoning anchor on unless ``config`` says otherwise."""
+    config = {"gps_reckoning_max_s": 20.0, **config}
     monitor = GpsInnovationMonitor(MonitorConfig(enabled=True, gps_window_s=window_s, **config))
     context = monitor.CreateDefaultContext()
     monitor.GetInputPort("control").FixValue(context, CONTROL)
@@ -65,6 +67,10 @@ def test_a_stale_a_lost_or_a_jumped_fix_is_suspect_and_the_stream_is_trusted_onc
     assert suspects(lost) == [0.0, 0.0, 1.0, 0.0, 0.0, 0.0]
     jumped = clean[:2] + [shifted(f, 3.0) for f in clean[2:5]] + clean[5:]
     assert suspects(jumped) == [0.0, 0.0, 1.0, 1.0, 1.0] + [0.0] * 5
+    # A fix whose position is right but whose yaw is off by 0.1 rad: it does not follow from
+    # the car's motion (and must not carry a wrong heading forward).
+    turned = clean[:2] + [clean[2] + np.r_[0.0, 0.0, 0.1, np.zeros(4)]] + clean[3:]
+    assert suspects(turned) == [0.0, 0.0, 1.0] + [0.0] * 7
     # A slow car's stale fix moves less than the limit: not suspect (nor material).
     slow = fixes(2, speed=0.5)
     assert suspects([slow[0], slow[0]]) == [0.0, 0.0]
@@ -96,9 +102,9 @@ def test_without_a_passed_fix_for_longer_than_the_reckoning_limit_the_window_alo
 
 
 def test_no_reckoning_is_the_window_alone():
-    """gps_reckoning_max_s 0: every fix is checked against every fix of the window (the monitor
-    before the reckoning): after a fault the stream stays suspect until the corrupted fixes
-    have left the window."""
+    """gps_reckoning_max_s 0 (the default): every fix is checked against every fix of the
+    window: after a fault the stream stays suspect until the corrupted fixes have left it."""
+    assert MonitorConfig().gps_reckoning_max_s == 0.0
     clean = fixes(10)
     stale = clean[:2] + [clean[1]] * 3 + clean[5:]
     assert suspects(stale, gps_reckoning_max_s=0.0) == [0.0, 0.0] + [1.0] * 7 + [0.0]

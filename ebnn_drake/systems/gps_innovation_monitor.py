@@ -50,27 +50,32 @@ class GpsInnovationMonitor(LeafSystem):
         - speed
 
     ``control`` is the control applied to the car (the ensemble's, after the fail-safe
-    steering). At each 20 Hz tick the fix read on ``gps`` is compared with
+    steering). The monitor carries the last fix it passed through the controls applied since,
+    with the vehicle model (dynamics.vehicle_step, the expert's model): ``speed`` is that
+    state's. At each 20 Hz tick the fix read on ``gps`` is compared with
 
     - the position that each fix of the last ``gps_window_s`` predicts for it by dead
-      reckoning (moved by the fixes' own velocities and yaws since), counting only the fixes
-      the monitor passed; and
-    - the state carried from the last fix it passed through the controls applied since, with
-      the vehicle model (dynamics.vehicle_step, the expert's model), for up to
-      ``gps_reckoning_max_s``: the fix is flagged when it lies further from that state's
+      reckoning (moved by the fixes' own velocities and yaws since); with the reckoning
+      anchor (``gps_reckoning_max_s`` > 0; off by default, docs/design.md §6) only the fixes
+      the monitor passed count, and
+    - with the anchor, the carried state, for up to ``gps_reckoning_max_s`` since the last
+      passed fix: the fix is flagged when it lies further from that state's
       position than ``gps_max_innovation_m`` plus ``gps_reckoning_growth_mps`` times the time
-      since that fix.
+      since that fix, or its yaw differs from that state's by more than
+      ``gps_max_yaw_innovation_rad`` (else a fix whose noise happened to spare the position
+      would anchor a wrong heading, and the model would carry it off the car's path).
 
-    ``suspect`` (held, like the learners' outputs) is 1.0 when either distance is too large
-    or the fix is not finite, else 0.0; ``speed`` is the carried state's speed (m/s; NaN
-    before the first passed fix): the car's motion as far as the monitor can tell, which the
-    FrameChangeMonitors use. A stale fix of a moving car (it does not move), a jump
-    and large noise are suspect from their first material tick, a drift once its bias has
-    grown by the limit within the window; the first fix that agrees with both again is passed
-    (the returned stream is not held suspect until the corrupted fixes have left the window,
-    as it was when the window alone anchored the check). With no fix passed for longer than
-    ``gps_reckoning_max_s`` (or none yet) a fix is compared with every fix of the window. It
-    knows no fault type: only how clean fixes relate to each other and to the car's motion.
+    ``suspect`` (held, like the learners' outputs) is 1.0 when a distance is too large or
+    the fix is not finite, else 0.0; ``speed`` (m/s; NaN before the first passed fix) is the
+    car's speed as far as the monitor can tell, which the FrameChangeMonitors use. A stale
+    fix of a moving car (it does not move), a jump and large noise are suspect from their
+    first material tick, a drift once its bias has grown by the limit within the window. By
+    the window alone, a fix after any of these stays suspect until the corrupted ones have
+    left the window; with the anchor the first fix that agrees with the car's motion again is
+    passed, but a passed fix of a faulty stream (a drift still small, noise that spared a
+    fix) anchors it too. Without a passed fix for longer than ``gps_reckoning_max_s`` a fix
+    is compared with every fix of the window. It knows no fault type: only how clean fixes
+    relate to each other and to the car's motion.
     """
 
     def __init__(self, config=None, vehicle_config=None):
@@ -79,6 +84,7 @@ class GpsInnovationMonitor(LeafSystem):
         self._limit = config.gps_max_innovation_m
         self._growth = config.gps_reckoning_growth_mps
         self._max_s = config.gps_reckoning_max_s
+        self._yaw_limit = config.gps_max_yaw_innovation_rad
         self._rows = max(1, round(config.gps_window_s / TICK_S))
         self._params = vehicle_params(vehicle_config)
         self._gps = self.DeclareVectorInputPort("gps", NUM_STATES)
@@ -109,8 +115,9 @@ class GpsInnovationMonitor(LeafSystem):
         else:
             distances, passed, row = innovations_m(fix, history)
             reference = distances[passed] if anchored else distances
-            suspect = bool(np.any(reference > self._limit)) or (anchored and np.hypot(
-                *(fix[:2] - carried[:2])) > self._limit + self._growth * elapsed)
+            suspect = bool(np.any(reference > self._limit)) or (anchored and (
+                np.hypot(*(fix[:2] - carried[:2])) > self._limit + self._growth * elapsed
+                or abs(np.angle(np.exp(1j * (fix[2] - carried[2])))) > self._yaw_limit))
             history = np.vstack([history[1:], np.r_[row, 0.0 if suspect else 1.0]])
         if not suspect:
             carried, elapsed = fix, 0.0

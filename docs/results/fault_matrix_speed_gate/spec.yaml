@@ -1,15 +1,11 @@
 # The fault matrix of docs/results/fault_matrix_gate (the same learners, 3 training seeds x 1
-# drive seed, the same selector and scenarios) with the two monitor changes made after it,
-# each switched off by one setting (so that report is their ablation):
-# - GpsInnovationMonitor anchors its check on the fixes it passed (the passed fixes of its
-#   2 s window, and the state carried from the last passed fix through the applied controls),
-#   so the returned stream is trusted at once (`monitors: {gps_reckoning_max_s: 0}`: the
-#   window alone, as before);
-# - FrameChangeMonitor does not judge the frames of a car standing still, by the GPS
-#   monitor's estimate of its speed (`monitors: {frame_min_speed_mps: 0}`: judged, as before).
-# Their settings come from clean data (config.MonitorConfig) and were fixed before this ran.
-#   ebnn-drake campaign --spec docs/results/fault_matrix_reckoning/spec.yaml --out runs/campaigns/fault_matrix_reckoning
-name: fault_matrix_reckoning
+# drive seed, the same selector and scenarios) with the frame-change monitors' speed gate made
+# after it: FrameChangeMonitor does not judge the frames of a car standing still, by the GPS
+# monitor's estimate of its speed (`monitors: {frame_min_speed_mps: 0}`: judged, as before,
+# so that report is its ablation). Its setting was fixed from clean data before this ran.
+# (The GPS monitor's reckoning anchor, tried in single drives first, stays off: design §6.)
+#   ebnn-drake campaign --spec docs/results/fault_matrix_speed_gate/spec.yaml --out runs/campaigns/fault_matrix_speed_gate
+name: fault_matrix_speed_gate
 learner_sets:
   - {name: s0, group: shipped, models: shipped}
   - {name: s1, group: shipped, models: shipped/cpu_s1}
