@@ -41,7 +41,7 @@ from sklearn.metrics import roc_curve
 
 from ebnn_drake.config import TICK_S, MonitorConfig
 from ebnn_drake.faults import SENSORS, fault_name
-from ebnn_drake.results import STOPPED_MPS, logged_learners, mean_lap_time_s
+from ebnn_drake.results import logged_learners, mean_lap_time_s, standing
 from ebnn_drake.study import usage_table
 from ebnn_drake.systems.min_variance_selector import ranking
 
@@ -91,8 +91,7 @@ def detection_ticks(arrays, rank_by):
     counts as the largest: the selector never picks it."""
     n = len(arrays["time"]) - 1
     ticks = {}
-    standing = np.hypot(*arrays["state"][:n, 4:6].T) < STOPPED_MPS if "state" in arrays \
-        else np.zeros(n, bool)
+    stood = standing(arrays) if "state" in arrays else np.zeros(n, bool)
     for learner in logged_learners(arrays):
         entry = {"fault": fault_codes(arrays, learner, n)}
         for score in SCORES:
@@ -106,7 +105,7 @@ def detection_ticks(arrays, rank_by):
         if f"{learner}_trusted" in arrays:
             entry[SELECTOR] = np.where(arrays[f"{learner}_trusted"][:n, 0] > 0.5,
                                        entry["variance"], np.finfo(float).max)
-            entry["standing"] = standing
+            entry["standing"] = stood
             entry["after_window"] = _after_window(arrays[f"{learner}_fault"][:n, 0],
                                                   round(RECOVERY_S / TICK_S))
         ticks[learner] = entry

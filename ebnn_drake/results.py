@@ -81,13 +81,18 @@ def learner_usage(arrays, world, names):
 STOPPED_MPS = 0.1  # Below this speed the car counts as standing still.
 
 
+def standing(arrays):
+    """(ticks,) bool per logged tick but the last (never decided): the car stood still."""
+    return np.hypot(*arrays["state"][:-1, 4:6].T) < STOPPED_MPS
+
+
 def fail_safe_record(arrays):
     """From an ensemble run's log: ticks in the fail-safe stop, when it first engaged, and
     whether (and when first) the car stood still in it, on the track (leaving the track
     ends a run)."""
     engaged = arrays["selected"][:-1, 0] == FAIL_SAFE
     time = arrays["time"][:-1]
-    stopped = engaged & (np.hypot(*arrays["state"][:-1, 4:6].T) < STOPPED_MPS)
+    stopped = engaged & standing(arrays)
     first = lambda mask: float(time[mask][0]) if mask.any() else None
     return {"fail_safe_ticks": int(engaged.sum()), "fail_safe_engaged_s": first(engaged),
             "stopped_safely": bool(stopped.any()), "stopped_at_s": first(stopped)}
