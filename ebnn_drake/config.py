@@ -84,16 +84,13 @@ class MonitorConfig:
     # lag's distance 19 mm, largest 39 mm.
     gps_max_innovation_m: float = 0.06
     gps_window_s: float = 2.0
-    # The reckoning anchor (off: 0 s): the state carried from the last passed fix through the
-    # applied controls (the vehicle model) may part from the clean fixes by the limit plus
-    # this much per second since, and it anchors the check for at most gps_reckoning_max_s.
-    # Clean fixes (384 starts on 30 episodes, the model from one noisy fix): largest distance
-    # 31 mm after a tick, 60 mm after 2 s, 101 mm after 5 s, 185 mm after 10 s. Off because
-    # a passed fix of a faulty stream anchors it: in single drives it missed 19% of a mild
-    # drift's ticks and held clean fixes suspect for 4.5 s after it, and for 32% of the clean
-    # ticks after mild noise (docs/design.md §6).
+    # A suspect stream is passed again when this many fixes in a row return to the state
+    # carried from the last passed fix through the applied controls (the vehicle model):
+    # within the limit plus gps_reckoning_growth_mps per second since that fix. Clean fixes
+    # (384 starts on 30 episodes, the model from one noisy fix): largest distance 31 mm after
+    # a tick, 60 mm after 2 s, 101 mm after 5 s, 185 mm after 10 s. 0: the window alone.
+    gps_reacquire_ticks: int = 0
     gps_reckoning_growth_mps: float = 0.02
-    gps_reckoning_max_s: float = 0.0
     # Its yaw and the fix's (the same starts): at most 5 mrad apart after a tick, 11 mrad
     # within 10 s.
     gps_max_yaw_innovation_rad: float = 0.03

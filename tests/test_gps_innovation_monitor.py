@@ -27,8 +27,9 @@ def shifted(fix, dy):
 
 
 def suspects(readings, window_s=0.2, **config):
-    """The monitor's flags, with the reckoning anchor on unless ``config`` says otherwise."""
-    config = {"gps_reckoning_max_s": 20.0, **config}
+    """The monitor's flags, a returning stream passed after two fixes unless ``config`` says
+    otherwise."""
+    config = {"gps_reacquire_ticks": 2, **config}
     monitor = GpsInnovationMonitor(MonitorConfig(enabled=True, gps_window_s=window_s, **config))
     context = monitor.CreateDefaultContext()
     monitor.GetInputPort("control").FixValue(context, CONTROL)
@@ -50,64 +51,65 @@ def test_fixes_that_follow_from_each_other_are_not_suspect_even_in_a_turn():
                      0.0, omega]) for t in TICK_S * np.arange(41)]
     history = np.full((40, ROW), np.nan)
     for f in arc[:-1]:
-        _, _, row = innovations_m(f, history)
-        history = np.vstack([history[1:], np.r_[row, 1.0]])
-    distances, passed, _ = innovations_m(arc[-1], history)
-    assert len(distances) == 40 and distances.max() < 0.01 and passed.all()
+        _, row = innovations_m(f, history)
+        history = np.vstack([history[1:], np.r_[row, 0.0, 1.0]])
+    distances, _ = innovations_m(arc[-1], history)
+    assert len(distances) == 40 and distances.max() < 0.01
 
 
 def test_a_stale_a_lost_or_a_jumped_fix_is_suspect_and_the_stream_is_trusted_once_it_returns():
     clean = fixes(10)
-    # The repeated fix did not move 25 cm; the first fresh fix agrees with the car's motion
-    # from the last passed one, so it is passed at once (not held until the stale ones have
-    # left the 4-tick window).
+    # The repeated fix did not move 25 cm. The first fresh fix breaks off from the stale ones
+    # and agrees with the car's motion from the last passed fix; with the next one agreeing
+    # too, the stream is passed (not held until the stale ones have left the 4-tick window).
     stale = clean[:2] + [clean[1]] * 3 + clean[5:]
-    assert suspects(stale) == [0.0, 0.0, 1.0, 1.0, 1.0] + [0.0] * 5
+    assert suspects(stale) == [0.0, 0.0, 1.0, 1.0, 1.0, 1.0] + [0.0] * 4
     lost = clean[:2] + [np.full(7, np.nan)] + clean[3:6]
     assert suspects(lost) == [0.0, 0.0, 1.0, 0.0, 0.0, 0.0]
     jumped = clean[:2] + [shifted(f, 3.0) for f in clean[2:5]] + clean[5:]
-    assert suspects(jumped) == [0.0, 0.0, 1.0, 1.0, 1.0] + [0.0] * 5
-    # A fix whose position is right but whose yaw is off by 0.1 rad: it does not follow from
-    # the car's motion (and must not carry a wrong heading forward).
-    turned = clean[:2] + [clean[2] + np.r_[0.0, 0.0, 0.1, np.zeros(4)]] + clean[3:]
-    assert suspects(turned) == [0.0, 0.0, 1.0] + [0.0] * 7
+    assert suspects(jumped) == [0.0, 0.0, 1.0, 1.0, 1.0, 1.0] + [0.0] * 4
+    # Returning with a heading 0.1 rad off the car's motion is no return (and such fixes do
+    # not move as their heading says: 2.5 cm a tick, so the window holds them too).
+    turned = jumped[:5] + [f + np.r_[0.0, 0.0, 0.1, np.zeros(4)] for f in clean[5:]]
+    assert suspects(turned) == [0.0, 0.0] + [1.0] * 8
     # A slow car's stale fix moves less than the limit: not suspect (nor material).
     slow = fixes(2, speed=0.5)
     assert suspects([slow[0], slow[0]]) == [0.0, 0.0]
 
 
+def test_a_stream_that_returns_for_single_fixes_stays_suspect():
+    """Clean fixes between jumped ones (an intermittent fault) each return alone: fewer in a
+    row than gps_reacquire_ticks, so the window decides."""
+    clean = fixes(12)
+    flickering = clean[:2] + [shifted(f, 3.0) if k % 2 else f
+                              for k, f in enumerate(clean[2:8])] + clean[8:]
+    assert suspects(flickering) == [0.0, 0.0, 0.0] + [1.0] * 6 + [0.0] * 3
+
+
 def test_a_slow_drift_is_suspect_once_it_has_grown_by_the_limit_and_while_it_grows():
     """A 0.2 m/s drift (1 cm per tick) under the 6 cm limit: each step is ordinary, but over
-    the 2 s window the fixes part from dead reckoning after 7 ticks; it stays suspect after
-    the passed fixes have left the window (the car's motion since the last passed fix keeps
-    it), and the fixes are passed again as soon as the drift is gone."""
+    the 2 s window the fixes part from dead reckoning after 7 ticks; it stays suspect while it
+    grows (a smooth stream never returns), and once the drift is gone the fixes agree with
+    the car's motion from the last passed fix: passed at the second."""
     clean = fixes(100)
     drifting = [shifted(f, 0.01 * min(max(0, k - 5), 80)) for k, f in enumerate(clean)]
     drifting[86:] = clean[86:]
     flags = suspects(drifting, window_s=2.0)
-    assert flags[:12] == [0.0] * 12 and all(flags[12:86]) and flags[86:] == [0.0] * 14
+    assert flags[:12] == [0.0] * 12 and all(flags[12:87]) and flags[87:] == [0.0] * 13
     # The one-tick check alone (a window of one tick) never sees it.
     assert not any(suspects(drifting[:40], window_s=TICK_S))
 
 
-def test_without_a_passed_fix_for_longer_than_the_reckoning_limit_the_window_alone_decides():
-    """A fix jumped for good: the car's motion keeps it suspect; were the reckoning limit
-    shorter than the jump, the self-consistent jumped fixes would be passed once the window
-    holds no others (the rule before the reckoning), which is why the limit is long."""
-    clean = fixes(30)
-    jumped = clean[:2] + [shifted(f, 3.0) for f in clean[2:]]
-    assert all(suspects(jumped)[2:])
-    fallback = suspects(jumped, gps_reckoning_max_s=0.1)
-    assert all(fallback[2:5]) and not any(fallback[7:])
-
-
-def test_no_reckoning_is_the_window_alone():
-    """gps_reckoning_max_s 0 (the default): every fix is checked against every fix of the
-    window: after a fault the stream stays suspect until the corrupted fixes have left it."""
-    assert MonitorConfig().gps_reckoning_max_s == 0.0
+def test_the_window_alone_holds_a_returned_stream_and_passes_a_stream_shifted_for_good():
+    """gps_reacquire_ticks 0: after a fault the stream stays suspect until the corrupted fixes
+    have left the window. Either way a stream shifted for good moves as a car does, so it is
+    passed once the window holds none of the fixes before (the monitor judges how a stream
+    moves, not where it is)."""
     clean = fixes(10)
     stale = clean[:2] + [clean[1]] * 3 + clean[5:]
-    assert suspects(stale, gps_reckoning_max_s=0.0) == [0.0, 0.0] + [1.0] * 7 + [0.0]
+    assert suspects(stale, gps_reacquire_ticks=0) == [0.0, 0.0] + [1.0] * 7 + [0.0]
+    jumped = clean[:2] + [shifted(f, 3.0) for f in clean[2:]]
+    assert suspects(jumped) == [0.0, 0.0] + [1.0] * 4 + [0.0] * 4
 
 
 def test_the_speed_is_the_last_passed_fix_carried_through_the_controls():
