@@ -88,8 +88,9 @@ class MonitorConfig:
     # carried from the last passed fix through the applied controls (the vehicle model):
     # within the limit plus gps_reckoning_growth_mps per second since that fix. Clean fixes
     # (384 starts on 30 episodes, the model from one noisy fix): largest distance 31 mm after
-    # a tick, 60 mm after 2 s, 101 mm after 5 s, 185 mm after 10 s. 0: the window alone.
-    gps_reacquire_ticks: int = 0
+    # a tick, 60 mm after 2 s, 101 mm after 5 s, 185 mm after 10 s. 0: the window alone (the
+    # rule before docs/results/fault_matrix_gps_return measured this).
+    gps_reacquire_ticks: int = 2
     gps_reckoning_growth_mps: float = 0.02
     # Its yaw and the fix's (the same starts): at most 5 mrad apart after a tick, 11 mrad
     # within 10 s.

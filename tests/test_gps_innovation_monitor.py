@@ -27,9 +27,7 @@ def shifted(fix, dy):
 
 
 def suspects(readings, window_s=0.2, **config):
-    """The monitor's flags, a returning stream passed after two fixes unless ``config`` says
-    otherwise."""
-    config = {"gps_reacquire_ticks": 2, **config}
+    """The monitor's flags (by default a returning stream is passed at its second fix)."""
     monitor = GpsInnovationMonitor(MonitorConfig(enabled=True, gps_window_s=window_s, **config))
     context = monitor.CreateDefaultContext()
     monitor.GetInputPort("control").FixValue(context, CONTROL)
@@ -105,6 +103,7 @@ def test_the_window_alone_holds_a_returned_stream_and_passes_a_stream_shifted_fo
     have left the window. Either way a stream shifted for good moves as a car does, so it is
     passed once the window holds none of the fixes before (the monitor judges how a stream
     moves, not where it is)."""
+    assert MonitorConfig().gps_reacquire_ticks == 2
     clean = fixes(10)
     stale = clean[:2] + [clean[1]] * 3 + clean[5:]
     assert suspects(stale, gps_reacquire_ticks=0) == [0.0, 0.0] + [1.0] * 7 + [0.0]
