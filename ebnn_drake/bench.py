@@ -81,10 +81,11 @@ def run_benchmark(config, quick=False):
 def ddp_breakdown(config, solves):
     """Where a warm DDP solve's time goes, the measured limit under its goal: ``solves`` warm
     solves along a lap at speed (each from the previous plan's next state), then one
-    iteration's kernels timed alone on the last plan, and the vehicle steps (RK4, ``substeps``
-    each) that a solve evaluates, at this machine's time per step."""
+    iteration's kernels timed alone on the last plan, and the model evaluations a solve
+    makes: vehicle steps (RK4, ``substeps`` each) and step Jacobians, at this machine's time
+    per evaluation."""
     from ebnn_drake import ddp
-    from ebnn_drake.dynamics import NUM_CONTROLS, NUM_STATES, vehicle_step
+    from ebnn_drake.dynamics import vehicle_step
 
     solver = ddp.DdpSolver(config)
     x = solver.track.start_state(config.target_speed_mps)
@@ -110,15 +111,19 @@ def ddp_breakdown(config, solves):
     step_us = 1e3 * float(np.median(timings_ms(
         lambda: vehicle_step(rows, np.repeat(U, 100, axis=0), *model), 50))) / len(rows)
     horizon = solver.horizon
-    # Per iteration: a forward difference per state and control plus the nominal row, at every
-    # step of the horizon, and a rollout per line-search step size; per solve one more rollout.
-    steps_per_iteration = horizon * (NUM_STATES + NUM_CONTROLS + 1 + len(solver.alphas))
-    steps_per_solve = horizon + float(np.mean(iterations)) * steps_per_iteration
+    jacobian_us = 1e3 * iteration_ms["jacobians"] / horizon  # One per step of the horizon.
+    # Per iteration: a step Jacobian at every step of the horizon and a rollout per
+    # line-search step size; per solve one more rollout (the warm start's).
+    steps_per_solve = horizon * (1 + float(np.mean(iterations)) * len(solver.alphas))
+    jacobians_per_solve = horizon * float(np.mean(iterations))
     return {"solves": solves, "solve_ms_p50": float(np.percentile(solve_ms, 50)),
             "iterations_mean": float(np.mean(iterations)), "iteration_ms": iteration_ms,
-            "vehicle_step_us": step_us, "vehicle_steps_per_iteration": steps_per_iteration,
+            "vehicle_step_us": step_us, "step_jacobian_us": jacobian_us,
+            "vehicle_steps_per_iteration": horizon * len(solver.alphas),
+            "step_jacobians_per_iteration": horizon,
             "vehicle_steps_per_solve": steps_per_solve,
-            "vehicle_steps_ms_per_solve": 1e-3 * step_us * steps_per_solve}
+            "model_ms_per_solve": 1e-3 * (step_us * steps_per_solve
+                                          + jacobian_us * jacobians_per_solve)}
 
 
 def conv_kernel_gflops(model, n_mc=10, repeats=30):

@@ -8,8 +8,8 @@ The model is the plant's own dynamics (``vehicle_step``, RK4 sub-steps) discreti
     + control * (steer^2 + throttle^2)
 
 where e is the lateral error to the centre line (``stadium_offset``) and e_0 = half width − edge
-margin. Each iteration: Jacobians of the whole horizon by forward finite differences in one
-batched ``vehicle_step`` call, a backward pass with an exact 2-D box QP per step
+margin. Each iteration: exact Jacobians of every step of the horizon (the RK4 sub-steps
+differentiated in forward mode), a backward pass with an exact 2-D box QP per step
 (Levenberg-Marquardt regularisation on Q_uu), and a line search whose candidates are all rolled
 out in one batched call. Each solve warm-starts from the previous plan shifted by one tick,
 rolled out under its feedback gains from the new state.
@@ -24,9 +24,9 @@ from ebnn_drake.config import TICK_S, Config
 from ebnn_drake.dynamics import (
     NUM_CONTROLS,
     NUM_STATES,
+    step_jacobian_row,
     step_row,
     vehicle_params,
-    vehicle_step,
 )
 from ebnn_drake.track import OvalTrack, stadium_offset
 
@@ -39,7 +39,6 @@ CostParams = namedtuple("CostParams", [
 # A solution: states (T+1, 7), controls (T, 2) and feedback gains (T, 2, 7).
 Plan = namedtuple("Plan", ["states", "controls", "gains"])
 
-_FD_EPS = 1e-6
 _MU_MIN, _MU_FACTOR, _MU_MAX = 1e-4, 10.0, 1e6
 
 
@@ -83,33 +82,18 @@ def _cost_derivatives(X, c):
 
 @numba.njit(cache=True)
 def _jacobians(X, U, p, dt, substeps):
-    """A (T, 7, 7), B (T, 7, 2) by forward differences, the whole horizon in one batch.
-
-    Control perturbations point into the box so they never cross the plant's [-1, 1] clamp.
-    """
-    n_t, nx, nu = U.shape[0], NUM_STATES, NUM_CONTROLS
-    rows = nx + nu + 1  # Perturbed states, perturbed controls, then the nominal row.
-    xb = np.empty((n_t * rows, nx))
-    ub = np.empty((n_t * rows, nu))
-    steps = np.empty((n_t, nu))
-    for t in range(n_t):
-        for j in range(rows):
-            xb[t * rows + j] = X[t]
-            ub[t * rows + j] = U[t]
-        for j in range(nx):
-            xb[t * rows + j, j] += _FD_EPS
-        for j in range(nu):
-            steps[t, j] = -_FD_EPS if U[t, j] > 0.0 else _FD_EPS
-            ub[t * rows + nx + j, j] += steps[t, j]
-    fb = vehicle_step(xb, ub, p, dt, substeps)
+    """A (T, 7, 7), B (T, 7, 2): the exact derivatives of each step of the horizon
+    (dynamics.step_jacobian_row), where the model is smooth; at the [-1, 1] clamp the slope
+    inside the box."""
+    n_t, nx = U.shape[0], NUM_STATES
     A = np.empty((n_t, nx, nx))
-    B = np.empty((n_t, nx, nu))
+    B = np.empty((n_t, nx, NUM_CONTROLS))
+    out = np.empty(nx)
+    jac = np.empty((nx, nx + NUM_CONTROLS))
     for t in range(n_t):
-        nominal = fb[t * rows + rows - 1]
-        for j in range(nx):
-            A[t, :, j] = (fb[t * rows + j] - nominal) / _FD_EPS
-        for j in range(nu):
-            B[t, :, j] = (fb[t * rows + nx + j] - nominal) / steps[t, j]
+        step_jacobian_row(X[t], U[t], p, dt / substeps, substeps, out, jac)
+        A[t] = jac[:, :nx]
+        B[t] = jac[:, nx:]
     return A, B
 
 

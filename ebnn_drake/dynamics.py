@@ -131,3 +131,131 @@ def vehicle_step(x, u, p, dt, substeps):
     for i in range(x.shape[0]):
         step_row(x[i], u[i], p, dt / substeps, substeps, out[i], work)
     return out
+
+
+@numba.njit(cache=True)
+def _pacejka_slope(alpha, b, c, d, e):
+    """d pacejka / d alpha."""
+    ba = b * alpha
+    phi = ba - e * (ba - np.arctan(ba))
+    dphi = b * (1.0 - e * (1.0 - 1.0 / (1.0 + ba * ba)))
+    return d * np.cos(c * np.arctan(phi)) * c / (1.0 + phi * phi) * dphi
+
+
+@numba.njit(cache=True)
+def _derivative_jacobian(x, u, p, out, jac):
+    """_derivative's time derivative into out (7,), bit for bit, and its Jacobian with
+    respect to [x, u] into jac (7, 9). Where the model has a kink (the [-1, 1] clamp, the
+    throttle's sign) the slope is the one on the side forward differences into the box see."""
+    yaw, roll, vx, vy, r = x[2], x[3], x[4], x[5], x[6]
+    steer, throttle = _clip(u[0]), _clip(u[1])
+    delta = p.steer_gain * steer
+    root = np.sqrt(vx * vx + p.low_speed * p.low_speed)
+    vx_blend = 0.5 * (np.abs(vx) + root)
+    moving = np.tanh(vx / 0.2)
+    alpha_f = delta * np.abs(moving) - np.arctan2(vy + p.lf * r, vx_blend)
+    alpha_r = -np.arctan2(vy - p.lr * r, vx_blend)
+    pf = pacejka(alpha_f, p.b, p.c, p.d, p.e)
+    pr = pacejka(alpha_r, p.b, p.c, p.d, p.e)
+    f_fy = p.fz_front * pf
+    f_ry = p.fz_rear * pr
+    f_rx = (p.drive_force * np.maximum(throttle, 0.0)
+            + p.brake_force * np.minimum(throttle, 0.0) * moving
+            - p.rolling_force * moving - p.drag * vx * np.abs(vx))
+    cos_d, sin_d = np.cos(delta), np.sin(delta)
+    lateral_force = f_fy * cos_d + f_ry
+    c_yaw, s_yaw = np.cos(yaw), np.sin(yaw)
+    out[0] = vx * c_yaw - vy * s_yaw
+    out[1] = vx * s_yaw + vy * c_yaw
+    out[2] = r
+    out[3] = (p.roll_gain * lateral_force / p.mass - roll) / p.roll_tau
+    out[4] = (-f_fy * sin_d + f_rx) / p.mass + vy * r
+    out[5] = lateral_force / p.mass - vx * r
+    out[6] = (f_fy * cos_d * p.lf - f_ry * p.lr) / p.inertia
+    # Partial derivatives of the intermediate quantities with respect to (vx, vy, r, steer
+    # command, throttle command): index 0..4 of the arrays below.
+    d_blend_vx = 0.5 * (np.sign(vx) + vx / root)
+    d_moving_vx = (1.0 - moving * moving) / 0.2
+    d_delta_u0 = p.steer_gain if abs(u[0]) <= 1.0 else 0.0
+    d_throttle = 1.0 if abs(u[1]) <= 1.0 else 0.0
+    a_f, a_r = vy + p.lf * r, vy - p.lr * r
+    n_f, n_r = a_f * a_f + vx_blend * vx_blend, a_r * a_r + vx_blend * vx_blend
+    d_af = np.zeros(5)
+    d_af[0] = delta * np.sign(moving) * d_moving_vx + a_f / n_f * d_blend_vx
+    d_af[1] = -vx_blend / n_f
+    d_af[2] = -vx_blend * p.lf / n_f
+    d_af[3] = d_delta_u0 * np.abs(moving)
+    d_ar = np.zeros(5)
+    d_ar[0] = a_r / n_r * d_blend_vx
+    d_ar[1] = -vx_blend / n_r
+    d_ar[2] = vx_blend * p.lr / n_r
+    slope_f = p.fz_front * _pacejka_slope(alpha_f, p.b, p.c, p.d, p.e)
+    slope_r = p.fz_rear * _pacejka_slope(alpha_r, p.b, p.c, p.d, p.e)
+    d_frx = np.zeros(5)
+    d_frx[0] = ((p.brake_force * np.minimum(throttle, 0.0) - p.rolling_force) * d_moving_vx
+                - 2.0 * p.drag * np.abs(vx))
+    d_frx[4] = d_throttle * (p.drive_force if throttle >= 0.0 else p.brake_force * moving)
+    for j in range(NUM_STATES + NUM_CONTROLS):
+        for i in range(NUM_STATES):
+            jac[i, j] = 0.0
+    jac[0, 2], jac[1, 2] = -out[1], out[0]
+    jac[0, 4], jac[0, 5] = c_yaw, -s_yaw
+    jac[1, 4], jac[1, 5] = s_yaw, c_yaw
+    jac[2, 6] = 1.0
+    jac[3, 3] = -1.0 / p.roll_tau
+    columns = (4, 5, 6, 7, 8)  # vx, vy, r, steer, throttle in [x, u].
+    for k in range(5):
+        d_delta = d_delta_u0 if k == 3 else 0.0
+        d_ffy, d_fry = slope_f * d_af[k], slope_r * d_ar[k]
+        d_lateral = d_ffy * cos_d - f_fy * sin_d * d_delta + d_fry
+        col = columns[k]
+        jac[3, col] = p.roll_gain * d_lateral / (p.mass * p.roll_tau)
+        jac[4, col] = (-d_ffy * sin_d - f_fy * cos_d * d_delta + d_frx[k]) / p.mass
+        jac[5, col] = d_lateral / p.mass
+        jac[6, col] = (p.lf * (d_ffy * cos_d - f_fy * sin_d * d_delta) - p.lr * d_fry) / p.inertia
+    jac[4, 5] += r
+    jac[4, 6] += vy
+    jac[5, 4] -= r
+    jac[5, 6] -= vx
+
+
+@numba.njit(cache=True)
+def step_jacobian_row(x, u, p, h, substeps, out, jac):
+    """step_row's state into out (7,) and its Jacobian with respect to [x, u] into jac (7, 9):
+    the RK4 steps differentiated exactly (forward mode, the tangents beside the states)."""
+    nx, nz = NUM_STATES, NUM_STATES + NUM_CONTROLS
+    k = np.empty((4, nx))
+    dk = np.empty((4, nx, nz))
+    y = np.empty(nx)
+    dy = np.empty((nx, nz))
+    f_jac = np.empty((nx, nz))
+    for i in range(nx):
+        out[i] = x[i]
+        for j in range(nz):
+            jac[i, j] = 1.0 if i == j else 0.0
+    for _ in range(substeps):
+        for stage in range(4):
+            if stage == 0:
+                for i in range(nx):
+                    y[i] = out[i]
+                    for j in range(nz):
+                        dy[i, j] = jac[i, j]
+            else:
+                w = h if stage == 3 else 0.5 * h
+                for i in range(nx):
+                    y[i] = out[i] + w * k[stage - 1, i]
+                    for j in range(nz):
+                        dy[i, j] = jac[i, j] + w * dk[stage - 1, i, j]
+            _derivative_jacobian(y, u, p, k[stage], f_jac)
+            # d k / d[x, u] = df/dx dy/d[x, u] + df/du (u enters directly).
+            for i in range(nx):
+                for j in range(nz):
+                    s = f_jac[i, j] if j >= nx else 0.0
+                    for m in range(nx):
+                        s += f_jac[i, m] * dy[m, j]
+                    dk[stage, i, j] = s
+        for i in range(nx):
+            out[i] = out[i] + (h / 6.0) * (k[0, i] + 2.0 * k[1, i] + 2.0 * k[2, i] + k[3, i])
+            for j in range(nz):
+                jac[i, j] = jac[i, j] + (h / 6.0) * (
+                    dk[0, i, j] + 2.0 * dk[1, i, j] + 2.0 * dk[2, i, j] + dk[3, i, j])

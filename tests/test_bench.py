@@ -22,13 +22,14 @@ def test_quick_bench_prints_its_figures(capsys, flags, keys):
             goal = result["goals"][key]
             assert goal["measured"] == result[key] and goal["shortfall"] >= 1.0
             assert goal["met"] == (goal["shortfall"] == 1.0)
-    if not flags:  # Where the solve's time goes: its vehicle steps, counted and timed.
+    if not flags:  # Where the solve's time goes: its model evaluations, counted and timed.
         ddp = result["ddp_breakdown"]
-        assert ddp["vehicle_steps_per_iteration"] == 36 * (7 + 2 + 1 + 6)
+        assert ddp["vehicle_steps_per_iteration"] == 36 * 6  # A rollout per step size.
+        assert ddp["step_jacobians_per_iteration"] == 36
         assert 1.0 <= ddp["iterations_mean"] <= 4.0
         assert set(ddp["iteration_ms"]) == {"jacobians", "cost_derivatives", "backward_pass",
                                             "line_search_rollouts"}
-        assert 0 < ddp["vehicle_steps_ms_per_solve"] and 0 < ddp["solve_ms_p50"]
+        assert 0 < ddp["model_ms_per_solve"] and 0 < ddp["solve_ms_p50"]
     if "--ensemble" in flags:  # Both runtimes, measured in the same run.
         assert result["inference"] == "onnx"  # The default runtime drives the loop.
         for runtime in ("torch", "onnx"):

@@ -7,7 +7,13 @@ import pytest
 
 from ebnn_drake.config import Config, TrackConfig
 from ebnn_drake.ddp import DdpSolver
-from ebnn_drake.dynamics import vehicle_derivatives, vehicle_params, vehicle_step
+from ebnn_drake.dynamics import (
+    step_jacobian_row,
+    step_row,
+    vehicle_derivatives,
+    vehicle_params,
+    vehicle_step,
+)
 
 # A long straight, so the horizon (~9 m at 5 m/s) never sees a turn and left/right mirror.
 LONG_STRAIGHT = Config(track=TrackConfig(straight_length_m=40.0, radius_m=6.0, width_m=3.0))
@@ -81,9 +87,11 @@ def test_warm_start_and_reset(solver):
 
 
 def test_expert_numbers_unchanged_by_speed_work():
-    """The dynamics and the DDP solves, bit for bit, against a record made before the scalar
+    """The dynamics bit for bit, and the DDP solves, against a record made before the scalar
     (row-by-row) kernels replaced the batched array form: speed work must not move the
-    expert's path. A deliberate change of the model or the solver regenerates the record."""
+    expert's path. The record's solves used forward-difference Jacobians; the exact ones
+    move the controls by the differences' error only (< 1e-6). A deliberate change of the
+    model or the solver regenerates the record."""
     golden = np.load(Path(__file__).parent / "data" / "dynamics_golden.npz")
     rng = np.random.default_rng(0)
     x = rng.normal(size=(500, 7))
@@ -98,4 +106,28 @@ def test_expert_numbers_unchanged_by_speed_work():
         state = solver.track.start_state(4.0, 0.3 * k)
         state[0] += 0.05 * np.sin(k)
         controls.append(solver.solve(state))
-    np.testing.assert_array_equal(np.array(controls), golden["ddp_controls"])
+    np.testing.assert_allclose(np.array(controls), golden["ddp_controls"], rtol=0, atol=1e-6)
+
+
+def test_step_jacobians_are_the_derivatives_of_the_step():
+    """The exact Jacobians of a vehicle step (the DDP's A and B) against central differences
+    of step_row, and the step they return is step_row's, bit for bit."""
+    rng = np.random.default_rng(1)
+    p = vehicle_params()
+    work, nominal, out, jac = np.empty((5, 7)), np.empty(7), np.empty(7), np.empty((7, 9))
+    for _ in range(50):
+        x = np.r_[rng.uniform(-5, 5, 3), rng.uniform(-0.05, 0.05), rng.uniform(0.5, 9),
+                  rng.uniform(-1, 1), rng.uniform(-2, 2)]
+        u = rng.uniform(-1, 1, 2)
+        step_jacobian_row(x, u, p, 0.025, 2, out, jac)
+        step_row(x, u, p, 0.025, 2, nominal, work)
+        np.testing.assert_array_equal(out, nominal)
+        numeric = np.empty((7, 9))
+        for j in range(9):
+            z = np.zeros(9)
+            z[j] = 1e-6
+            plus, minus = np.empty(7), np.empty(7)
+            step_row(x + z[:7], u + z[7:], p, 0.025, 2, plus, work)
+            step_row(x - z[:7], u - z[7:], p, 0.025, 2, minus, work)
+            numeric[:, j] = (plus - minus) / 2e-6
+        np.testing.assert_allclose(jac, numeric, rtol=0, atol=1e-7 * (1 + np.abs(numeric).max()))
