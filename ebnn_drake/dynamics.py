@@ -56,18 +56,17 @@ def _clip(v):
 
 
 @numba.njit(cache=True)
-def _derivative(x, u, p, out):
-    """Writes the time derivative of ONE state x (7,) under controls u (2,) into out (7,).
-
-    Scalar arithmetic, row by row: the batched array form allocated a temporary per operation
-    and step, which cost more than the arithmetic at the expert's batch sizes (6 to 360 rows).
-    """
-    yaw, roll, vx, vy, r = x[2], x[3], x[4], x[5], x[6]
+def _forces(x, u, p):
+    """The steer angle, the quantities the tyre forces come from, and the forces, of ONE
+    state x (7,) under controls u (2,): (delta, throttle, root, vx_blend, moving, alpha_f,
+    alpha_r, f_fy, f_ry, f_rx)."""
+    vx, vy, r = x[4], x[5], x[6]
     steer, throttle = _clip(u[0]), _clip(u[1])
     delta = p.steer_gain * steer
     # Low-speed blend: a smooth max(|V_x|, v0/2) keeps slip angles finite as V_x -> 0
     # (within 3% of V_x above 3 v0).
-    vx_blend = 0.5 * (np.abs(vx) + np.sqrt(vx * vx + p.low_speed * p.low_speed))
+    root = np.sqrt(vx * vx + p.low_speed * p.low_speed)
+    vx_blend = 0.5 * (np.abs(vx) + root)
     moving = np.tanh(vx / 0.2)
     # A wheel that does not roll is not steered into a slip angle: without the |moving|
     # factor a car at a standstill with the wheels turned creeps sideways and yaws (the
@@ -79,6 +78,13 @@ def _derivative(x, u, p, out):
     f_rx = (p.drive_force * np.maximum(throttle, 0.0)
             + p.brake_force * np.minimum(throttle, 0.0) * moving
             - p.rolling_force * moving - p.drag * vx * np.abs(vx))
+    return delta, throttle, root, vx_blend, moving, alpha_f, alpha_r, f_fy, f_ry, f_rx
+
+
+@numba.njit(cache=True)
+def _rates(x, p, delta, f_fy, f_ry, f_rx, out):
+    """Writes into out (7,) the time derivative of ONE state x (7,) with these forces."""
+    yaw, roll, vx, vy, r = x[2], x[3], x[4], x[5], x[6]
     f_fx = 0.0 * vx  # Rear-wheel drive: no front longitudinal force.
     cos_d, sin_d = np.cos(delta), np.sin(delta)
     lateral_force = f_fx * sin_d + f_fy * cos_d + f_ry
@@ -89,6 +95,17 @@ def _derivative(x, u, p, out):
     out[4] = (f_fx * cos_d - f_fy * sin_d + f_rx) / p.mass + vy * r
     out[5] = lateral_force / p.mass - vx * r
     out[6] = ((f_fy * cos_d + f_fx * sin_d) * p.lf - f_ry * p.lr) / p.inertia
+
+
+@numba.njit(cache=True)
+def _derivative(x, u, p, out):
+    """Writes the time derivative of ONE state x (7,) under controls u (2,) into out (7,).
+
+    Scalar arithmetic, row by row: the batched array form allocated a temporary per operation
+    and step, which cost more than the arithmetic at the expert's batch sizes (6 to 360 rows).
+    """
+    delta, _, _, _, _, _, _, f_fy, f_ry, f_rx = _forces(x, u, p)
+    _rates(x, p, delta, f_fy, f_ry, f_rx, out)
 
 
 @numba.njit(cache=True)
@@ -147,31 +164,11 @@ def _derivative_jacobian(x, u, p, out, jac):
     """_derivative's time derivative into out (7,), bit for bit, and its Jacobian with
     respect to [x, u] into jac (7, 9). Where the model has a kink (the [-1, 1] clamp, the
     throttle's sign) the slope is the one on the side forward differences into the box see."""
-    yaw, roll, vx, vy, r = x[2], x[3], x[4], x[5], x[6]
-    steer, throttle = _clip(u[0]), _clip(u[1])
-    delta = p.steer_gain * steer
-    root = np.sqrt(vx * vx + p.low_speed * p.low_speed)
-    vx_blend = 0.5 * (np.abs(vx) + root)
-    moving = np.tanh(vx / 0.2)
-    alpha_f = delta * np.abs(moving) - np.arctan2(vy + p.lf * r, vx_blend)
-    alpha_r = -np.arctan2(vy - p.lr * r, vx_blend)
-    pf = pacejka(alpha_f, p.b, p.c, p.d, p.e)
-    pr = pacejka(alpha_r, p.b, p.c, p.d, p.e)
-    f_fy = p.fz_front * pf
-    f_ry = p.fz_rear * pr
-    f_rx = (p.drive_force * np.maximum(throttle, 0.0)
-            + p.brake_force * np.minimum(throttle, 0.0) * moving
-            - p.rolling_force * moving - p.drag * vx * np.abs(vx))
+    (delta, throttle, root, vx_blend, moving, alpha_f, alpha_r, f_fy, f_ry,
+     f_rx) = _forces(x, u, p)
+    _rates(x, p, delta, f_fy, f_ry, f_rx, out)
+    yaw, vx, vy, r = x[2], x[4], x[5], x[6]
     cos_d, sin_d = np.cos(delta), np.sin(delta)
-    lateral_force = f_fy * cos_d + f_ry
-    c_yaw, s_yaw = np.cos(yaw), np.sin(yaw)
-    out[0] = vx * c_yaw - vy * s_yaw
-    out[1] = vx * s_yaw + vy * c_yaw
-    out[2] = r
-    out[3] = (p.roll_gain * lateral_force / p.mass - roll) / p.roll_tau
-    out[4] = (-f_fy * sin_d + f_rx) / p.mass + vy * r
-    out[5] = lateral_force / p.mass - vx * r
-    out[6] = (f_fy * cos_d * p.lf - f_ry * p.lr) / p.inertia
     # Partial derivatives of the intermediate quantities with respect to (vx, vy, r, steer
     # command, throttle command): index 0..4 of the arrays below.
     d_blend_vx = 0.5 * (np.sign(vx) + vx / root)
@@ -198,6 +195,7 @@ def _derivative_jacobian(x, u, p, out, jac):
     for j in range(NUM_STATES + NUM_CONTROLS):
         for i in range(NUM_STATES):
             jac[i, j] = 0.0
+    c_yaw, s_yaw = np.cos(yaw), np.sin(yaw)
     jac[0, 2], jac[1, 2] = -out[1], out[0]
     jac[0, 4], jac[0, 5] = c_yaw, -s_yaw
     jac[1, 4], jac[1, 5] = s_yaw, c_yaw
