@@ -12,13 +12,13 @@ from ebnn_drake.systems.gps_innovation_monitor import (
 CONTROL = np.array([0.1, 0.05])  # A gentle left turn at about 5 m/s.
 
 
-def fixes(n, speed=5.0):
-    """The noise-free fixes of the model car driving under CONTROL for n ticks."""
+def fixes(n, speed=5.0, control=CONTROL):
+    """The noise-free fixes of the model car driving under ``control`` for n ticks."""
     x = np.array([[0.0, 0.0, 0.0, 0.0, speed, 0.0, 0.0]])
     out = []
     for _ in range(n):
         out.append(x[0].copy())
-        x = vehicle_step(x, CONTROL[None], vehicle_params(), TICK_S, SUBSTEPS)
+        x = vehicle_step(x, control[None], vehicle_params(), TICK_S, SUBSTEPS)
     return out
 
 
@@ -26,11 +26,11 @@ def shifted(fix, dy):
     return fix + np.r_[0.0, dy, np.zeros(5)]
 
 
-def suspects(readings, window_s=0.2, **config):
+def suspects(readings, window_s=0.2, control=CONTROL, **config):
     """The monitor's flags (by default a returning stream is passed at its second fix)."""
     monitor = GpsInnovationMonitor(MonitorConfig(enabled=True, gps_window_s=window_s, **config))
     context = monitor.CreateDefaultContext()
-    monitor.GetInputPort("control").FixValue(context, CONTROL)
+    monitor.GetInputPort("control").FixValue(context, control)
     out = []
     for k, reading in enumerate(readings):
         context.SetTime(k * TICK_S)
@@ -82,6 +82,19 @@ def test_a_stream_that_returns_for_single_fixes_stays_suspect():
     flickering = clean[:2] + [shifted(f, 3.0) if k % 2 else f
                               for k, f in enumerate(clean[2:8])] + clean[8:]
     assert suspects(flickering) == [0.0, 0.0, 0.0] + [1.0] * 6 + [0.0] * 3
+
+
+def test_a_stale_fix_of_a_car_speeding_up_from_rest_is_suspect_by_its_velocity():
+    """Full throttle from rest: the car moves 5 mm in the first tick and 4 cm in three, under
+    the 6 cm limit, so a stale fix passes the window; its velocity stays 0 where the car
+    under the applied throttle reaches 0.19 m/s in a tick."""
+    launch = np.array([0.0, 1.0])
+    clean = fixes(8, speed=0.0, control=launch)
+    stale = clean[:2] + [clean[1]] * 4 + clean[6:]
+    assert suspects(stale, control=launch, gps_max_velocity_innovation_mps=0.0)[:5] == [0.0] * 5
+    flags = suspects(stale, control=launch, gps_max_velocity_innovation_mps=0.1)
+    assert flags[:2] == [0.0, 0.0] and all(flags[2:6]) and flags[7:] == [0.0]
+    assert not any(suspects(clean, control=launch, gps_max_velocity_innovation_mps=0.1))
 
 
 def test_a_slow_drift_is_suspect_once_it_has_grown_by_the_limit_and_while_it_grows():

@@ -52,10 +52,14 @@ class GpsInnovationMonitor(LeafSystem):
 
     At each 20 Hz tick the fix read on ``gps`` is compared with the position that each fix of
     the last ``gps_window_s`` predicts for it by dead reckoning (moved by the fixes' own
-    velocities and yaws since); ``suspect`` (held, like the learners' outputs) is 1.0 when a
-    distance exceeds ``gps_max_innovation_m`` or the fix is not finite, else 0.0. A stale
-    fix of a moving car (it does not move), a jump and large noise are suspect from their
-    first material tick, a drift once its bias has grown by the limit within the window.
+    velocities and yaws since), and its velocity with that of the carried state below;
+    ``suspect`` (held, like the learners' outputs) is 1.0 when a distance exceeds
+    ``gps_max_innovation_m``, the velocities differ by more than
+    ``gps_max_velocity_innovation_mps`` (within ``gps_window_s`` of the last passed fix), or
+    the fix is not finite, else 0.0. A stale fix of a moving car (it does not move) or of one
+    speeding up or slowing down (its velocity does not change), a jump and large noise are
+    suspect from their first material tick, a drift once its bias has grown by the limit
+    within the window.
 
     By the window alone a fix after any of these stays suspect until the corrupted ones have
     left the window. So the monitor also carries the last fix it passed through the
@@ -79,6 +83,8 @@ class GpsInnovationMonitor(LeafSystem):
         self._limit = config.gps_max_innovation_m
         self._growth = config.gps_reckoning_growth_mps
         self._yaw_limit = config.gps_max_yaw_innovation_rad
+        self._speed_limit = config.gps_max_velocity_innovation_mps
+        self._window_s = config.gps_window_s
         self._reacquire = config.gps_reacquire_ticks
         self._rows = max(1, round(config.gps_window_s / TICK_S))
         self._params = vehicle_params(vehicle_config)
@@ -99,12 +105,21 @@ class GpsInnovationMonitor(LeafSystem):
         and with the carried state and began where the stream broke off (0: no such run)."""
         if not (np.all(np.isfinite(carried)) and len(distances)
                 and np.hypot(*(fix[:2] - carried[:2])) <= self._limit + self._growth * elapsed
-                and abs(np.angle(np.exp(1j * (fix[2] - carried[2])))) <= self._yaw_limit):
+                and abs(np.angle(np.exp(1j * (fix[2] - carried[2])))) <= self._yaw_limit
+                and not self._velocity_off(fix, carried, elapsed)):
             return 0.0
         if distances[-1] > self._limit:  # It broke off from the fix a tick ago.
             return 1.0
         previous = history[-1, _RUN]
         return previous + 1.0 if previous > 0.0 else 0.0
+
+    def _velocity_off(self, fix, carried, elapsed):
+        """Whether the fix's velocity parts from the carried state's by more than the limit
+        (checked within gps_window_s of the last passed fix, the lags measured on clean
+        data: a longer carry is not vouched for)."""
+        return bool(self._speed_limit and np.all(np.isfinite(carried))
+                    and elapsed <= self._window_s + 1e-9
+                    and np.hypot(*(fix[4:6] - carried[4:6])) > self._speed_limit)
 
     def _update(self, context, discrete_state):
         fix = np.asarray(self._gps.Eval(context), dtype=float)
@@ -120,7 +135,8 @@ class GpsInnovationMonitor(LeafSystem):
             suspect, history = True, np.full_like(history, np.nan)
         else:
             distances, row = innovations_m(fix, history)
-            suspect = bool(np.any(distances > self._limit))
+            suspect = bool(np.any(distances > self._limit)) or self._velocity_off(
+                fix, carried, elapsed)
             run = (self._run(fix, distances, history, carried, elapsed)
                    if suspect and self._reacquire else 0.0)
             if run >= self._reacquire > 0:
