@@ -92,9 +92,9 @@ def test_a_stale_fix_of_a_car_speeding_up_from_rest_is_suspect_by_its_velocity()
     clean = fixes(8, speed=0.0, control=launch)
     stale = clean[:2] + [clean[1]] * 4 + clean[6:]
     assert suspects(stale, control=launch, gps_max_velocity_innovation_mps=0.0)[:5] == [0.0] * 5
-    flags = suspects(stale, control=launch, gps_max_velocity_innovation_mps=0.1)
+    flags = suspects(stale, control=launch)
     assert flags[:2] == [0.0, 0.0] and all(flags[2:6]) and flags[7:] == [0.0]
-    assert not any(suspects(clean, control=launch, gps_max_velocity_innovation_mps=0.1))
+    assert not any(suspects(clean, control=launch))
 
 
 def test_a_slow_drift_is_suspect_once_it_has_grown_by_the_limit_and_while_it_grows():
@@ -117,6 +117,7 @@ def test_the_window_alone_holds_a_returned_stream_and_passes_a_stream_shifted_fo
     passed once the window holds none of the fixes before (the monitor judges how a stream
     moves, not where it is)."""
     assert MonitorConfig().gps_reacquire_ticks == 2
+    assert MonitorConfig().gps_max_velocity_innovation_mps == 0.1
     clean = fixes(10)
     stale = clean[:2] + [clean[1]] * 3 + clean[5:]
     assert suspects(stale, gps_reacquire_ticks=0) == [0.0, 0.0] + [1.0] * 7 + [0.0]
