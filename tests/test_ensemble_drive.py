@@ -160,7 +160,8 @@ def test_fail_safe_steering_along_the_track_stops_nearer_the_line(tmp_path):
 
 def test_sensor_monitors_pass_over_a_stale_gps_fix(tmp_path):
     """The shipped learners with the monitors on: while the GPS fix is frozen (1-3 s) the GPS
-    learner never drives once its monitor has seen the fix stand still."""
+    learner never drives once its monitor has seen the fix stand still, and once fresh fixes
+    return to the car's motion they are passed again."""
     config = load_config()
     config.initial_speed_mps = config.target_speed_mps
     selector = SelectorConfig(monitors=MonitorConfig(enabled=True))
@@ -170,9 +171,10 @@ def test_sensor_monitors_pass_over_a_stale_gps_fix(tmp_path):
     log = np.load(tmp_path / "log.npz")
     suspect, selected = log["gps_suspect"][:-1, 0] > 0, log["selected"][:-1, 0]
     frozen = log["gps_fault_present"][:-1, 0] > 0
-    # Suspect from (at the latest) the second frozen fix on, and after the freeze while stale
-    # fixes are in the monitor's 2 s window (to the end of this 4 s drive); never before.
-    assert suspect[frozen][1:].all() and suspect[np.flatnonzero(frozen)[-1]:].all()
+    # Suspect from (at the latest) the second frozen fix on; passed again at the second fresh
+    # fix (the stale ones are still in the monitor's 2 s window); never before.
+    last_frozen = np.flatnonzero(frozen)[-1]
+    assert suspect[frozen][1:].all() and not suspect[last_frozen + 3:].any()
     assert not suspect[:np.flatnonzero(frozen)[0]].any()
     assert not np.any(selected[suspect] == 0)
     assert {"left_suspect", "right_suspect"} <= set(log)

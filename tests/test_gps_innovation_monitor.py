@@ -2,6 +2,7 @@ import numpy as np
 
 from ebnn_drake.config import TICK_S, MonitorConfig
 from ebnn_drake.dynamics import vehicle_params, vehicle_step
+from ebnn_drake.monitor_replay import replay
 from ebnn_drake.systems.gps_innovation_monitor import (
     ROW,
     SUBSTEPS,
@@ -140,3 +141,12 @@ def test_the_speed_is_the_last_passed_fix_carried_through_the_controls():
             assert monitor.GetOutputPort("speed").Eval(context)[0] == 5.0
     # One second of full braking from 5 m/s without a fix: the model has the car standing.
     assert monitor.GetOutputPort("speed").Eval(context)[0] < 0.5
+
+
+def test_the_replay_of_a_logged_drive_is_the_monitor_in_the_loop():
+    clean = fixes(10)
+    stale = np.array(clean[:2] + [clean[1]] * 3 + clean[5:])
+    controls = np.tile(CONTROL, (len(stale), 1))
+    assert list(replay(stale, controls)) == suspects(list(stale), window_s=2.0)
+    # Without the return rule the stale fixes hold the 2 s window: a setting that changes flags.
+    assert replay(stale, controls, gps_reacquire_ticks=0).sum() > replay(stale, controls).sum()

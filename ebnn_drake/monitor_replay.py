@@ -1,0 +1,56 @@
+"""Would another GpsInnovationMonitor setting have changed these drives? The monitor replayed
+on a drive's logged fixes and applied controls (``log.npz``), with the defaults and with the
+settings given, JSON on stdout:
+
+    python -m ebnn_drake.monitor_replay 'runs/campaigns/X/drives/*/*/*/log.npz' \\
+        gps_max_velocity_innovation_mps=0.1
+
+The monitor is deterministic, so where no flag changes, a drive with the new setting is the
+drive logged, tick for tick (its other output, the speed, follows from the same flags).
+"""
+
+import glob
+import json
+import sys
+
+import numpy as np
+
+from ebnn_drake.config import TICK_S, MonitorConfig
+from ebnn_drake.systems.gps_innovation_monitor import GpsInnovationMonitor
+
+
+def replay(gps, control, **settings):
+    """The monitor's ``suspect`` flags over ``gps`` (N, 7); ``control`` (N, 2) is the control
+    logged on each tick, applied over the next one."""
+    monitor = GpsInnovationMonitor(MonitorConfig(enabled=True, **settings))
+    context = monitor.CreateDefaultContext()
+    flags = np.empty(len(gps))
+    for k, fix in enumerate(gps):
+        context.SetTime(k * TICK_S)
+        monitor.GetInputPort("gps").FixValue(context, fix)
+        monitor.GetInputPort("control").FixValue(context, control[k - 1] if k else np.zeros(2))
+        context.SetDiscreteState(monitor.EvalUniquePeriodicDiscreteUpdate(context).value())
+        flags[k] = monitor.GetOutputPort("suspect").Eval(context)[0]
+    return flags
+
+
+def main(pattern, assignments):
+    settings = {}
+    for item in assignments:
+        name, _, value = item.partition("=")
+        settings[name] = type(getattr(MonitorConfig(), name))(value)
+    rows = []
+    for path in sorted(glob.glob(pattern)):
+        log = np.load(path)
+        before = replay(log["gps"], log["control"])
+        after = replay(log["gps"], log["control"], **settings)
+        rows.append({"log": path, "flagged_default": int(before.sum()),
+                     "flagged_with_settings": int(after.sum()),
+                     "changed_ticks": int((before != after).sum())})
+    print(json.dumps({"settings": settings, "drives": len(rows),
+                      "drives_changed": sum(r["changed_ticks"] > 0 for r in rows),
+                      "per_drive": rows}, indent=1))
+
+
+if __name__ == "__main__":
+    main(sys.argv[1], sys.argv[2:])
