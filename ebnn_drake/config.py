@@ -95,12 +95,14 @@ class MonitorConfig:
     # Its yaw and the fix's (the same starts): at most 5 mrad apart after a tick, 11 mrad
     # within 10 s.
     gps_max_yaw_innovation_rad: float = 0.03
-    # A fix whose (V_x, V_y) is this far (m/s) from the carried state's, within gps_window_s
-    # of the last passed fix. Clean fixes (109 069 ticks of 123 fault-matrix drives without a
-    # GPS fault, the model from each fix through the logged controls): at most 53 mm/s at
-    # every lag of 1 to 40 ticks (99.9th percentile 38-55). 0: not checked (the rule before
+    # A fix whose (V_x, V_y) is this far (m/s) from the carried state's, within
+    # gps_velocity_max_s of the last passed fix. Clean fixes (109 069 ticks of 123
+    # fault-matrix drives without a GPS fault, the model from each fix through the logged
+    # controls): at most 53 mm/s at every lag of 1 to 40 ticks (99.9th percentile 38-55), and
+    # at most 41 mm/s at lags of 5, 10 and 20 s. 0: not checked (the rule before
     # docs/results/fault_matrix_gps_velocity measured this).
     gps_max_velocity_innovation_mps: float = 0.1
+    gps_velocity_max_s: float = 2.0
     # A frame that changed by less than this mean (gray levels) from the previous one;
     # clean consecutive frames while moving above 1 m/s: at least 3.7.
     frame_min_change_levels: float = 0.5

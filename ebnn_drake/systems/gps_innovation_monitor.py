@@ -55,8 +55,8 @@ class GpsInnovationMonitor(LeafSystem):
     velocities and yaws since), and its velocity with that of the carried state below;
     ``suspect`` (held, like the learners' outputs) is 1.0 when a distance exceeds
     ``gps_max_innovation_m``, the velocities differ by more than
-    ``gps_max_velocity_innovation_mps`` (within ``gps_window_s`` of the last passed fix), or
-    the fix is not finite, else 0.0. A stale fix of a moving car (it does not move) or of one
+    ``gps_max_velocity_innovation_mps`` (within ``gps_velocity_max_s`` of the last passed
+    fix), or the fix is not finite, else 0.0. A stale fix of a moving car (it does not move) or of one
     speeding up or slowing down (its velocity does not change), a jump and large noise are
     suspect from their first material tick, a drift once its bias has grown by the limit
     within the window.
@@ -84,7 +84,7 @@ class GpsInnovationMonitor(LeafSystem):
         self._growth = config.gps_reckoning_growth_mps
         self._yaw_limit = config.gps_max_yaw_innovation_rad
         self._speed_limit = config.gps_max_velocity_innovation_mps
-        self._window_s = config.gps_window_s
+        self._speed_max_s = config.gps_velocity_max_s
         self._reacquire = config.gps_reacquire_ticks
         self._rows = max(1, round(config.gps_window_s / TICK_S))
         self._params = vehicle_params(vehicle_config)
@@ -115,10 +115,10 @@ class GpsInnovationMonitor(LeafSystem):
 
     def _velocity_off(self, fix, carried, elapsed):
         """Whether the fix's velocity parts from the carried state's by more than the limit
-        (checked within gps_window_s of the last passed fix, the lags measured on clean
+        (checked within gps_velocity_max_s of the last passed fix, the lags measured on clean
         data: a longer carry is not vouched for)."""
         return bool(self._speed_limit and np.all(np.isfinite(carried))
-                    and elapsed <= self._window_s + 1e-9
+                    and elapsed <= self._speed_max_s + 1e-9
                     and np.hypot(*(fix[4:6] - carried[4:6])) > self._speed_limit)
 
     def _update(self, context, discrete_state):
