@@ -19,6 +19,7 @@ themselves: on a multi-node cluster ``DIR`` must be on a file system that every 
 """
 
 import dataclasses
+import json
 import math
 import os
 import signal
@@ -372,8 +373,15 @@ def _drive(args):
     arrays = dict(np.load(out / "log.npz"))
     result = {k: args[k] for k in ("grid", "set", "seed", "controller", "scenario")}
     result["selector"] = args["selector_label"]
+    # What it ran with: a report regenerated after a default changed can tell these apart.
+    result["ran_with"] = ran_with(args)
     result.update(drive_metrics(arrays, summary, selector or SelectorConfig()))
     write_json(out / "result.json", result)
+
+
+def ran_with(args):
+    """A drive task's selector and config, as its result.json records them (JSON types)."""
+    return json.loads(json.dumps({"selector": args["selector"], "config": args["config"]}))
 
 
 def _from_dict(schema, data):

@@ -12,6 +12,7 @@ from pathlib import Path
 import numpy as np
 
 from ebnn_drake.bench import machine
+from ebnn_drake.campaign import ran_with
 from ebnn_drake.campaign_metrics import (
     OPTIONAL_SCORES,
     RECOVERY_S,
@@ -41,7 +42,7 @@ def write_campaign(out, spec, plan, errors, wall_s):
     """Writes campaign.json and campaign.md (and the figures) into ``out``; returns the dict."""
     out = Path(out)
     history = read_json(out / "invocations.json") or []  # campaign.run_campaign writes it.
-    conditions = [_condition(out, c, spec) for c in plan.conditions]
+    conditions = [_condition(out, c, spec, plan.tasks) for c in plan.conditions]
     done = sum(1 for c in conditions for _ in c["done"])
     campaign = {
         "spec": dataclasses.asdict(spec), "machine": machine(),
@@ -69,7 +70,7 @@ def _learner_metrics(learners):
     return rows
 
 
-def _condition(out, condition, spec):
+def _condition(out, condition, spec, tasks):
     """The metrics of one condition, pooled over its finished drives."""
     results = [(key, r) for key in condition["drives"]
                if (r := read_json(out / key / "result.json"))]
@@ -77,7 +78,12 @@ def _condition(out, condition, spec):
     results.sort(key=lambda kr: sets.index(kr[1]["set"]))  # Drives numbered set after set.
     row = {k: condition[k] for k in ("grid", "group", "controller", "scenario", "selector")}
     row.update(planned=len(condition["drives"]), drives=len(results), learner_sets=sets,
-               done=dict(results))  # key -> result.json
+               done=dict(results),  # key -> result.json
+               # Drives whose selector or config differ from this plan's (run before a
+               # default changed), and drives that did not record theirs.
+               ran_otherwise=sum(r["ran_with"] != ran_with(tasks[key].args)
+                                 for key, r in results if "ran_with" in r),
+               ran_with_unrecorded=sum("ran_with" not in r for _, r in results))
     if not results:
         return row
     weights = bootstrap_weights([sum(r["set"] == s for _, r in results) for s in sets],
@@ -238,6 +244,12 @@ def _write_markdown(out, campaign, conditions):
         f"{c['group']} {c['controller']} on {c['scenario']}: {c['crash_laps']}"
         for c in conditions
         if c["drives"] and c["controller"] != "ensemble" and c["crash_laps"]) + "\n")
+    otherwise = sum(c.get("ran_otherwise", 0) for c in conditions)
+    unrecorded = sum(c.get("ran_with_unrecorded", 0) for c in conditions)
+    if otherwise or unrecorded:
+        add(f"**{otherwise} drives ran with a selector or config other than this plan's** "
+            f"(their result.json's `ran_with`: a default changed after they ran), and "
+            f"{unrecorded} did not record theirs (run before result.json recorded it).\n")
     add("## Fault detection\n")
     add("AUROC of each learner's score (the selector's ranking variance, and its epistemic and "
         "aleatoric parts) as a detector of its own sensor's fault on a tick (positives: the "

@@ -108,6 +108,17 @@ def test_killed_campaign_resumes_without_rerunning_finished_tasks(tmp_path):
     rerun = run_campaign(load_spec(spec), out, workers=2, progress=False)
     assert metrics.stat().st_mtime_ns == trained and results_of(out) == done
     assert rerun["tasks"]["drives_done"] == 5
+    assert not any(c["ran_otherwise"] or c["ran_with_unrecorded"] for c in rerun["conditions"])
+    assert "other than this plan's" not in (out / "campaign.md").read_text()
+    # A drive that ran with another monitor setting than the plan's now says so.
+    result_path = next(p for p in done if "ensemble" in str(p))
+    result = json.loads(result_path.read_text())
+    result["ran_with"]["selector"]["monitors"]["gps_reacquire_ticks"] = 0
+    result_path.write_text(json.dumps(result))
+    report = run_campaign(load_spec(spec), out, workers=2, progress=False, run=False)
+    assert sum(c["ran_otherwise"] for c in report["conditions"]) == 1
+    assert "**1 drives ran with a selector or config other than this plan's**" in (
+        out / "campaign.md").read_text()
 
     by_scenario = {(c["grid"], c["scenario"]): c for c in campaign["conditions"]}
     faulted = by_scenario[("mix", "short_faults")]
@@ -116,8 +127,8 @@ def test_killed_campaign_resumes_without_rerunning_finished_tasks(tmp_path):
     assert gps["fault"] == "jump" and gps["positive_ticks"] > 100
     # The shipped GPS net sees a fix metres off the track: a near-perfect detector.
     assert gps["auroc"]["variance"]["mean"] > 0.95
-    # The ensemble logs <learner>_trusted. Lower than the variance's: after a jumped fix the
-    # GPS monitor keeps the sensor suspect for its window, clean ticks between faulted ones too.
+    # The ensemble logs <learner>_trusted. At most the variance's: after a jumped fix the GPS
+    # monitor keeps the sensor suspect until the stream returns, a clean tick or two too.
     assert 0.9 < gps["auroc"]["selector"]["mean"] <= gps["auroc"]["variance"]["mean"] + 0.01
     assert gps["windows"] == 2
     # Table I's lap blocks need lap-indexed windows; these are in seconds.
