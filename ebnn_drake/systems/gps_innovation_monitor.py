@@ -56,10 +56,10 @@ class GpsInnovationMonitor(LeafSystem):
     ``suspect`` (held, like the learners' outputs) is 1.0 when a distance exceeds
     ``gps_max_innovation_m``, the velocities differ by more than
     ``gps_max_velocity_innovation_mps`` (within ``gps_velocity_max_s`` of the last passed
-    fix), or the fix is not finite, else 0.0. A stale fix of a moving car (it does not move) or of one
-    speeding up or slowing down (its velocity does not change), a jump and large noise are
-    suspect from their first material tick, a drift once its bias has grown by the limit
-    within the window.
+    fix), or the fix is not finite, else 0.0. A stale fix of a moving car (it does not
+    move) or of one speeding up or slowing down (its velocity does not change), a jump and
+    large noise are suspect from their first material tick, a drift once its bias has grown
+    by the limit within the window.
 
     By the window alone a fix after any of these stays suspect until the corrupted ones have
     left the window. So the monitor also carries the last fix it passed through the
