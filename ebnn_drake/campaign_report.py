@@ -244,8 +244,8 @@ def _write_markdown(out, campaign, conditions):
         f"{c['group']} {c['controller']} on {c['scenario']}: {c['crash_laps']}"
         for c in conditions
         if c["drives"] and c["controller"] != "ensemble" and c["crash_laps"]) + "\n")
-    otherwise = sum(c.get("ran_otherwise", 0) for c in conditions)
-    unrecorded = sum(c.get("ran_with_unrecorded", 0) for c in conditions)
+    otherwise = sum(c["ran_otherwise"] for c in conditions)
+    unrecorded = sum(c["ran_with_unrecorded"] for c in conditions)
     if otherwise or unrecorded:
         add(f"**{otherwise} drives ran with a selector or config other than this plan's** "
             f"(their result.json's `ran_with`: a default changed after they ran), and "

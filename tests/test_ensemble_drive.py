@@ -15,6 +15,7 @@ from ebnn_drake.faults import FaultWindow, Scenario
 from ebnn_drake.files import write_json
 from ebnn_drake.learning.calibration import CALIBRATION
 from ebnn_drake.learning.density import DENSITY
+from ebnn_drake.monitor_replay import replay
 from ebnn_drake.run import drive
 from ebnn_drake.systems.min_variance_selector import SelectorConfig
 from ebnn_drake.weights import shipped_models
@@ -178,3 +179,5 @@ def test_sensor_monitors_pass_over_a_stale_gps_fix(tmp_path):
     assert not suspect[:np.flatnonzero(frozen)[0]].any()
     assert not np.any(selected[suspect] == 0)
     assert {"left_suspect", "right_suspect"} <= set(log)
+    # The monitor replayed on the logged fixes and controls is the monitor in the loop.
+    np.testing.assert_array_equal(replay(log["gps"], log["control"])[:-1], suspect)

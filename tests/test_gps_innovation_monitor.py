@@ -28,17 +28,11 @@ def shifted(fix, dy):
 
 
 def suspects(readings, window_s=0.2, control=CONTROL, **config):
-    """The monitor's flags (by default a returning stream is passed at its second fix)."""
-    monitor = GpsInnovationMonitor(MonitorConfig(enabled=True, gps_window_s=window_s, **config))
-    context = monitor.CreateDefaultContext()
-    monitor.GetInputPort("control").FixValue(context, control)
-    out = []
-    for k, reading in enumerate(readings):
-        context.SetTime(k * TICK_S)
-        monitor.GetInputPort("gps").FixValue(context, reading)
-        context.SetDiscreteState(monitor.EvalUniquePeriodicDiscreteUpdate(context).value())
-        out.append(monitor.GetOutputPort("suspect").Eval(context)[0])
-    return out
+    """The monitor's flags under a constant ``control`` (by default a returning stream is
+    passed at its second fix)."""
+    readings = np.array(readings)
+    return list(replay(readings, np.tile(control, (len(readings), 1)), gps_window_s=window_s,
+                       **config))
 
 
 def test_fixes_that_follow_from_each_other_are_not_suspect_even_in_a_turn():
@@ -141,12 +135,3 @@ def test_the_speed_is_the_last_passed_fix_carried_through_the_controls():
             assert monitor.GetOutputPort("speed").Eval(context)[0] == 5.0
     # One second of full braking from 5 m/s without a fix: the model has the car standing.
     assert monitor.GetOutputPort("speed").Eval(context)[0] < 0.5
-
-
-def test_the_replay_of_a_logged_drive_is_the_monitor_in_the_loop():
-    clean = fixes(10)
-    stale = np.array(clean[:2] + [clean[1]] * 3 + clean[5:])
-    controls = np.tile(CONTROL, (len(stale), 1))
-    assert list(replay(stale, controls)) == suspects(list(stale), window_s=2.0)
-    # Without the return rule the stale fixes hold the 2 s window: a setting that changes flags.
-    assert replay(stale, controls, gps_reacquire_ticks=0).sum() > replay(stale, controls).sum()
