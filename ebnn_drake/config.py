@@ -103,6 +103,10 @@ class MonitorConfig:
     # docs/results/fault_matrix_gps_velocity measured this).
     gps_max_velocity_innovation_mps: float = 0.1
     gps_velocity_max_s: float = 2.0
+    # A fix equal to the one a tick before in every number (where the GpsConfig has noise):
+    # none of the 723 k clean ticks of the fault-matrix drives repeated its fix, every stale
+    # one did. False: not checked (the rule before docs/results/fault_matrix_gps_repeat).
+    gps_flag_repeated_fix: bool = True
     # A frame that changed by less than this mean (gray levels) from the previous one;
     # clean consecutive frames while moving above 1 m/s: at least 3.7.
     frame_min_change_levels: float = 0.5

@@ -38,7 +38,10 @@ def main(pattern, assignments):
     settings = {}
     for item in assignments:
         name, _, value = item.partition("=")
-        settings[name] = type(getattr(MonitorConfig(), name))(value)
+        kind = type(getattr(MonitorConfig(), name))
+        if kind is bool and value.lower() not in ("true", "false"):
+            raise SystemExit(f"{name} is true or false, got {value!r}")
+        settings[name] = value.lower() == "true" if kind is bool else kind(value)
     rows = []
     for path in sorted(glob.glob(pattern)):
         log = np.load(path)

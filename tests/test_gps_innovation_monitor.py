@@ -1,6 +1,7 @@
 import numpy as np
+import pytest
 
-from ebnn_drake.config import TICK_S, MonitorConfig
+from ebnn_drake.config import TICK_S, GpsConfig, MonitorConfig
 from ebnn_drake.dynamics import vehicle_params, vehicle_step
 from ebnn_drake.monitor_replay import replay
 from ebnn_drake.systems.gps_innovation_monitor import (
@@ -65,9 +66,28 @@ def test_a_stale_a_lost_or_a_jumped_fix_is_suspect_and_the_stream_is_trusted_onc
     # not move as their heading says: 2.5 cm a tick, so the window holds them too).
     turned = jumped[:5] + [f + np.r_[0.0, 0.0, 0.1, np.zeros(4)] for f in clean[5:]]
     assert suspects(turned) == [0.0, 0.0] + [1.0] * 8
-    # A slow car's stale fix moves less than the limit: not suspect (nor material).
-    slow = fixes(2, speed=0.5)
-    assert suspects([slow[0], slow[0]]) == [0.0, 0.0]
+
+
+def test_a_repeated_fix_is_suspect_however_slowly_the_car_moves_unless_the_gps_has_no_noise():
+    """A slow car's stale fix moves less than the limit and keeps nearly its velocity: only
+    the repeat tells. A repeat never counts towards a return, and a fresh fix after it that
+    follows from the motion is passed at once."""
+    slow = fixes(6, speed=0.5)
+    stale = slow[:2] + [slow[1]] * 2 + slow[4:]
+    assert suspects(stale, gps_flag_repeated_fix=False) == [0.0] * 6
+    assert suspects(stale) == [0.0, 0.0, 1.0, 1.0, 0.0, 0.0]
+    standing = [fixes(1, speed=0.0)[0]] * 5  # Exactly what a noise-free GPS gives a standing car.
+    assert suspects(standing, control=np.zeros(2)) == [0.0] + [1.0] * 4
+    noiseless = GpsConfig(position_noise_m=0.0, yaw_noise_rad=0.0, velocity_noise_mps=0.0,
+                          yaw_rate_noise_radps=0.0)
+    monitor = GpsInnovationMonitor(MonitorConfig(), gps_config=noiseless)
+    context = monitor.CreateDefaultContext()
+    monitor.GetInputPort("control").FixValue(context, np.zeros(2))
+    for k, fix in enumerate(standing):
+        context.SetTime(k * TICK_S)
+        monitor.GetInputPort("gps").FixValue(context, fix)
+        context.SetDiscreteState(monitor.EvalUniquePeriodicDiscreteUpdate(context).value())
+        assert monitor.GetOutputPort("suspect").Eval(context)[0] == 0.0
 
 
 def test_a_stream_that_returns_for_single_fixes_stays_suspect():
@@ -86,8 +106,9 @@ def test_a_stale_fix_of_a_car_speeding_up_from_rest_is_suspect_by_its_velocity()
     launch = np.array([0.0, 1.0])
     clean = fixes(8, speed=0.0, control=launch)
     stale = clean[:2] + [clean[1]] * 4 + clean[6:]
-    assert suspects(stale, control=launch, gps_max_velocity_innovation_mps=0.0)[:5] == [0.0] * 5
-    flags = suspects(stale, control=launch)
+    assert suspects(stale, control=launch, gps_max_velocity_innovation_mps=0.0,
+                    gps_flag_repeated_fix=False)[:5] == [0.0] * 5
+    flags = suspects(stale, control=launch, gps_flag_repeated_fix=False)
     assert flags[:2] == [0.0, 0.0] and all(flags[2:6]) and flags[7:] == [0.0]
     assert not any(suspects(clean, control=launch))
 
@@ -135,3 +156,18 @@ def test_the_speed_is_the_last_passed_fix_carried_through_the_controls():
             assert monitor.GetOutputPort("speed").Eval(context)[0] == 5.0
     # One second of full braking from 5 m/s without a fix: the model has the car standing.
     assert monitor.GetOutputPort("speed").Eval(context)[0] < 0.5
+
+
+def test_monitor_replay_reports_the_flags_a_setting_changes(tmp_path, capsys):
+    import json
+
+    from ebnn_drake.monitor_replay import main
+    slow = fixes(6, speed=0.5)
+    np.savez(tmp_path / "log.npz", gps=np.array(slow[:2] + [slow[1]] * 2 + slow[4:]),
+             control=np.tile(CONTROL, (6, 1)))
+    main(str(tmp_path / "*.npz"), ["gps_flag_repeated_fix=false"])
+    report = json.loads(capsys.readouterr().out)
+    assert report["settings"] == {"gps_flag_repeated_fix": False}
+    assert report["per_drive"][0]["changed_ticks"] == 2
+    with pytest.raises(SystemExit, match="true or false"):
+        main(str(tmp_path / "*.npz"), ["gps_flag_repeated_fix=no"])

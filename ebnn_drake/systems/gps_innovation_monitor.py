@@ -3,7 +3,7 @@
 import numpy as np
 from pydrake.systems.framework import BasicVector, LeafSystem
 
-from ebnn_drake.config import TICK_S, MonitorConfig
+from ebnn_drake.config import TICK_S, GpsConfig, MonitorConfig
 from ebnn_drake.dynamics import NUM_CONTROLS, NUM_STATES, vehicle_params, vehicle_step
 from ebnn_drake.systems.fail_safe_steering import SUBSTEPS  # The same dead reckoning.
 
@@ -56,10 +56,12 @@ class GpsInnovationMonitor(LeafSystem):
     ``suspect`` (held, like the learners' outputs) is 1.0 when a distance exceeds
     ``gps_max_innovation_m``, the velocities differ by more than
     ``gps_max_velocity_innovation_mps`` (within ``gps_velocity_max_s`` of the last passed
-    fix), or the fix is not finite, else 0.0. A stale fix of a moving car (it does not
-    move) or of one speeding up or slowing down (its velocity does not change), a jump and
-    large noise are suspect from their first material tick, a drift once its bias has grown
-    by the limit within the window.
+    fix), the fix repeats the one before in every number (``gps_flag_repeated_fix``, where
+    ``gps_config`` gives the GPS noise: a noisy sensor never repeats a fix, so a repeat is a
+    stale one however slowly the car moves), or the fix is not finite, else 0.0. A stale fix
+    of a moving car (it does not move) or of one speeding up or slowing down (its velocity
+    does not change), a jump and large noise are suspect from their first material tick, a
+    drift once its bias has grown by the limit within the window.
 
     By the window alone a fix after any of these stays suspect until the corrupted ones have
     left the window. So the monitor also carries the last fix it passed through the
@@ -77,9 +79,13 @@ class GpsInnovationMonitor(LeafSystem):
     fault type: only how clean fixes relate to each other and to the car's motion.
     """
 
-    def __init__(self, config=None, vehicle_config=None):
+    def __init__(self, config=None, vehicle_config=None, gps_config=None):
         super().__init__()
         config = config or MonitorConfig()
+        gps_config = gps_config or GpsConfig()
+        self._flag_repeats = config.gps_flag_repeated_fix and max(
+            gps_config.position_noise_m, gps_config.yaw_noise_rad,
+            gps_config.velocity_noise_mps, gps_config.yaw_rate_noise_radps) > 0.0
         self._limit = config.gps_max_innovation_m
         self._growth = config.gps_reckoning_growth_mps
         self._yaw_limit = config.gps_max_yaw_innovation_rad
@@ -135,10 +141,11 @@ class GpsInnovationMonitor(LeafSystem):
             suspect, history = True, np.full_like(history, np.nan)
         else:
             distances, row = innovations_m(fix, history)
-            suspect = bool(np.any(distances > self._limit)) or self._velocity_off(
+            repeated = self._flag_repeats and np.array_equal(fix, history[-1, :NUM_STATES])
+            suspect = repeated or bool(np.any(distances > self._limit)) or self._velocity_off(
                 fix, carried, elapsed)
             run = (self._run(fix, distances, history, carried, elapsed)
-                   if suspect and self._reacquire else 0.0)
+                   if suspect and self._reacquire and not repeated else 0.0)
             if run >= self._reacquire > 0:
                 suspect = False
                 history[:-(self._reacquire - 1) or len(history)] = np.nan
