@@ -45,6 +45,12 @@ learner_sets:
   - name: five_lap_episodes
     seeds: [0]
     dataset: {path: runs/datasets/expert100, laps_per_shard: 5, start_offset: [0.0, 0.0]}
+  # Outside the paper: a deep ensemble of 5 camera nets without dropout (added 2026-12-16,
+  # before any of the camera variants had finished: does disagreement between independently
+  # trained nets see a corrupted frame where dropout's does not? Issue #9 asks a fault/clean
+  # variance ratio of 30).
+  - {name: cam_deep_ensemble, learners: [left, right], models: shipped, seeds: [0],
+     train: {ensemble_members: 5}}
   # Outside the paper: a deep ensemble of 5 heteroscedastic GPS nets without dropout
   # (Lakshminarayanan et al. 2017); n_MC = 10 copies visit each member twice.
   - {name: gps_deep_ensemble, learners: [gps], models: shipped, seeds: [0, 1, 2],
@@ -63,7 +69,7 @@ drives:
     seeds: [0, 1, 2]
   - name: camera_after_4
     learner_sets: [baseline, cam_learned_p, cam_fixed_p005, cam_fixed_p01, cam_bounded_log_var,
-                   cam_width_1_8, no_recovery_data, five_lap_episodes]
+                   cam_width_1_8, no_recovery_data, five_lap_episodes, cam_deep_ensemble]
     controllers: [left, right]
     scenarios: ["{controller}_after_4"]
     laps: 6
