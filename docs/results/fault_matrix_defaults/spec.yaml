@@ -1,7 +1,7 @@
 # The fault matrix of docs/results/fault_matrix_speed_gate (the same learners, 3 training seeds
 # x 1 drive seed, the same scenarios) with today's default selector: the density gate and the
-# monitors as shipped (the frame-change speed gate, the GPS monitor passing a returned stream
-# and checking a fix's velocity). Its paper-schedule grid is left out (the paper spec has the
+# monitors as shipped (the frame-change speed gate, the GPS monitor passing a returned stream,
+# checking a fix's velocity and flagging a repeated fix). Its paper-schedule grid is left out (the paper spec has the
 # paper schedule with today's defaults: docs/results/paper_gps_return).
 #   ebnn-drake campaign --spec docs/results/fault_matrix_defaults/spec.yaml --out runs/campaigns/fault_matrix_defaults
 name: fault_matrix_defaults
