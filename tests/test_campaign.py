@@ -246,7 +246,9 @@ def test_the_shipped_specs_plan(tmp_path, monkeypatch):
         "baseline_s0", "baseline_s1", "baseline_s2"]
     assert ablations.sets["baseline_s2"]["gps"].parent.name == "cpu_s2"
     trains = [t for t in ablations.tasks.values() if t.kind == "train"]
-    assert len(trains) == 6 * 3 + 5 * 2 + 3 + 3  # ... and the five-lap-episode data.
+    # Six GPS variants of 3 seeds, six camera variants of both cameras, the two data variants
+    # of all three learners.
+    assert len(trains) == 6 * 3 + 6 * 2 + 3 + 3
     wide = [t for t in trains if t.set == "cam_width_1_8_s0"]
     assert [t.args["options"]["camera_width"] for t in wide] == [0.125, 0.125]
     # Every fault type on every sensor, p = 1 and 0.7, with the default selector (the density
