@@ -5,6 +5,7 @@
 # (100 standing starts; a learner set's default dataset). A GPS variant is trained with 3
 # seeds and drives beside the shipped cameras; a camera variant (both cameras) with 1 seed
 # beside the shipped GPS net. Settings fixed before measuring: nothing here is tuned.
+# Sets run in this order; the GPS deep ensemble (15 GPS trainings, the most costly) is last.
 name: ablations
 learner_sets:
   - {name: baseline_s0, group: baseline, models: shipped}
@@ -25,12 +26,14 @@ learner_sets:
   # a steering std from 1 mm of the unit range to more than the whole range.
   - {name: gps_bounded_log_var, learners: [gps], models: shipped, seeds: [0, 1, 2],
      train: {log_var_bounds: [-13.8, 2.0]}}
-  # Outside the paper: a deep ensemble of 5 heteroscedastic GPS nets without dropout
-  # (Lakshminarayanan et al. 2017); n_MC = 10 copies visit each member twice.
-  - {name: gps_deep_ensemble, learners: [gps], models: shipped, seeds: [0, 1, 2],
-     train: {ensemble_members: 5}}
   - {name: cam_learned_p, learners: [left, right], models: shipped, seeds: [0],
      train: {min_p: 0.0}}
+  # Outside the paper: a deep ensemble of 5 camera nets without dropout (added 2026-12-16,
+  # before any of the camera variants had finished: does disagreement between independently
+  # trained nets see a corrupted frame where dropout's does not? Issue #9 asks a fault/clean
+  # variance ratio of 30).
+  - {name: cam_deep_ensemble, learners: [left, right], models: shipped, seeds: [0],
+     train: {ensemble_members: 5}}
   - {name: cam_fixed_p005, learners: [left, right], models: shipped, seeds: [0],
      train: {fixed_p: 0.05}}
   - {name: cam_fixed_p01, learners: [left, right], models: shipped, seeds: [0],
@@ -48,6 +51,10 @@ learner_sets:
   - name: five_lap_episodes
     seeds: [0]
     dataset: {path: runs/datasets/expert100, laps_per_shard: 5, start_offset: [0.0, 0.0]}
+  # Outside the paper: a deep ensemble of 5 heteroscedastic GPS nets without dropout
+  # (Lakshminarayanan et al. 2017); n_MC = 10 copies visit each member twice.
+  - {name: gps_deep_ensemble, learners: [gps], models: shipped, seeds: [0, 1, 2],
+     train: {ensemble_members: 5}}
 drives:
   # One drive seed per trained set: the spread that matters here is over training seeds.
   # The learners' own uncertainty: without the density gate and the monitors.
@@ -62,7 +69,7 @@ drives:
     seeds: [0, 1, 2]
   - name: camera_after_4
     learner_sets: [baseline, cam_learned_p, cam_fixed_p005, cam_fixed_p01, cam_bounded_log_var,
-                   cam_width_1_8, no_recovery_data, five_lap_episodes]
+                   cam_width_1_8, no_recovery_data, five_lap_episodes, cam_deep_ensemble]
     controllers: [left, right]
     scenarios: ["{controller}_after_4"]
     laps: 6
