@@ -7,6 +7,13 @@ settings given, JSON on stdout:
 
 The monitor is deterministic, so where no flag changes, a drive with the new setting is the
 drive logged, tick for tick (its other output, the speed, follows from the same flags).
+
+    python -m ebnn_drake.monitor_replay --clean runs/datasets/expert100_launches [key=value]
+
+replays it on every episode of a collected dataset instead (its fixes and executed controls,
+each episode from its start) and counts the flags: the data is clean, so each is a false
+alarm. Its episodes are seeded apart, so their sensor noise is independent draws, where the
+drives of a campaign with one drive seed share theirs tick for tick.
 """
 
 import glob
@@ -16,6 +23,7 @@ import sys
 import numpy as np
 
 from ebnn_drake.config import TICK_S, MonitorConfig
+from ebnn_drake.learning.dataset import open_dataset
 from ebnn_drake.systems.gps_innovation_monitor import GpsInnovationMonitor
 
 
@@ -34,7 +42,24 @@ def replay(gps, control, **settings):
     return flags
 
 
-def main(pattern, assignments):
+def clean_flags(dataset_dir, **settings):
+    """The monitor's flags over each episode of a collected dataset: {"episodes", "ticks",
+    "flagged", "flagged_ticks": {episode: [tick, ...]}} (only episodes with a flag)."""
+    data = open_dataset(dataset_dir).load(["gps", "executed", "episode"])
+    out = {"episodes": 0, "ticks": 0, "flagged": 0, "flagged_ticks": {}}
+    for episode in np.unique(data["episode"]):
+        rows = data["episode"] == episode
+        flags = replay(data["gps"][rows].astype(float), data["executed"][rows].astype(float),
+                       **settings)
+        out["episodes"] += 1
+        out["ticks"] += int(rows.sum())
+        out["flagged"] += int(flags.sum())
+        if flags.any():
+            out["flagged_ticks"][int(episode)] = np.flatnonzero(flags).tolist()
+    return out
+
+
+def _settings(assignments):
     settings = {}
     for item in assignments:
         name, _, value = item.partition("=")
@@ -42,6 +67,15 @@ def main(pattern, assignments):
         if kind is bool and value.lower() not in ("true", "false"):
             raise SystemExit(f"{name} is true or false, got {value!r}")
         settings[name] = value.lower() == "true" if kind is bool else kind(value)
+    return settings
+
+
+def main(argv):
+    if argv[:1] == ["--clean"]:
+        settings = _settings(argv[2:])
+        print(json.dumps({"settings": settings, **clean_flags(argv[1], **settings)}, indent=1))
+        return
+    pattern, settings = argv[0], _settings(argv[1:])
     rows = []
     for path in sorted(glob.glob(pattern)):
         log = np.load(path)
@@ -56,4 +90,4 @@ def main(pattern, assignments):
 
 
 if __name__ == "__main__":
-    main(sys.argv[1], sys.argv[2:])
+    main(sys.argv[1:])

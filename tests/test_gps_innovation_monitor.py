@@ -165,9 +165,32 @@ def test_monitor_replay_reports_the_flags_a_setting_changes(tmp_path, capsys):
     slow = fixes(6, speed=0.5)
     np.savez(tmp_path / "log.npz", gps=np.array(slow[:2] + [slow[1]] * 2 + slow[4:]),
              control=np.tile(CONTROL, (6, 1)))
-    main(str(tmp_path / "*.npz"), ["gps_flag_repeated_fix=false"])
+    main([str(tmp_path / "*.npz"), "gps_flag_repeated_fix=false"])
     report = json.loads(capsys.readouterr().out)
     assert report["settings"] == {"gps_flag_repeated_fix": False}
     assert report["per_drive"][0]["changed_ticks"] == 2
     with pytest.raises(SystemExit, match="true or false"):
-        main(str(tmp_path / "*.npz"), ["gps_flag_repeated_fix=no"])
+        main([str(tmp_path / "*.npz"), "gps_flag_repeated_fix=no"])
+
+
+def test_the_monitor_on_a_datasets_episodes_counts_its_flags(tmp_path):
+    """Each episode is replayed from its start with its executed controls: a noisy clean
+    stream is never flagged, a stale stretch in the second episode is."""
+    from ebnn_drake.learning.dataset import DatasetWriter, write_shard
+    from ebnn_drake.monitor_replay import clean_flags
+    rng = np.random.default_rng(0)
+    writer = DatasetWriter(tmp_path, {})
+    for episode in (0, 1):
+        gps = np.array(fixes(30)) + rng.normal(0.0, 0.002, (30, 7))
+        if episode:
+            gps[10:14] = gps[9]
+        n = len(gps)
+        arrays = {"time": TICK_S * np.arange(n), "lap": np.zeros(n, int),
+                  "episode": np.full(n, episode), "gps": gps.astype(np.float32),
+                  "left": np.zeros((n, 2, 2, 3), np.uint8), "right": np.zeros((n, 2, 2, 3), np.uint8),
+                  "label": np.tile(CONTROL, (n, 1)), "executed": np.tile(CONTROL, (n, 1)),
+                  "state": gps, **{f"{s}_fault_present": np.zeros(n) for s in ("gps", "left", "right")}}
+        writer.record(write_shard(tmp_path, episode, arrays))
+    result = clean_flags(tmp_path)
+    assert (result["episodes"], result["ticks"]) == (2, 60)
+    assert list(result["flagged_ticks"]) == [1] and result["flagged_ticks"][1][:4] == [10, 11, 12, 13]
