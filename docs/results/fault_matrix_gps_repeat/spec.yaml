@@ -48,3 +48,15 @@ drives:
       cameras: {bar_thickness_px: 1, blur_kernel_px: 3, overexposure_gain: 1.5, noise_std: 10.0}
     scenarios:
       - stretch:gps=freeze@1
+  # Two more drive seeds (other GPS noise draws, other fault draws) for the freeze alone, the
+  # freeze's worst condition and the clean drives (added after the first 30 drives, before
+  # these ran).
+  - name: more_seeds
+    selectors: [{density_gate: true, monitors: {enabled: true, gps_flag_repeated_fix: true}}]
+    seeds: [1, 2]
+    replay: false
+    laps: 3
+    scenarios:
+      - stretch:gps=freeze@1
+      - stretch:gps=freeze,left=blackout,right=blackout@0.7
+      - clean
