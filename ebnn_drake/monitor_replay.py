@@ -27,10 +27,12 @@ from ebnn_drake.learning.dataset import open_dataset
 from ebnn_drake.systems.gps_innovation_monitor import GpsInnovationMonitor
 
 
-def replay(gps, control, **settings):
+def replay(gps, control, gps_config=None, **settings):
     """The monitor's ``suspect`` flags over ``gps`` (N, 7); ``control`` (N, 2) is the control
-    logged on each tick, applied over the next one."""
-    monitor = GpsInnovationMonitor(MonitorConfig(enabled=True, **settings))
+    logged on each tick, applied over the next one; ``gps_config`` the GPS's (default: the
+    noisy default GpsConfig)."""
+    monitor = GpsInnovationMonitor(MonitorConfig(enabled=True, **settings),
+                                   gps_config=gps_config)
     context = monitor.CreateDefaultContext()
     flags = np.empty(len(gps))
     for k, fix in enumerate(gps):

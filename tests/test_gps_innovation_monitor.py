@@ -80,14 +80,7 @@ def test_a_repeated_fix_is_suspect_however_slowly_the_car_moves_unless_the_gps_h
     assert suspects(standing, control=np.zeros(2)) == [0.0] + [1.0] * 4
     noiseless = GpsConfig(position_noise_m=0.0, yaw_noise_rad=0.0, velocity_noise_mps=0.0,
                           yaw_rate_noise_radps=0.0)
-    monitor = GpsInnovationMonitor(MonitorConfig(), gps_config=noiseless)
-    context = monitor.CreateDefaultContext()
-    monitor.GetInputPort("control").FixValue(context, np.zeros(2))
-    for k, fix in enumerate(standing):
-        context.SetTime(k * TICK_S)
-        monitor.GetInputPort("gps").FixValue(context, fix)
-        context.SetDiscreteState(monitor.EvalUniquePeriodicDiscreteUpdate(context).value())
-        assert monitor.GetOutputPort("suspect").Eval(context)[0] == 0.0
+    assert not replay(np.array(standing), np.zeros((5, 2)), gps_config=noiseless).any()
 
 
 def test_a_stream_that_returns_for_single_fixes_stays_suspect():
