@@ -213,7 +213,8 @@ def add_ensemble(builder, world, models, selector_config=None, n_mc=DEFAULT_N_MC
     `calibrated` fail-safe thresholds, dict learner -> variance), if the selector config
     enables them a monitor per sensor, and with ``stop_steering`` "track" (and a GPS learner)
     a FailSafeSteering after the selector; returns the Ensemble. With the config's density
-    gate every learner needs a density."""
+    gate every learner needs a density (the GPS learner's gates it only with
+    ``density_gate_gps`` or without the GPS monitor; its density is still output)."""
     config = selector_config or SelectorConfig()
     densities = densities or {}
     if config.density_gate and set(models) - set(densities):
@@ -231,8 +232,10 @@ def add_ensemble(builder, world, models, selector_config=None, n_mc=DEFAULT_N_MC
     monitors = add_monitors(builder, world, list(policies), config.monitors) \
         if config.monitors.enabled else {}
     for learner, policy in policies.items():
+        gated = config.density_gate and (
+            learner != "gps" or config.density_gate_gps or learner not in monitors)
         flags = ([monitors[learner].GetOutputPort("suspect")] if monitors else []) + (
-            [policy.GetOutputPort("out_of_distribution")] if config.density_gate else [])
+            [policy.GetOutputPort("out_of_distribution")] if gated else [])
         if len(flags) > 1:  # Either flag makes the learner suspect: their sum is above 0.5.
             adder = builder.AddNamedSystem(f"{learner}_flags", Adder(len(flags), 1))
             for i, flag in enumerate(flags):

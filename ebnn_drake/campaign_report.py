@@ -264,16 +264,16 @@ def _write_markdown(out, campaign, conditions):
         "the learner's own uncertainty). AUROC selector: of the score the ensemble's selector "
         "acts on, the variance where it trusted the learner and the largest value where it "
         "passed it over (density gate, monitor, fail-safe threshold).\n")
-    add("| grid | learner sets | controller | learner | fault | AUROC variance | AUROC epistemic "
-        "| AUROC aleatoric | AUROC density | AUROC monitor | AUROC selector "
-        "| latency ticks (median) | windows driving / all | time on corrupted % |")
-    add("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|")
+    add("| grid | learner sets | controller | scenario | selector | learner | fault "
+        "| AUROC variance | AUROC epistemic | AUROC aleatoric | AUROC density | AUROC monitor "
+        "| AUROC selector | latency ticks (median) | windows driving / all | time on corrupted % |")
+    add("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|")
     for c in conditions:
         for d in c.get("detection", []):
             windows = (f"{d['windows_driving_at_onset']}/{d['windows']}" if "windows" in d
                        else "–")
-            add(f"| {c['grid']} | {c['group']} | {c['controller']} | {d['learner']} | "
-                f"{d['fault']} | "
+            add(f"| {c['grid']} | {c['group']} | {c['controller']} | {c['scenario']} | "
+                f"{c['selector']} | {d['learner']} | {d['fault']} | "
                 + " | ".join(_ci(d["auroc"].get(s), 3) for s in (*SCORES, *OPTIONAL_SCORES))
                 + f" | {_ci(d.get('latency_ticks'), 1)} | {windows} | "
                   f"{_ci(d.get('time_on_corrupted_pct'), 1)} |")
@@ -282,7 +282,8 @@ def _write_markdown(out, campaign, conditions):
         rows = [(c, d) for c in conditions if c["grid"] == grid for d in c.get("detection", [])]
         if rows:
             plot_roc(out / f"roc_{grid}.png", [
-                (f"{c['group']}, {c['controller']}: {d['learner']} / {d['fault']}", d["roc"])
+                (f"{c['group']}, {c['controller']}, {c['scenario']} ({c['selector']}): "
+                 + f"{d['learner']} / {d['fault']}", d["roc"])
                 for c, d in rows])
             add(f"![ROC {grid}](roc_{grid}.png)\n")
     if campaign["survival_criteria"]:

@@ -53,11 +53,12 @@ def test_each_policy_reads_its_own_sensor_and_feeds_its_own_selector_inputs(
     assert ensemble.control == steering.GetOutputPort("control")
 
 
-@pytest.mark.parametrize("monitors", [False, True])
+@pytest.mark.parametrize("monitors, gate_gps", [(False, False), (True, False), (True, True)])
 def test_the_density_gate_flags_a_learner_alone_or_with_its_monitor(
-        world_builder, tiny_models, monitors):
+        world_builder, tiny_models, monitors, gate_gps):
     builder, world = world_builder
-    config = SelectorConfig(density_gate=True, monitors=MonitorConfig(enabled=monitors))
+    config = SelectorConfig(density_gate=True, monitors=MonitorConfig(enabled=monitors),
+                            density_gate_gps=gate_gps)
     selector = b.add_ensemble(
         builder, world, load_models(tiny_models, LEARNERS), config,
         calibrated=b.calibrated_thresholds(tiny_models, config),
@@ -65,7 +66,9 @@ def test_the_density_gate_flags_a_learner_alone_or_with_its_monitor(
     diagram = builder.Build()
     for learner in LEARNERS:
         flag = producer_of(diagram, selector, f"{learner}_suspect")
-        if monitors:  # Either flag: their sum.
+        if monitors and learner == "gps" and not gate_gps:  # The monitor's flag alone.
+            assert flag == source("gps_monitor", "suspect")
+        elif monitors:  # Either flag: their sum.
             assert flag == source(f"{learner}_flags", "sum")
             adder = diagram.GetSubsystemByName(f"{learner}_flags")
             assert {producer_of(diagram, adder, f"u{i}") for i in range(2)} == {

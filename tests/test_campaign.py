@@ -140,6 +140,8 @@ def test_killed_campaign_resumes_without_rerunning_finished_tasks(tmp_path):
     for text in ("## Fault detection", "## Table I", "tiny_s0", "roc_mix.png",
                  "## Survival criteria"):
         assert text in report
+    # A detection row names its condition: one fault can be in several scenarios and selectors.
+    assert f"| {faulted['scenario']} | {faulted['selector']} | gps | jump |" in report
     survival = campaign["survival_criteria"]
     crashes = sum(c.get("crashes", 0) for c in campaign["conditions"]
                   if c["controller"] == "ensemble")

@@ -49,6 +49,12 @@ class SelectorConfig:
     # distribution (BnnPolicy's out_of_distribution, learning/density.py) is passed over.
     # On by default, with the monitors: measured in docs/results/fault_matrix_gate.
     density_gate: bool = True
+    # Whether the gate also passes over the GPS learner while the GPS monitor is on. The
+    # monitor checks every fix against the car's motion; a GPS net out of distribution on a
+    # fix the monitor passes sees the car somewhere unusual (driving on off the line after a
+    # fail-safe stop), not a lying sensor, and it is the learner that knows where the car is.
+    # Off since docs/results/restart_gps_gate measured it (docs/design.md §6).
+    density_gate_gps: bool = False
 
     @property
     def flags(self):
