@@ -49,12 +49,11 @@ class SelectorConfig:
     # distribution (BnnPolicy's out_of_distribution, learning/density.py) is passed over.
     # On by default, with the monitors: measured in docs/results/fault_matrix_gate.
     density_gate: bool = True
-    # Whether the gate also passes over the GPS learner while the GPS monitor is on. The
-    # monitor checks every fix against the car's motion; a GPS net out of distribution on a
-    # fix the monitor passes sees the car somewhere unusual (driving on off the line after a
-    # fail-safe stop), not a lying sensor, and it is the learner that knows where the car is.
-    # Off since docs/results/restart_gps_gate measured it (docs/design.md §6).
-    density_gate_gps: bool = False
+    # Whether the gate also passes over the GPS learner while the GPS monitor is on (false:
+    # the monitor's flag alone judges a GPS fix). False saved a restart from the fail-safe
+    # stop (docs/results/restart_gps_gate) and lost a clean drive on a narrower oval, where
+    # the GPS net drove far out of its distribution (docs/results/other_tracks): not adopted.
+    density_gate_gps: bool = True
 
     @property
     def flags(self):

@@ -1,0 +1,1 @@
+track: {width_m: 2.4}

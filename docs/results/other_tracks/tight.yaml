@@ -1,0 +1,1 @@
+track: {straight_length_m: 10.0, radius_m: 4.5}
