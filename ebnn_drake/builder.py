@@ -38,6 +38,7 @@ from ebnn_drake.systems.lap_monitor import LapMonitor
 from ebnn_drake.systems.min_variance_selector import MinVarianceSelector, SelectorConfig
 from ebnn_drake.systems.mpc_ddp_expert import MpcDdpExpert
 from ebnn_drake.systems.reading_history import ReadingHistory
+from ebnn_drake.systems.track_departure_monitor import TrackDepartureMonitor
 from ebnn_drake.systems.vehicle_geometry import VehicleGeometry
 from ebnn_drake.systems.vehicle_plant import VehiclePlant
 from ebnn_drake.track import OvalTrack
@@ -203,6 +204,7 @@ class Ensemble:
     policies: dict
     selector: MinVarianceSelector
     monitors: dict  # Empty without monitors.
+    departure: object  # The TrackDepartureMonitor, or None.
     control: object  # The selector's control, or FailSafeSteering's (stop_steering "track").
 
 
@@ -211,7 +213,9 @@ def add_ensemble(builder, world, models, selector_config=None, n_mc=DEFAULT_N_MC
     """One BnnPolicy per learner in `models` (dict learner -> model, with its FeatureDensity
     from `densities` where given) feeding a MinVarianceSelector (with the learners'
     `calibrated` fail-safe thresholds, dict learner -> variance), if the selector config
-    enables them a monitor per sensor, and with ``stop_steering`` "track" (and a GPS learner)
+    enables them a monitor per sensor (and with ``departure_fraction`` a TrackDepartureMonitor
+    on the GPS monitor's estimate, flagging every learner), and with ``stop_steering`` "track"
+    (and a GPS learner)
     a FailSafeSteering after the selector; returns the Ensemble. With the config's density
     gate every learner needs a density (the GPS learner's gates it only with
     ``density_gate_gps`` or without the GPS monitor; its density is still output)."""
@@ -231,11 +235,18 @@ def add_ensemble(builder, world, models, selector_config=None, n_mc=DEFAULT_N_MC
                             selector.GetInputPort(f"{learner}_{name}"))
     monitors = add_monitors(builder, world, list(policies), config.monitors) \
         if config.monitors.enabled else {}
+    departure = None
+    if "gps" in monitors and config.monitors.departure_fraction > 0:
+        departure = builder.AddNamedSystem("departure_monitor", TrackDepartureMonitor(
+            world.track, config.monitors))
+        builder.Connect(monitors["gps"].GetOutputPort("estimate"),
+                        departure.GetInputPort("estimate"))
     for learner, policy in policies.items():
         gated = config.density_gate and (
             learner != "gps" or config.density_gate_gps or learner not in monitors)
         flags = ([monitors[learner].GetOutputPort("suspect")] if monitors else []) + (
-            [policy.GetOutputPort("out_of_distribution")] if gated else [])
+            [policy.GetOutputPort("out_of_distribution")] if gated else []) + (
+            [departure.GetOutputPort("departing")] if departure else [])
         if len(flags) > 1:  # Either flag makes the learner suspect: their sum is above 0.5.
             adder = builder.AddNamedSystem(f"{learner}_flags", Adder(len(flags), 1))
             for i, flag in enumerate(flags):
@@ -254,7 +265,7 @@ def add_ensemble(builder, world, models, selector_config=None, n_mc=DEFAULT_N_MC
         control = steering.GetOutputPort("control")
     if "gps" in monitors:  # It carries the last fix it passed through the applied control.
         builder.Connect(control, monitors["gps"].GetInputPort("control"))
-    return Ensemble(policies, selector, monitors, control)
+    return Ensemble(policies, selector, monitors, departure, control)
 
 
 def add_monitors(builder, world, learners, monitor_config):
@@ -324,6 +335,8 @@ def add_controller(builder, world, controller, models_dir=None, selector_config=
             logged = {"control": ensemble.control, "selected": system.GetOutputPort("selected"),
                       **{f"{n}_suspect": m.GetOutputPort("suspect")
                          for n, m in ensemble.monitors.items()},
+                      **({"departing": ensemble.departure.GetOutputPort("departing")}
+                         if ensemble.departure else {}),
                       **{f"{n}_trusted": system.GetOutputPort(f"{n}_trusted") for n in models}}
         else:
             system = add_policy(builder, world, controller, models[controller], n_mc,

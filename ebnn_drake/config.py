@@ -114,6 +114,16 @@ class MonitorConfig:
     # flagged: a standing car's frames do not (0 to 0.7 gray levels) and show it truly. 0: the
     # frames of a standing car are flagged too (the rule before).
     frame_min_speed_mps: float = 0.5
+    # TrackDepartureMonitor (a monitor of the car, not of a sensor): every learner is passed
+    # over, and the fail-safe stop steers the car along the track, while the GPS monitor's
+    # estimate of the car, carried departure_horizon_s ahead at its lateral velocity, lies
+    # more than departure_fraction of the half width off the centre line. Measured on the logs
+    # before it was wired: in 497 drives of the shipped learners on the default oval that
+    # stayed on the track, that prediction's largest value was at most 0.31 m in 99 % (0.69 m
+    # in one that ran wide after a restart); on ovals they never saw it passed 0.6 m about 1 s
+    # before every departure (docs/design.md §6). 0: no departure monitor.
+    departure_fraction: float = 0.0
+    departure_horizon_s: float = 0.5
 
 
 @dataclass

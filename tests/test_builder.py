@@ -119,3 +119,21 @@ def test_add_controller_errors(world_builder):
         b.add_controller(builder, world, "autopilot")
     with pytest.raises(ConfigError, match="no models directory"):
         b.add_controller(builder, world, "gps")
+
+
+def test_the_departure_monitor_reads_the_gps_estimate_and_flags_every_learner(
+        world_builder, tiny_models):
+    builder, world = world_builder
+    config = SelectorConfig(density_gate=False,
+                            monitors=MonitorConfig(enabled=True, departure_fraction=0.4))
+    ensemble = b.add_ensemble(builder, world, load_models(tiny_models, LEARNERS), config,
+                              calibrated=b.calibrated_thresholds(tiny_models, config))
+    diagram = builder.Build()
+    assert producer_of(diagram, ensemble.departure, "estimate") == source("gps_monitor",
+                                                                          "estimate")
+    for learner in LEARNERS:
+        assert producer_of(diagram, ensemble.selector, f"{learner}_suspect") == source(
+            f"{learner}_flags", "sum")
+        adder = diagram.GetSubsystemByName(f"{learner}_flags")
+        assert {producer_of(diagram, adder, f"u{i}") for i in range(2)} == {
+            source(f"{learner}_monitor", "suspect"), source("departure_monitor", "departing")}

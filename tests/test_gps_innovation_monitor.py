@@ -134,10 +134,11 @@ def test_the_window_alone_holds_a_returned_stream_and_passes_a_stream_shifted_fo
     assert suspects(jumped) == [0.0, 0.0] + [1.0] * 4 + [0.0] * 4
 
 
-def test_the_speed_is_the_last_passed_fix_carried_through_the_controls():
+def test_the_speed_and_estimate_are_the_last_passed_fix_carried_through_the_controls():
     monitor = GpsInnovationMonitor(MonitorConfig(enabled=True))
     context = monitor.CreateDefaultContext()
     assert np.isnan(monitor.GetOutputPort("speed").Eval(context)[0])  # No fix yet.
+    assert np.isnan(monitor.GetOutputPort("estimate").Eval(context)).all()
     braking = np.array([0.0, -1.0])
     monitor.GetInputPort("control").FixValue(context, braking)
     clean = fixes(2)
@@ -147,8 +148,12 @@ def test_the_speed_is_the_last_passed_fix_carried_through_the_controls():
         context.SetDiscreteState(monitor.EvalUniquePeriodicDiscreteUpdate(context).value())
         if k == 0:
             assert monitor.GetOutputPort("speed").Eval(context)[0] == 5.0
+            np.testing.assert_array_equal(monitor.GetOutputPort("estimate").Eval(context),
+                                          clean[0])
     # One second of full braking from 5 m/s without a fix: the model has the car standing.
     assert monitor.GetOutputPort("speed").Eval(context)[0] < 0.5
+    estimate = monitor.GetOutputPort("estimate").Eval(context)
+    assert np.hypot(*estimate[4:6]) < 0.5 and 1.0 < estimate[0] < 5.0  # It stopped ahead.
 
 
 def test_monitor_replay_reports_the_flags_a_setting_changes(tmp_path, capsys):

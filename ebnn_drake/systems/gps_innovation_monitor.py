@@ -49,6 +49,7 @@ class GpsInnovationMonitor(LeafSystem):
         output_ports:
         - suspect
         - speed
+        - estimate
 
     At each 20 Hz tick the fix read on ``gps`` is compared with the position that each fix of
     the last ``gps_window_s`` predicts for it by dead reckoning (moved by the fixes' own
@@ -75,7 +76,9 @@ class GpsInnovationMonitor(LeafSystem):
     replaced by a fix it judged: so a suspect stream that moves on smoothly (a drift) never
     returns, and a faulty fix that happens to lie near the car (noise) anchors nothing.
     ``speed`` (m/s; NaN before the first passed fix) is the carried state's, the car's speed
-    as far as the monitor can tell, which the FrameChangeMonitors use. The monitor knows no
+    as far as the monitor can tell, which the FrameChangeMonitors use; ``estimate`` is the
+    carried state itself (the last passed fix, or its dead reckoning to this tick), which the
+    TrackDepartureMonitor uses. The monitor knows no
     fault type: only how clean fixes relate to each other and to the car's motion.
     """
 
@@ -104,6 +107,8 @@ class GpsInnovationMonitor(LeafSystem):
         self.DeclareVectorOutputPort("suspect", BasicVector(1), self._calc_suspect,
                                      {self.discrete_state_ticket(self._state)})
         self.DeclareVectorOutputPort("speed", BasicVector(1), self._calc_speed,
+                                     {self.discrete_state_ticket(self._state)})
+        self.DeclareVectorOutputPort("estimate", BasicVector(NUM_STATES), self._calc_estimate,
                                      {self.discrete_state_ticket(self._state)})
 
     def _run(self, fix, distances, history, carried, elapsed):
@@ -158,6 +163,12 @@ class GpsInnovationMonitor(LeafSystem):
     def _calc_suspect(self, context, output):
         output.SetAtIndex(0, context.get_discrete_state(self._state).get_value()[-1])
 
+    def _carried(self, context):
+        return context.get_discrete_state(self._state).get_value()[self._rows * ROW:-2]
+
     def _calc_speed(self, context, output):
-        carried = context.get_discrete_state(self._state).get_value()[self._rows * ROW:-2]
+        carried = self._carried(context)
         output.SetAtIndex(0, np.hypot(carried[4], carried[5]))
+
+    def _calc_estimate(self, context, output):
+        output.SetFromVector(self._carried(context))

@@ -13,7 +13,9 @@ learner_sets:
 drives:
 # <track>: the default selector but density_gate_gps: false (the GPS net passed over for its
 # monitor's flag alone, as docs/results/restart_gps_gate tried); <track>_gate_gps: the default
-# (the density gate on the GPS net too).
+# (the density gate on the GPS net too); <track>_departure: the default with the
+# TrackDepartureMonitor (departure_fraction 0.4, fixed from the default oval's logs before
+# this grid ran, docs/design.md §6).
   - name: tight
     selectors: [{density_gate_gps: false}]
     config: {track: {straight_length_m: 10.0, radius_m: 4.5}}
@@ -57,6 +59,30 @@ drives:
   - name: narrow_gate_gps
     config: {track: {width_m: 2.4}}
     selectors: [{density_gate_gps: true}]
+    scenarios: [clean, "stretch:gps=jump@1", "stretch:left=bars@1",
+                "stretch:gps=jump,left=bars,right=bars@1"]
+    seeds: [0]
+    laps: 3
+    replay: false
+  - name: tight_departure
+    config: {track: {straight_length_m: 10.0, radius_m: 4.5}}
+    selectors: [{monitors: {departure_fraction: 0.4}}]
+    scenarios: [clean, "stretch:gps=jump@1", "stretch:left=bars@1",
+                "stretch:gps=jump,left=bars,right=bars@1"]
+    seeds: [0]
+    laps: 3
+    replay: false
+  - name: long_departure
+    config: {track: {straight_length_m: 22.0, radius_m: 8.0}}
+    selectors: [{monitors: {departure_fraction: 0.4}}]
+    scenarios: [clean, "stretch:gps=jump@1", "stretch:left=bars@1",
+                "stretch:gps=jump,left=bars,right=bars@1"]
+    seeds: [0]
+    laps: 3
+    replay: false
+  - name: narrow_departure
+    config: {track: {width_m: 2.4}}
+    selectors: [{monitors: {departure_fraction: 0.4}}]
     scenarios: [clean, "stretch:gps=jump@1", "stretch:left=bars@1",
                 "stretch:gps=jump,left=bars,right=bars@1"]
     seeds: [0]
