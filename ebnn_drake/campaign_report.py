@@ -112,7 +112,8 @@ def _condition(out, condition, spec, tasks):
         row["fail_safe_pct"] = ci(pooled_ratio(column("fail_safe_ticks"), column("ticks"), 100))
         stops = [d["stop_after_onset_s"] for d in drives if d.get("stopped_safely")]
         row["stopped_safely"] = len(stops)
-        row["stop_after_onset_s_max"] = max(stops, default=None)
+        # A stop in a drive without a fault (the departure monitor's) has no onset.
+        row["stop_after_onset_s_max"] = max((s for s in stops if s is not None), default=None)
         widest = [d.get("fail_safe_max_abs_lateral_m") for d in drives]
         row["fail_safe_max_abs_lateral_m"] = max((w for w in widest if w is not None),
                                                  default=None)

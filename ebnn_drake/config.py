@@ -121,8 +121,9 @@ class MonitorConfig:
     # before it was wired: in 497 drives of the shipped learners on the default oval that
     # stayed on the track, that prediction's largest value was at most 0.31 m in 99 % (0.69 m
     # in one that ran wide after a restart); on ovals they never saw it passed 0.6 m about 1 s
-    # before every departure (docs/design.md §6). 0: no departure monitor.
-    departure_fraction: float = 0.0
+    # before every departure. On by default since docs/results/departure_monitor and
+    # docs/results/other_tracks measured it (docs/design.md §6). 0: no departure monitor.
+    departure_fraction: float = 0.4
     departure_horizon_s: float = 0.5
 
 

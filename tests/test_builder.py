@@ -57,8 +57,8 @@ def test_each_policy_reads_its_own_sensor_and_feeds_its_own_selector_inputs(
 def test_the_density_gate_flags_a_learner_alone_or_with_its_monitor(
         world_builder, tiny_models, monitors, gate_gps):
     builder, world = world_builder
-    config = SelectorConfig(density_gate=True, monitors=MonitorConfig(enabled=monitors),
-                            density_gate_gps=gate_gps)
+    config = SelectorConfig(density_gate=True, density_gate_gps=gate_gps,
+                            monitors=MonitorConfig(enabled=monitors, departure_fraction=0.0))
     selector = b.add_ensemble(
         builder, world, load_models(tiny_models, LEARNERS), config,
         calibrated=b.calibrated_thresholds(tiny_models, config),
@@ -92,7 +92,7 @@ def test_the_density_gate_without_densities_is_a_config_error(world_builder, tin
      {"control", "left_control", "left_variance", "left_epistemic", "left_aleatoric",
       "left_density"}),
     ("ensemble", source("fail_safe_steering", "control"),
-     {"control", "selected"} | {f"{n}_{o}" for n in LEARNERS for o in
+     {"control", "selected", "departing"} | {f"{n}_{o}" for n in LEARNERS for o in
                                 ("control", "variance", "epistemic", "aleatoric", "density",
                                  "trusted", "suspect")}),
 ])
