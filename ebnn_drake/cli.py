@@ -21,7 +21,10 @@ def _drive(args):
         selector = SelectorConfig(strategy=args.selector, fail_safe=args.fail_safe,
                                   stop_steering=args.stop_steering,
                                   density_gate=args.density_gate == "on",
-                                  monitors=MonitorConfig(enabled=args.monitors == "on")
+                                  monitors=MonitorConfig(
+                                      enabled=args.monitors == "on",
+                                      **({} if args.departure_monitor == "on"
+                                         else {"departure_fraction": 0.0}))
                                   ).validate()
     except ValueError as e:
         raise ConfigError(str(e)) from None
@@ -199,6 +202,10 @@ def make_parser():
                        default=on_off(MonitorConfig().enabled),
                        help="ensemble passes over a learner whose sensor stream its monitor "
                             "flags (a stale, lost or jumping GPS fix; a frame that stopped)")
+    drive.add_argument("--departure-monitor", choices=("on", "off"),
+                       default=on_off(MonitorConfig().departure_fraction > 0),
+                       help="with --monitors on: the fail-safe stop takes the car when the "
+                            "GPS monitor's estimate of it is about to leave the track")
     drive.add_argument("--laps", type=_positive_int, default=10)
     drive.add_argument("--scenario", default="clean",
                        help="a built-in scenario name (clean, paper, gps_after_4, ...) or a YAML")
