@@ -2,9 +2,9 @@
 # constant (p = 1) and intermittent (p = 0.7), at the default severity and (one sensor at a
 # time) at the mild end of each severity range: short drives of 3 laps with the faults on
 # from 15 s to 25 s (faults.stretch_scenario), the shipped learners, the ensemble with min
-# variance, the calibrated fail-safe steered along the track, the density gate and the sensor
-# monitors, and without the gate and the monitors (the *_no_flags grids: the learners' own
-# uncertainty alone).
+# variance, the calibrated fail-safe steered along the track, the density gate, the sensor
+# monitors and the track-departure monitor, and without the gate and the monitors (the
+# *_no_flags grids: the learners' own uncertainty alone).
 #   ebnn-drake campaign --spec fault_matrix --out runs/campaigns/fault_matrix
 # Development faults (methods are chosen and tuned on these only): GPS jump, freeze, drift;
 # camera bars, blackout, blur. Held out (reported, never tuned on): GPS dropout, noise;
