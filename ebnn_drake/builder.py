@@ -215,8 +215,7 @@ def add_ensemble(builder, world, models, selector_config=None, n_mc=DEFAULT_N_MC
     `calibrated` fail-safe thresholds, dict learner -> variance), if the selector config
     enables them a monitor per sensor (and with ``departure_fraction`` a TrackDepartureMonitor
     on the GPS monitor's estimate, flagging every learner), and with ``stop_steering`` "track"
-    (and a GPS learner)
-    a FailSafeSteering after the selector; returns the Ensemble. With the config's density
+    (and a GPS learner) a FailSafeSteering after the selector; returns the Ensemble. With the config's density
     gate every learner needs a density (the GPS learner's gates it only with
     ``density_gate_gps`` or without the GPS monitor; its density is still output)."""
     config = selector_config or SelectorConfig()

@@ -23,8 +23,8 @@ def _drive(args):
                                   density_gate=args.density_gate == "on",
                                   monitors=MonitorConfig(
                                       enabled=args.monitors == "on",
-                                      **({} if args.departure_monitor == "on"
-                                         else {"departure_fraction": 0.0}))
+                                      departure_fraction=MonitorConfig().departure_fraction
+                                      if args.departure_monitor == "on" else 0.0)
                                   ).validate()
     except ValueError as e:
         raise ConfigError(str(e)) from None

@@ -118,10 +118,10 @@ class MonitorConfig:
     # over, and the fail-safe stop steers the car along the track, while the GPS monitor's
     # estimate of the car, carried departure_horizon_s ahead at its lateral velocity, lies
     # more than departure_fraction of the half width off the centre line. Measured on the logs
-    # before it was wired: in 497 drives of the shipped learners on the default oval that
-    # stayed on the track, that prediction's largest value was at most 0.31 m in 99 % (0.69 m
-    # in one that ran wide after a restart); on ovals they never saw it passed 0.6 m about 1 s
-    # before every departure. On by default since docs/results/departure_monitor and
+    # before it was wired: in 720 ensemble drives on the default oval, the prediction from
+    # the passed fixes stayed below 0.39 m in every drive that kept to the track but one
+    # (0.69 m, with density_gate_gps false); on ovals the learners never saw it passed 0.6 m
+    # at least 1 s before every departure. On by default since docs/results/departure_monitor and
     # docs/results/other_tracks measured it (docs/design.md §6). 0: no departure monitor.
     departure_fraction: float = 0.4
     departure_horizon_s: float = 0.5

@@ -36,7 +36,9 @@ class TrackDepartureMonitor(LeafSystem):
         self._limit = config.departure_fraction * track.half_width
         self._horizon = config.departure_horizon_s
         self._estimate = self.DeclareVectorInputPort("estimate", NUM_STATES)
-        self.DeclareVectorOutputPort("departing", BasicVector(1), self._calc_departing)
+        self.DeclareVectorOutputPort(  # Cached until the estimate changes (once a tick).
+            "departing", BasicVector(1), self._calc_departing,
+            {self.input_port_ticket(self._estimate.get_index())})
 
     def predicted_lateral(self, state):
         """The lateral error (m, + = left) of ``state`` carried the horizon ahead."""
