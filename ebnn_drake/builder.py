@@ -237,7 +237,7 @@ def add_ensemble(builder, world, models, selector_config=None, n_mc=DEFAULT_N_MC
     departure = None
     if "gps" in monitors and config.monitors.departure_fraction > 0:
         departure = builder.AddNamedSystem("departure_monitor", TrackDepartureMonitor(
-            world.track, config.monitors))
+            world.track, config.monitors, world.config.vehicle, config.stop_throttle))
         builder.Connect(monitors["gps"].GetOutputPort("estimate"),
                         departure.GetInputPort("estimate"))
     for learner, policy in policies.items():

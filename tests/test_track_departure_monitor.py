@@ -1,15 +1,20 @@
 import numpy as np
 import pytest
 
-from ebnn_drake.config import MonitorConfig, TrackConfig
+from ebnn_drake.config import TICK_S, MonitorConfig, TrackConfig, VehicleConfig
+from ebnn_drake.dynamics import vehicle_params, vehicle_step
+from ebnn_drake.systems.fail_safe_steering import FailSafeSteering
 from ebnn_drake.systems.track_departure_monitor import TrackDepartureMonitor
 from ebnn_drake.track import OvalTrack
 
+TURN_ENTRY = 7.5  # Arc length (m) where the default oval's first turn (radius 6 m) begins.
 
-def departing(state, fraction=0.4, horizon_s=0.5):
+
+def departing(state, fraction=0.4, horizon_s=0.5, grip_fraction=0.8):
     """The monitor's flag for a car in ``state`` on the default oval (half width 1.5 m)."""
     monitor = TrackDepartureMonitor(OvalTrack(TrackConfig()), MonitorConfig(
-        departure_fraction=fraction, departure_horizon_s=horizon_s))
+        departure_fraction=fraction, departure_horizon_s=horizon_s,
+        departure_grip_fraction=grip_fraction))
     context = monitor.CreateDefaultContext()
     monitor.GetInputPort("estimate").FixValue(context, np.asarray(state, dtype=float))
     return monitor.GetOutputPort("departing").Eval(context)[0]
@@ -37,3 +42,44 @@ def test_it_flags_a_car_whose_predicted_pose_leaves_the_inner_band(state, expect
 def test_the_band_scales_with_the_track_and_the_horizon():
     assert departing(car(0.5, heading=0.1), fraction=0.6) == 0.0  # Limit 0.9 m.
     assert departing(car(0.5, heading=0.1), horizon_s=0.1) == 0.0  # 0.55 m.
+
+
+def on_line(speed, s):
+    return OvalTrack(TrackConfig()).start_state(speed, s)
+
+
+@pytest.mark.parametrize("state, expected", [
+    (on_line(5.0, TURN_ENTRY - 2.5), 0.0),   # The expert's speed: 25/6 < 0.8 x 0.96 g.
+    (on_line(5.0, TURN_ENTRY + 3.0), 0.0),
+    (on_line(8.0, TURN_ENTRY - 7.5), 0.0),   # Time to brake to 4.9 m/s at the entry.
+    (on_line(8.0, TURN_ENTRY - 2.5), 1.0),   # No longer.
+    (on_line(7.0, TURN_ENTRY + 3.0), 1.0),   # In the turn above 6.7 m/s.
+])
+def test_it_flags_a_car_too_fast_for_the_turn_ahead(state, expected):
+    assert departing(state) == expected
+    assert departing(state, grip_fraction=0.0) == 0.0  # The lateral check alone: on the line.
+
+
+def drive_into_the_turn(grip_fraction, speed=8.0):
+    """The largest lateral error (m) of a car held at ``speed`` by its throttle and steered by
+    Stanley's law on the narrower oval (1.2 m half width) into its first turn, with the
+    fail-safe stop (brake, Stanley's steering) while the monitor flags it; None: no monitor."""
+    track, vehicle = OvalTrack(TrackConfig(width_m=2.4)), VehicleConfig()
+    steering, params = FailSafeSteering(track, vehicle), vehicle_params(vehicle)
+    monitor = grip_fraction is not None and TrackDepartureMonitor(
+        track, MonitorConfig(departure_grip_fraction=grip_fraction), vehicle)
+    state, worst = track.start_state(speed, TURN_ENTRY - 12.0), 0.0
+    for _ in range(200):
+        stop = monitor and (abs(monitor.predicted_lateral(state)) > 0.48
+                            or monitor.too_fast(state))
+        throttle = -0.5 if stop else np.clip(speed - state[4] + 0.3, -1.0, 1.0)
+        control = np.array([[np.clip(steering.steering(state), -1.0, 1.0), throttle]])
+        state = vehicle_step(state[None], control, params, TICK_S, 5)[0]
+        worst = max(worst, abs(float(track.frenet(state)[1])))
+    return worst
+
+
+def test_a_car_too_fast_for_a_turn_is_stopped_before_it_not_in_it():
+    assert drive_into_the_turn(None) > 2.0                # Far off the track.
+    assert 1.2 < drive_into_the_turn(0.0) < 2.0           # The lateral check: stopped too late.
+    assert drive_into_the_turn(0.8) < 0.8                 # The grip check: on the track.

@@ -3,8 +3,11 @@
 import numpy as np
 from pydrake.systems.framework import BasicVector, LeafSystem
 
-from ebnn_drake.config import MonitorConfig
+from ebnn_drake.config import TICK_S, MonitorConfig, VehicleConfig
 from ebnn_drake.dynamics import NUM_STATES
+
+GRAVITY = 9.81
+LOOKAHEAD_STEP_M = 0.25  # Spacing of the curvature samples along the stopping distance.
 
 
 class TrackDepartureMonitor(LeafSystem):
@@ -20,21 +23,33 @@ class TrackDepartureMonitor(LeafSystem):
         - departing
 
     ``estimate`` is a 7-vector state of the car (the GpsInnovationMonitor's: the last fix it
-    passed, dead-reckoned to this tick; NaN before the first). ``departing`` is 1.0 where that
-    state, carried ``departure_horizon_s`` ahead at its lateral velocity across the track
-    (body velocity turned by the heading error), lies more than ``departure_fraction`` of the
-    track's half width off the centre line, else 0.0 (also for a non-finite estimate). The
-    ensemble adds it to every learner's suspect flag, so the fail-safe stop takes over; it
-    drives on once the prediction is back inside (a car turned back towards the line). It
-    knows nothing of any learner or fault.
+    passed, dead-reckoned to this tick; NaN before the first). ``departing`` is 1.0 (else
+    0.0, also for a non-finite estimate) where
+
+    - that state, carried ``departure_horizon_s`` ahead at its lateral velocity across the
+      track (body velocity turned by the heading error), lies more than
+      ``departure_fraction`` of the track's half width off the centre line; or
+    - with ``departure_grip_fraction`` > 0, the car is too fast for a turn ahead: braking
+      from here with the stop's throttle (``stop_throttle``, the vehicle's brake force) it
+      would reach some point of the track within its stopping distance, after a tick's
+      reaction, faster than sqrt(a / curvature) there, a being that fraction of the tyres'
+      peak lateral acceleration (``pacejka_d`` g). A car that enters a turn too fast cannot
+      be stopped on the track once the lateral prediction sees it leave (tried on a narrower
+      oval: camera nets at 8 m/s, 0.5 s before the turn).
+
+    The ensemble adds it to every learner's suspect flag, so the fail-safe stop takes over;
+    it drives on once both checks pass again (a car turned back towards the line, slow
+    enough for the turn). It knows nothing of any learner or fault.
     """
 
-    def __init__(self, track, config=None):
+    def __init__(self, track, config=None, vehicle_config=None, stop_throttle=-0.5):
         super().__init__()
-        config = config or MonitorConfig()
+        config, vehicle = config or MonitorConfig(), vehicle_config or VehicleConfig()
         self._track = track
         self._limit = config.departure_fraction * track.half_width
         self._horizon = config.departure_horizon_s
+        self._lateral_grip = config.departure_grip_fraction * vehicle.pacejka_d * GRAVITY
+        self._deceleration = vehicle.brake_force_n_per_unit * abs(stop_throttle) / vehicle.mass_kg
         self._estimate = self.DeclareVectorInputPort("estimate", NUM_STATES)
         self.DeclareVectorOutputPort(  # Cached until the estimate changes (once a tick).
             "departing", BasicVector(1), self._calc_departing,
@@ -46,8 +61,21 @@ class TrackDepartureMonitor(LeafSystem):
         across = state[4] * np.sin(heading) + state[5] * np.cos(heading)
         return lateral + self._horizon * across
 
+    def too_fast(self, state):
+        """Whether braking now, the car would reach a turn within its stopping distance
+        faster than the grip allows there."""
+        if self._lateral_grip <= 0 or self._deceleration <= 0:
+            return False
+        speed = max(float(state[4]), 0.0)
+        stopping = speed ** 2 / (2.0 * self._deceleration)
+        ahead = np.arange(0.0, stopping + LOOKAHEAD_STEP_M, LOOKAHEAD_STEP_M)
+        s = float(self._track.frenet(state)[0])
+        curvature = np.abs(self._track.curvature(s + ahead))
+        braked = speed ** 2 - 2.0 * self._deceleration * np.maximum(ahead - speed * TICK_S, 0.0)
+        return bool(np.any(braked * curvature > self._lateral_grip))
+
     def _calc_departing(self, context, output):
         state = np.asarray(self._estimate.Eval(context), dtype=float)
-        departing = bool(np.all(np.isfinite(state))
-                         and abs(self.predicted_lateral(state)) > self._limit)
+        departing = bool(np.all(np.isfinite(state)) and (
+            abs(self.predicted_lateral(state)) > self._limit or self.too_fast(state)))
         output.SetAtIndex(0, float(departing))
