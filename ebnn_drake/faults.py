@@ -166,20 +166,26 @@ STRETCH_LAPS = 3
 
 
 def stretch_scenario(spec):
-    """The Scenario of a name ``stretch:<sensor>=<fault>[,<sensor>=<fault>...][@<p>]``, e.g.
-    ``stretch:gps=freeze,left=bars@0.7`` (p = 1 if not given)."""
-    body, _, probability = spec[len(STRETCH_PREFIX):].partition("@")
+    """The Scenario of a name ``stretch:<sensor>=<fault>[,<sensor>=<fault>...][@<p>][/<start>-<end>]``,
+    e.g. ``stretch:gps=freeze,left=bars@0.7`` (p = 1 if not given; the faults over
+    STRETCH_S seconds unless ``/<start>-<end>`` gives others, e.g. ``/0-10``: from the start)."""
+    body, _, window = spec[len(STRETCH_PREFIX):].partition("/")
+    body, _, probability = body.partition("@")
     try:
+        span = tuple(float(t) for t in window.split("-")) if window else STRETCH_S
+        if len(span) != 2:
+            raise ValueError
         pairs = [item.split("=") for item in body.split(",")]
-        windows = [FaultWindow(sensor, fault, *STRETCH_S, "seconds",
+        windows = [FaultWindow(sensor, fault, *span, "seconds",
                                float(probability) if probability else 1.0)
                    for sensor, fault in pairs]
     except ValueError:
         raise ScenarioError(f"bad stretch scenario {spec!r}: write stretch:<sensor>=<fault>"
-                            "[,<sensor>=<fault>...][@<probability>], e.g. "
-                            "stretch:gps=freeze,left=bars@0.7") from None
+                            "[,<sensor>=<fault>...][@<probability>][/<start s>-<end s>], e.g. "
+                            "stretch:gps=freeze,left=bars@0.7 or stretch:gps=jump/0-10") from None
     name = "_".join(["stretch", *(f"{w.sensor}-{w.fault}" for w in windows),
-                     f"p{windows[0].probability:g}"])  # A file name, for the results.
+                     f"p{windows[0].probability:g}"]  # A file name, for the results.
+                    + ([f"t{span[0]:g}-{span[1]:g}"] if window else []))
     return Scenario(name, STRETCH_LAPS, windows).validate()
 
 

@@ -14,33 +14,61 @@ replays it on every episode of a collected dataset instead (its fixes and execut
 each episode from its start) and counts the flags: the data is clean, so each is a false
 alarm. Its episodes are seeded apart, so their sensor noise is independent draws, where the
 drives of a campaign with one drive seed share theirs tick for tick.
+
+    python -m ebnn_drake.monitor_replay --departure 'runs/campaigns/X/drives/**/log.npz' \
+        departure_grip_fraction=0
+
+replays the TrackDepartureMonitor instead, on the GPS monitor's estimate (default settings)
+through each drive's fixes and controls on the drive's own track, with the defaults and with
+the settings given: where its flags do not change, the drive is the same with the setting up
+to the first tick they do.
 """
 
 import glob
 import json
 import sys
+from pathlib import Path
 
 import numpy as np
 
-from ebnn_drake.config import TICK_S, MonitorConfig
+from ebnn_drake.config import TICK_S, MonitorConfig, TrackConfig, VehicleConfig
+from ebnn_drake.files import read_json
 from ebnn_drake.learning.dataset import open_dataset
 from ebnn_drake.systems.gps_innovation_monitor import GpsInnovationMonitor
+from ebnn_drake.systems.min_variance_selector import SelectorConfig
+from ebnn_drake.systems.track_departure_monitor import TrackDepartureMonitor
+from ebnn_drake.track import OvalTrack
 
 
-def replay(gps, control, gps_config=None, **settings):
+def replay(gps, control, gps_config=None, estimates=False, **settings):
     """The monitor's ``suspect`` flags over ``gps`` (N, 7); ``control`` (N, 2) is the control
     logged on each tick, applied over the next one; ``gps_config`` the GPS's (default: the
-    noisy default GpsConfig)."""
+    noisy default GpsConfig). With ``estimates`` also its ``estimate`` on each tick (N, 7)."""
     monitor = GpsInnovationMonitor(MonitorConfig(enabled=True, **settings),
                                    gps_config=gps_config)
     context = monitor.CreateDefaultContext()
-    flags = np.empty(len(gps))
+    flags, estimate = np.empty(len(gps)), np.full((len(gps), len(gps[0])), np.nan)
     for k, fix in enumerate(gps):
         context.SetTime(k * TICK_S)
         monitor.GetInputPort("gps").FixValue(context, fix)
         monitor.GetInputPort("control").FixValue(context, control[k - 1] if k else np.zeros(2))
         context.SetDiscreteState(monitor.EvalUniquePeriodicDiscreteUpdate(context).value())
         flags[k] = monitor.GetOutputPort("suspect").Eval(context)[0]
+        estimate[k] = monitor.GetOutputPort("estimate").Eval(context)
+    return (flags, estimate) if estimates else flags
+
+
+def departure_flags(estimate, track_config, **settings):
+    """The TrackDepartureMonitor's ``departing`` (N,) on each of the GPS monitor's estimates
+    (N, 7; replay(..., estimates=True) of a drive's fixes and controls), on
+    ``track_config``'s track."""
+    monitor = TrackDepartureMonitor(OvalTrack(track_config), MonitorConfig(**settings),
+                                    VehicleConfig(), SelectorConfig().stop_throttle)
+    context = monitor.CreateDefaultContext()
+    flags = np.zeros(len(estimate))
+    for k, state in enumerate(estimate):
+        monitor.GetInputPort("estimate").FixValue(context, state)
+        flags[k] = monitor.GetOutputPort("departing").Eval(context)[0]
     return flags
 
 
@@ -77,15 +105,24 @@ def main(argv):
         settings = _settings(argv[2:])
         print(json.dumps({"settings": settings, **clean_flags(argv[1], **settings)}, indent=1))
         return
-    pattern, settings = argv[0], _settings(argv[1:])
+    departure = argv[:1] == ["--departure"]
+    pattern, settings = argv[departure], _settings(argv[departure + 1:])
     rows = []
-    for path in sorted(glob.glob(pattern)):
-        log = np.load(path)
-        before = replay(log["gps"], log["control"])
-        after = replay(log["gps"], log["control"], **settings)
+    for path in sorted(glob.glob(pattern, recursive=True)):
+        log = dict(np.load(path))
+        if departure:
+            track = TrackConfig(**read_json(Path(path).with_name("summary.json"))["track"])
+            _, estimate = replay(log["gps"], log["control"], estimates=True)
+            before = departure_flags(estimate, track)
+            after = departure_flags(estimate, track, **settings)
+        else:
+            before = replay(log["gps"], log["control"])
+            after = replay(log["gps"], log["control"], **settings)
+        changed = np.flatnonzero(before != after)
         rows.append({"log": path, "flagged_default": int(before.sum()),
                      "flagged_with_settings": int(after.sum()),
-                     "changed_ticks": int((before != after).sum())})
+                     "changed_ticks": len(changed),
+                     "first_changed_tick": int(changed[0]) if changed.size else None})
     print(json.dumps({"settings": settings, "drives": len(rows),
                       "drives_changed": sum(r["changed_ticks"] > 0 for r in rows),
                       "per_drive": rows}, indent=1))

@@ -316,6 +316,17 @@ def test_drive_metrics_say_how_far_off_the_line_the_fail_safe_stop_went():
     assert m["fail_safe_ticks"] == 3 and m["fail_safe_max_abs_lateral_m"] == pytest.approx(0.6)
 
 
+def test_a_stop_without_a_fault_has_no_onset_to_count_from():
+    # The departure monitor stops a car in a clean drive: stopped safely, no onset.
+    summary = {**fake_summary(), "stopped_safely": True, "stopped_at_s": 0.2}
+    m = drive_metrics(fake_log([0, 0, -1, -1, -1], [0] * 5, [0] * 5), summary, SelectorConfig())
+    assert m["stopped_safely"] and m["stop_after_onset_s"] is None
+    jump = int(GpsFault.JUMP)
+    m = drive_metrics(fake_log([0, 0, -1, -1, -1], [0, jump, jump, jump, 0], [0, 1, 1, 1, 0]),
+                      summary, SelectorConfig())
+    assert m["stop_after_onset_s"] == pytest.approx(0.15)  # From the window's first tick.
+
+
 def test_only_material_ticks_count_as_faulted():
     freeze = int(GpsFault.FREEZE)
     # A freeze over ticks 4-9 whose first two faulted ticks do not yet move the fix beyond

@@ -99,8 +99,14 @@ def test_a_stretch_scenario_is_named_by_its_faults():
             for w in scenario.windows] == [("gps", "freeze", 15.0, 25.0, "seconds", 0.7),
                                            ("left", "bars", 15.0, 25.0, "seconds", 0.7)]
     assert load_scenario("stretch:right=blur").windows[0].probability == 1.0
+    early = load_scenario("stretch:gps=jump,left=bars@0.7/0-10")  # From the start.
+    assert early.name == "stretch_gps-jump_left-bars_p0.7_t0-10"
+    assert {(w.start, w.end, w.probability) for w in early.windows} == {(0.0, 10.0, 0.7)}
+    assert load_scenario("stretch:gps=jump/30-32.5").windows[0].end == 32.5
     for bad, match in [("stretch:gps", "stretch:<sensor>"), ("stretch:gps=smoke", "smoke"),
                        ("stretch:gps=jump@often", "stretch:<sensor>"),
+                       ("stretch:gps=jump/10", "stretch:<sensor>"),
+                       ("stretch:gps=jump/10-5", "end"),
                        ("stretch:lidar=jump", "sensor must be")]:
         with pytest.raises(ScenarioError, match=match):
             load_scenario(bad)

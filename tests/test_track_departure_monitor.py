@@ -83,3 +83,26 @@ def test_a_car_too_fast_for_a_turn_is_stopped_before_it_not_in_it():
     assert drive_into_the_turn(None) > 2.0                # Far off the track.
     assert 1.2 < drive_into_the_turn(0.0) < 2.0           # The lateral check: stopped too late.
     assert drive_into_the_turn(0.8) < 0.8                 # The grip check: on the track.
+
+
+def test_the_departure_replay_finds_the_ticks_a_setting_changes(tmp_path, capsys):
+    """Replayed on a drive's logged fixes and controls (python -m ebnn_drake.monitor_replay
+    --departure): a car driven straight at 8 m/s towards the first turn is flagged first by
+    the grip check; without it, later, by the lateral check."""
+    import json
+
+    from ebnn_drake.files import write_json
+    from ebnn_drake.monitor_replay import main
+    track, params = OvalTrack(TrackConfig()), vehicle_params(VehicleConfig())
+    control = np.tile([0.0, 0.35], (60, 1))
+    states = [track.start_state(8.0, 0.0)]
+    for u in control[:-1]:
+        states.append(vehicle_step(states[-1][None], u[None], params, TICK_S, 5)[0])
+    np.savez(tmp_path / "log.npz", gps=np.array(states), control=control)
+    write_json(tmp_path / "summary.json", {"track": {"straight_length_m": 15.0,
+                                                     "radius_m": 6.0, "width_m": 3.0}})
+    main(["--departure", str(tmp_path / "log.npz"), "departure_grip_fraction=0"])
+    drive = json.loads(capsys.readouterr().out)["per_drive"][0]
+    grip_first = drive["first_changed_tick"]
+    assert grip_first is not None and states[grip_first][0] < TURN_ENTRY  # Before the turn.
+    assert drive["flagged_default"] > drive["flagged_with_settings"] > 0
