@@ -121,12 +121,18 @@ class Masks:
         return self.split(((one - drop) / self.keep).astype(np.float32))
 
 
-def session(onnx_bytes, n_threads=INFERENCE_THREADS):
+def session(onnx_bytes, n_threads=INFERENCE_THREADS, profile=None, optimization="all"):
     """An ORT CPU session: ``threads(n_threads)`` intra-op threads (the caller's included),
-    one inter-op thread, sequential execution, no spinning."""
+    one inter-op thread, sequential execution, no spinning, ORT's graph ``optimization``
+    level ("all", its default, or "extended": without the blocked NCHWc layout); with
+    ``profile`` (a path prefix) ORT's profiler on (benchmarks/camera_ops.py)."""
     import onnxruntime as ort
 
     options = ort.SessionOptions()
+    options.graph_optimization_level = getattr(
+        ort.GraphOptimizationLevel, f"ORT_ENABLE_{optimization.upper()}")
+    if profile is not None:
+        options.enable_profiling, options.profile_file_prefix = True, str(profile)
     options.intra_op_num_threads, options.inter_op_num_threads = threads(n_threads), 1
     options.execution_mode = ort.ExecutionMode.ORT_SEQUENTIAL
     options.add_session_config_entry("session.intra_op.allow_spinning", "0")
