@@ -128,10 +128,10 @@ class MonitorConfig:
     # ... and while the car is too fast for a turn ahead: braking from here with the stop's
     # throttle it would reach a point within its stopping distance faster than this fraction
     # of the tyres' peak lateral acceleration (pacejka_d g) allows there (6.7 m/s in the
-    # default oval's turns). Fixed before measuring; replayed on the true states of the 1 221
-    # logged ensemble drives on the default oval (every campaign but the ablations) it flags
-    # none, on the unseen ovals only the drive the lateral check missed, 0.35 s before that
-    # check did (docs/design.md §6). 0: not checked.
+    # default oval's turns). Fixed before measuring; on the GPS monitor's estimate replayed
+    # through the 1 245 logged ensemble drives on the default oval it flags none, on the 36
+    # on unseen ovals only the drive the lateral check missed, 0.35 s before that check did
+    # (docs/results/departure_grip). 0: not checked.
     departure_grip_fraction: float = 0.8
 
 
