@@ -37,7 +37,8 @@ def test_a_frame_that_stops_changing_is_suspect():
 
 def test_the_frames_of_a_standing_car_are_not_judged():
     """Given the car's speed (the GPS monitor's estimate), a repeated frame is suspect only
-    while the car moves (or its speed is unknown)."""
-    frames = [frame(0), frame(2)] + [frame(2)] * 4
-    speeds = [5.0, 5.0, 5.0, 0.2, 0.0, np.nan]
-    assert suspects(frames, speeds) == [0.0, 0.0, 1.0, 0.0, 0.0, 1.0]
+    while the car is known to move: not while its speed is unknown (no passed fix yet), or a
+    car standing at its start with the GPS out could never start."""
+    frames = [frame(0), frame(2)] + [frame(2)] * 5
+    speeds = [5.0, 5.0, 5.0, 0.2, 0.0, np.nan, 5.0]
+    assert suspects(frames, speeds) == [0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 1.0]

@@ -142,18 +142,34 @@ def test_the_speed_and_estimate_are_the_last_passed_fix_carried_through_the_cont
     braking = np.array([0.0, -1.0])
     monitor.GetInputPort("control").FixValue(context, braking)
     clean = fixes(2)
-    for k, reading in enumerate([clean[0]] + [np.full(7, np.nan)] * 20):
+    for k, reading in enumerate(clean + [np.full(7, np.nan)] * 20):
         context.SetTime(k * TICK_S)
+        monitor.GetInputPort("control").FixValue(context, CONTROL if k < 2 else braking)
         monitor.GetInputPort("gps").FixValue(context, reading)
         context.SetDiscreteState(monitor.EvalUniquePeriodicDiscreteUpdate(context).value())
-        if k == 0:
+        if k == 0:  # The first fix passes unjudged: it places nothing yet.
             assert monitor.GetOutputPort("speed").Eval(context)[0] == 5.0
+            assert np.isnan(monitor.GetOutputPort("estimate").Eval(context)).all()
+        if k == 1:
             np.testing.assert_array_equal(monitor.GetOutputPort("estimate").Eval(context),
-                                          clean[0])
+                                          clean[1])
     # One second of full braking from 5 m/s without a fix: the model has the car standing.
     assert monitor.GetOutputPort("speed").Eval(context)[0] < 0.5
     estimate = monitor.GetOutputPort("estimate").Eval(context)
     assert np.hypot(*estimate[4:6]) < 0.5 and 1.0 < estimate[0] < 5.0  # It stopped ahead.
+
+
+def test_a_stream_faulty_from_its_first_fix_places_the_car_only_once_it_is_clean():
+    """A jumped first fix passes (nothing to judge it by) but is not an estimate; the
+    estimate is the first fix checked against an earlier one, once the stream is clean."""
+    clean = fixes(40)
+    readings = [shifted(clean[k], 3.0 * (-1) ** k) for k in range(5)] + clean[5:]
+    flags, estimate = replay(np.array(readings), np.tile(CONTROL, (40, 1)), estimates=True,
+                             gps_window_s=0.2)
+    assert flags[0] == 0 and flags[1:5].all()
+    assert np.isnan(estimate[:5]).all()
+    first = np.flatnonzero(np.isfinite(estimate[:, 0]))[0]
+    np.testing.assert_array_equal(estimate[first], clean[first])
 
 
 def test_monitor_replay_reports_the_flags_a_setting_changes(tmp_path, capsys):

@@ -76,6 +76,17 @@ def test_freeze_holds_the_last_good_fix():
     assert gps.GetOutputPort("fault_present").Eval(context)[0] == 1.0
 
 
+def test_a_freeze_from_the_first_tick_holds_the_first_fix():
+    gps, context = make((GpsFault.FREEZE, 1.0))
+    context.SetTime(0.0)
+    first = gps.GetOutputPort("gps").Eval(context).copy()
+    assert np.hypot(*(first[:2] - STATE[:2])) < 0.05  # This tick's fix, not a zero state.
+    context.SetDiscreteState(gps.EvalUniquePeriodicDiscreteUpdate(context).value())
+    gps.GetInputPort("state").FixValue(context, STATE + 1.0)
+    context.SetTime(TICK_S)
+    np.testing.assert_array_equal(gps.GetOutputPort("gps").Eval(context), first)
+
+
 # The gps port at t = 7 * TICK_S of make() / make((GpsFault.JUMP, 1.0)), computed once with the
 # code on main at 4f5688c (before the drift and noise faults): new faults must not change the
 # draws of the clean path or of the existing faults.

@@ -25,8 +25,10 @@ class FrameChangeMonitor(LeafSystem):
     tick). The camera of a moving car sees a new frame every tick; one that repeats itself is
     stale. A standing car's camera cannot show that it is live, nor does a stale frame of a
     standing car mislead: so where ``speed`` (the GpsInnovationMonitor's estimate of the car's
-    speed) is connected, a frame is judged only while that speed is at least
-    ``frame_min_speed_mps`` or unknown (NaN); unconnected, always.
+    speed) is connected, a frame is judged only while that speed is known and at least
+    ``frame_min_speed_mps``; unconnected, always. (Unknown: the GPS has not given a fix the
+    monitor passed. Judged then, the frames of a car standing at its start with its GPS out
+    would pass every camera over, and the car would never start.)
     """
 
     def __init__(self, config=None, camera_config=None):
@@ -46,8 +48,10 @@ class FrameChangeMonitor(LeafSystem):
     def _update(self, context, state):
         frame = np.array(self._image.Eval(context), dtype=np.int16)
         previous = context.get_abstract_state(self._previous).get_value()
-        speed = self._speed.Eval(context)[0] if self._speed.HasValue(context) else np.nan
-        suspect = (previous is not None and not speed < self._min_speed
+        connected = self._speed.HasValue(context)
+        speed = self._speed.Eval(context)[0] if connected else np.nan
+        unknown = connected and self._min_speed > 0 and np.isnan(speed)
+        suspect = (previous is not None and not speed < self._min_speed and not unknown
                    and np.abs(frame - previous).mean() < self._limit)
         state.get_mutable_abstract_state(self._previous).set_value(frame)
         state.get_mutable_discrete_state(self._suspect).set_value([float(suspect)])

@@ -78,7 +78,9 @@ class GpsInnovationMonitor(LeafSystem):
     ``speed`` (m/s; NaN before the first passed fix) is the carried state's, the car's speed
     as far as the monitor can tell, which the FrameChangeMonitors use; ``estimate`` is the
     carried state itself (the last passed fix, or its dead reckoning to this tick), which the
-    TrackDepartureMonitor uses. The monitor knows no
+    TrackDepartureMonitor uses, and NaN until a passed fix was checked against an earlier one:
+    the first fix of a stream passes unjudged, and a stream faulty from its start (a jumped
+    first fix) must not place the car. The monitor knows no
     fault type: only how clean fixes relate to each other and to the car's motion.
     """
 
@@ -100,9 +102,10 @@ class GpsInnovationMonitor(LeafSystem):
         self._gps = self.DeclareVectorInputPort("gps", NUM_STATES)
         self._control = self.DeclareVectorInputPort("control", NUM_CONTROLS)
         # [history (rows x ROW, oldest first; NaN: none), the state carried from the last
-        # passed fix (7; NaN: none), seconds since that fix, suspect].
+        # passed fix (7; NaN: none), seconds since that fix, anchored (1.0 once a passed fix
+        # was checked against an earlier one), suspect].
         self._state = self.DeclareDiscreteState(
-            np.r_[np.full(self._rows * ROW + NUM_STATES, np.nan), 0.0, 0.0])
+            np.r_[np.full(self._rows * ROW + NUM_STATES, np.nan), 0.0, 0.0, 0.0])
         self.DeclarePeriodicDiscreteUpdateEvent(TICK_S, 0.0, self._update)
         self.DeclareVectorOutputPort("suspect", BasicVector(1), self._calc_suspect,
                                      {self.discrete_state_ticket(self._state)})
@@ -136,7 +139,7 @@ class GpsInnovationMonitor(LeafSystem):
         fix = np.asarray(self._gps.Eval(context), dtype=float)
         value = context.get_discrete_state(self._state).get_value()
         history = value[:self._rows * ROW].reshape(self._rows, ROW).copy()
-        carried, elapsed = value[self._rows * ROW:-2], value[-2]
+        carried, elapsed, anchored = value[self._rows * ROW:-3], value[-3], value[-2]
         if np.all(np.isfinite(carried)):  # Through the control applied over the last tick.
             control = np.asarray(self._control.Eval(context), dtype=float)
             carried = vehicle_step(carried[None], control[None], self._params, TICK_S,
@@ -157,18 +160,21 @@ class GpsInnovationMonitor(LeafSystem):
             history = np.vstack([history[1:], np.r_[row, run, 0.0 if suspect else 1.0]])
         if not suspect:
             carried, elapsed = fix, 0.0
+            # Checked against an earlier fix (the first one of a stream cannot be).
+            anchored = max(anchored, float(np.any(np.isfinite(distances))))
         discrete_state.set_value(self._state, np.r_[history.ravel(), carried, elapsed,
-                                                    float(suspect)])
+                                                    anchored, float(suspect)])
 
     def _calc_suspect(self, context, output):
         output.SetAtIndex(0, context.get_discrete_state(self._state).get_value()[-1])
 
     def _carried(self, context):
-        return context.get_discrete_state(self._state).get_value()[self._rows * ROW:-2]
+        return context.get_discrete_state(self._state).get_value()[self._rows * ROW:-3]
 
     def _calc_speed(self, context, output):
         carried = self._carried(context)
         output.SetAtIndex(0, np.hypot(carried[4], carried[5]))
 
     def _calc_estimate(self, context, output):
-        output.SetFromVector(self._carried(context))
+        anchored = context.get_discrete_state(self._state).get_value()[-2]
+        output.SetFromVector(self._carried(context) if anchored else np.full(NUM_STATES, np.nan))

@@ -28,7 +28,8 @@ class GpsSensor(LeafSystem):
 
     - JUMP: the position is replaced by a uniform sample off the track (beyond either edge by
       ``jump_min_offset_m``..``jump_max_offset_m``, anywhere along the lap);
-    - FREEZE: the output holds the last fix taken while no freeze was present;
+    - FREEZE: the output holds the last fix taken while no freeze was present (a freeze
+      from the first tick holds the first fix);
     - DROPOUT: the output is NaN (the consumer must cope);
     - DRIFT: the position is offset by ``drift_rate_mps`` times the time since the window's
       onset (the first tick the fault input had this code), in a direction drawn per onset;
@@ -58,8 +59,9 @@ class GpsSensor(LeafSystem):
             velocity, velocity, config.yaw_rate_noise_radps]) * float(noise)
         self._state_port = self.DeclareVectorInputPort("state", NUM_STATES)
         self._fault_port = self.DeclareVectorInputPort("fault", FAULT_PORT_SIZE)
-        # The last fix for FREEZE, then the onset time of a DRIFT window (NaN outside one).
-        self._held = self.DeclareDiscreteState(np.r_[np.zeros(NUM_STATES), np.nan])
+        # The last fix for FREEZE (NaN before the first), then the onset time of a DRIFT
+        # window (NaN outside one).
+        self._held = self.DeclareDiscreteState(np.full(NUM_STATES + 1, np.nan))
         self.DeclarePeriodicDiscreteUpdateEvent(TICK_S, 0.0, self._hold_fix)
         self.DeclareVectorOutputPort("gps", NUM_STATES, self._calc_gps)
         self.DeclareVectorOutputPort("fault_present", 1, self._calc_fault_present)
@@ -95,8 +97,9 @@ class GpsSensor(LeafSystem):
     def _reading(self, context):
         """(code, present, the reading output this tick)."""
         code, present, measurement = self._measure(context)
-        if present and code == GpsFault.FREEZE:
-            measurement = context.get_discrete_state(self._held).get_value()[:NUM_STATES]
+        held = context.get_discrete_state(self._held).get_value()[:NUM_STATES]
+        if present and code == GpsFault.FREEZE and np.all(np.isfinite(held)):
+            measurement = held
         return code, present, measurement
 
     def _calc_gps(self, context, output):
@@ -119,7 +122,7 @@ class GpsSensor(LeafSystem):
     def _hold_fix(self, context, discrete_state):
         code, present, measurement = self._measure(context)
         held = discrete_state.get_mutable_value(self._held)
-        if not (present and code == GpsFault.FREEZE):
+        if not (present and code == GpsFault.FREEZE) or not np.all(np.isfinite(held[:NUM_STATES])):
             held[:NUM_STATES] = measurement
         if code != GpsFault.DRIFT:
             held[NUM_STATES] = np.nan
