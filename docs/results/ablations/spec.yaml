@@ -5,7 +5,8 @@
 # (100 standing starts; a learner set's default dataset). A GPS variant is trained with 3
 # seeds and drives beside the shipped cameras; a camera variant (both cameras) with 1 seed
 # beside the shipped GPS net. Settings fixed before measuring: nothing here is tuned.
-# Sets run in this order; the GPS deep ensemble (15 GPS trainings, the most costly) is last.
+# Sets run in this order: the variants issue #8 asks for first, then the others it suggests
+# (wider camera nets, no recovery data, the five-lap episodes; the wider nets cost the most).
 name: ablations
 learner_sets:
   - {name: baseline_s0, group: baseline, models: shipped}
@@ -40,6 +41,10 @@ learner_sets:
      train: {fixed_p: 0.1}}
   - {name: cam_bounded_log_var, learners: [left, right], models: shipped, seeds: [0],
      train: {log_var_bounds: [-13.8, 2.0]}}
+  # Outside the paper: a deep ensemble of 5 heteroscedastic GPS nets without dropout
+  # (Lakshminarayanan et al. 2017); n_MC = 10 copies visit each member twice.
+  - {name: gps_deep_ensemble, learners: [gps], models: shipped, seeds: [0, 1, 2],
+     train: {ensemble_members: 5}}
   # Wider camera nets, toward the paper's VGG16 (shipped: 1/16 of its channel widths).
   - {name: cam_width_1_8, learners: [left, right], models: shipped, seeds: [0],
      train: {camera_width: 0.125}}
@@ -51,10 +56,6 @@ learner_sets:
   - name: five_lap_episodes
     seeds: [0]
     dataset: {path: runs/datasets/expert100, laps_per_shard: 5, start_offset: [0.0, 0.0]}
-  # Outside the paper: a deep ensemble of 5 heteroscedastic GPS nets without dropout
-  # (Lakshminarayanan et al. 2017); n_MC = 10 copies visit each member twice.
-  - {name: gps_deep_ensemble, learners: [gps], models: shipped, seeds: [0, 1, 2],
-     train: {ensemble_members: 5}}
 drives:
   # One drive seed per trained set: the spread that matters here is over training seeds.
   # The learners' own uncertainty: without the density gate and the monitors.
