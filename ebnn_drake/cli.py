@@ -205,7 +205,8 @@ def make_parser():
     drive.add_argument("--departure-monitor", choices=("on", "off"),
                        default=on_off(MonitorConfig().departure_fraction > 0),
                        help="with --monitors on: the fail-safe stop takes the car when the "
-                            "GPS monitor's estimate of it is about to leave the track")
+                            "GPS monitor's estimate of it is about to leave the track, or is "
+                            "too fast to brake for a turn ahead")
     drive.add_argument("--laps", type=_positive_int, default=10)
     drive.add_argument("--scenario", default="clean",
                        help="a built-in scenario name (clean, paper, gps_after_4, ...) or a YAML")
