@@ -26,9 +26,10 @@ from ebnn_drake.weights import shipped_models
 if __name__ == "__main__":
     models_dir = Path(sys.argv[1]) if len(sys.argv) > 1 else shipped_models()
     net = load_models(models_dir, LEARNERS)["left"]
-    predictor = OnnxMcPredictor([net], features=True)
+    predictor = OnnxMcPredictor([net], features=True)  # Its masks, noise and input names.
+    graph = export_onnx([net], features=True)
     with tempfile.TemporaryDirectory() as tmp:
-        profiled = session(export_onnx([net], features=True), profile=Path(tmp) / "ort")
+        profiled = session(graph, profile=Path(tmp) / "ort")
         image = np.random.default_rng(0).integers(0, 256, (1, 64, 128, 3), dtype=np.uint8)
         for _ in range(100):
             feeds = [image] + predictor.masks(predictor.rng.random(
@@ -43,7 +44,7 @@ if __name__ == "__main__":
     for (op, _), durations in per_node.items():
         by_op[op] = by_op.get(op, 0.0) + float(np.median(durations)) / 1e3
     total = sum(by_op.values())
-    sessions = {level: session(export_onnx([net], features=True), optimization=level)
+    sessions = {level: session(graph, optimization=level)
                 for level in ("all", "extended")}
     times = {name: [] for name in sessions}
     for _ in range(6):

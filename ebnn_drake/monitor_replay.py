@@ -31,11 +31,10 @@ from pathlib import Path
 
 import numpy as np
 
-from ebnn_drake.config import TICK_S, MonitorConfig, TrackConfig, VehicleConfig
+from ebnn_drake.config import TICK_S, MonitorConfig, TrackConfig
 from ebnn_drake.files import read_json
 from ebnn_drake.learning.dataset import open_dataset
 from ebnn_drake.systems.gps_innovation_monitor import GpsInnovationMonitor
-from ebnn_drake.systems.min_variance_selector import SelectorConfig
 from ebnn_drake.systems.track_departure_monitor import TrackDepartureMonitor
 from ebnn_drake.track import OvalTrack
 
@@ -62,8 +61,7 @@ def departure_flags(estimate, track_config, **settings):
     """The TrackDepartureMonitor's ``departing`` (N,) on each of the GPS monitor's estimates
     (N, 7; replay(..., estimates=True) of a drive's fixes and controls), on
     ``track_config``'s track."""
-    monitor = TrackDepartureMonitor(OvalTrack(track_config), MonitorConfig(**settings),
-                                    VehicleConfig(), SelectorConfig().stop_throttle)
+    monitor = TrackDepartureMonitor(OvalTrack(track_config), MonitorConfig(**settings))
     context = monitor.CreateDefaultContext()
     flags = np.zeros(len(estimate))
     for k, state in enumerate(estimate):

@@ -4,9 +4,9 @@ import numpy as np
 from pydrake.systems.framework import BasicVector, LeafSystem
 
 from ebnn_drake.config import TICK_S, MonitorConfig, VehicleConfig
-from ebnn_drake.dynamics import NUM_STATES
+from ebnn_drake.dynamics import GRAVITY, NUM_STATES
+from ebnn_drake.systems.min_variance_selector import SelectorConfig
 
-GRAVITY = 9.81
 LOOKAHEAD_STEP_M = 0.25  # Spacing of the curvature samples along the stopping distance.
 
 
@@ -42,9 +42,11 @@ class TrackDepartureMonitor(LeafSystem):
     enough for the turn). It knows nothing of any learner or fault.
     """
 
-    def __init__(self, track, config=None, vehicle_config=None, stop_throttle=-0.5):
+    def __init__(self, track, config=None, vehicle_config=None, stop_throttle=None):
         super().__init__()
         config, vehicle = config or MonitorConfig(), vehicle_config or VehicleConfig()
+        if stop_throttle is None:
+            stop_throttle = SelectorConfig().stop_throttle
         self._track = track
         self._limit = config.departure_fraction * track.half_width
         self._horizon = config.departure_horizon_s
