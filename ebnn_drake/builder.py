@@ -18,7 +18,12 @@ from dataclasses import dataclass
 import numpy as np
 import torch
 from pydrake.geometry import MeshcatVisualizer, MeshcatVisualizerParams, Role, SceneGraph
-from pydrake.systems.primitives import Adder, LogVectorOutput
+from pydrake.systems.primitives import (
+    Adder,
+    ConstantVectorSource,
+    LogVectorOutput,
+    Multiplexer,
+)
 
 from ebnn_drake.config import LEARNERS, TICK_S, ConfigError
 from ebnn_drake.faults import SENSORS, load_scenario
@@ -26,6 +31,7 @@ from ebnn_drake.learning.calibration import fail_safe_thresholds
 from ebnn_drake.learning.checkpoint import learner_directories, load_models
 from ebnn_drake.learning.density import FeatureDensity
 from ebnn_drake.learning.inference import DEFAULT_N_MC, INFERENCE_THREADS, set_threads
+from ebnn_drake.learning.models import MAP_SIZE
 from ebnn_drake.systems.bnn_policy import OUTPUTS, BnnPolicy
 from ebnn_drake.systems.camera_sensor import CAMERA_SIDES, CameraSensor
 from ebnn_drake.systems.fail_safe_steering import FailSafeSteering
@@ -181,13 +187,25 @@ def observation_port(world, learner):
 
 def add_policy(builder, world, learner, model, n_mc=DEFAULT_N_MC, density=None):
     """A BnnPolicy named after its learner, reading its sensor (through a ReadingHistory
-    named ``<learner>_history`` for a learner with temporal context), its MC inference in the
+    named ``<learner>_history`` for a learner with temporal context; a GPS learner that reads
+    the track gets the world's oval after the fix, from a ConstantVectorSource
+    ``<learner>_track_map``), its MC inference in the
     config's runtime (``inference``; the ONNX noise seeded by the config's seed and the
     learner), with its FeatureDensity ``density`` if given."""
     seed = [world.config.seed, LEARNERS.index(learner)]
     policy = builder.AddNamedSystem(
         f"{learner}_policy", BnnPolicy(model, n_mc, world.config.inference, seed, density))
     observation = observation_port(world, learner)
+    if getattr(model, "track_input", False):
+        # The oval as the learner's map: its straight, radius and width after the fix.
+        track = world.track
+        source = builder.AddNamedSystem(f"{learner}_track_map", ConstantVectorSource(
+            [track.straight_length, track.radius, track.width]))
+        with_map = builder.AddNamedSystem(f"{learner}_with_map", Multiplexer([
+            observation.size(), MAP_SIZE]))
+        builder.Connect(observation, with_map.get_input_port(0))
+        builder.Connect(source.get_output_port(), with_map.get_input_port(1))
+        observation = with_map.get_output_port(0)
     if model.readings > 1:
         history = builder.AddNamedSystem(f"{learner}_history", ReadingHistory(
             model.reading_shape, model.readings, np.float64 if learner == "gps" else np.uint8))

@@ -66,6 +66,9 @@ class DatasetSpec:
     random_start: bool = _RECIPE.random_start
     # Standing starts off the line: lateral (m) and heading (rad) bounds (collect.collect).
     start_offset: list[float] = field(default_factory=lambda: list(_RECIPE.start_offset))
+    # Each episode on its own oval, drawn within [straight min, max, radius min, max, width
+    # min, max] metres (collect.episode_start); empty: the config's oval.
+    random_track: list[float] = field(default_factory=list)
     config: Config = field(default_factory=Config)  # The world the expert drives in.
 
 
@@ -346,7 +349,8 @@ def execute(kind, args):
         collect(_from_dict(Config, args["config"]), args["laps"], args["path"],
                 args["laps_per_shard"],
                 recovery_std=args["recovery_std"], random_start=args["random_start"],
-                start_offset=tuple(args["start_offset"]), progress=False)
+                start_offset=tuple(args["start_offset"]),
+                random_track=args.get("random_track", []), progress=False)
     elif kind == "train":
         from ebnn_drake.learning.train import train
         train(args["dataset"], args["learner"], args["profile"], args["out"],

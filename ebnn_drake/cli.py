@@ -50,7 +50,8 @@ def _collect(args):
     start = time.perf_counter()
     manifest = collect(load_config(args.config), args.laps, args.out, args.laps_per_shard,
                        args.scenario, args.recovery_std, args.workers,
-                       random_start=args.random_start, start_offset=args.start_offset)
+                       random_start=args.random_start, start_offset=args.start_offset,
+                       random_track=args.random_track or ())
     frames = sum(s["frames"] for s in manifest["shards"])
     print(json.dumps({"episodes": len(manifest["shards"]), "frames": frames,
                       "wall_time_s": round(time.perf_counter() - start, 1)}))
@@ -235,6 +236,10 @@ def make_parser():
                          metavar=("METRES", "RADIANS"),
                          help="start each episode off the centre line and turned, uniformly "
                               "within +-these (standing starts as after a fail-safe stop)")
+    collect.add_argument("--random-track", type=float, nargs=6,
+                         metavar=("S_MIN", "S_MAX", "R_MIN", "R_MAX", "W_MIN", "W_MAX"),
+                         help="drive each episode on its own oval: straight length, radius "
+                              "and width (m) drawn uniformly within these bounds")
     collect.add_argument("--workers", type=_positive_int, default=1,
                          help="parallel collection processes (slower than one on 2 cores)")
     collect.set_defaults(run=_collect)

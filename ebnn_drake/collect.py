@@ -15,7 +15,7 @@ from pydrake.systems.framework import DiagramBuilder
 from tqdm import tqdm
 
 from ebnn_drake import builder as b
-from ebnn_drake.config import LEARNERS, Config
+from ebnn_drake.config import LEARNERS, Config, TrackConfig
 from ebnn_drake.learning.dataset import DatasetWriter, forget_missing_shards, write_shard
 from ebnn_drake.parallel import in_parallel
 from ebnn_drake.simulation import simulate, tick_logs
@@ -60,11 +60,19 @@ def collect_episode(config, episode, laps, scenario="clean", recovery_std=(0.0, 
     return _episode_arrays(logs, simulator, episode, episode * laps), outcome
 
 
-def episode_start(config, episode, random_start, start_offset=(0.0, 0.0)):
-    """The config of an episode's start pose: its arc length 0, or (random_start) uniform over
-    the lap; and its lateral and heading offsets from the centre line, uniform within
-    +-start_offset = (metres, radians); seeded by the episode."""
+def episode_start(config, episode, random_start, start_offset=(0.0, 0.0), random_track=()):
+    """The config of an episode's track and start pose: the config's oval, or (random_track
+    = [straight min, max, radius min, max, width min, max] in metres) one drawn uniformly
+    within those bounds; its arc length 0, or (random_start) uniform over the lap; and its
+    lateral and heading offsets from the centre line, uniform within +-start_offset =
+    (metres, radians); each seeded by the episode."""
     changes = {}
+    if random_track:
+        low, high = np.reshape(random_track, (3, 2)).T
+        straight, radius, width = np.random.default_rng([config.seed, episode, 3]).uniform(
+            low, high)
+        config = dataclasses.replace(config, track=TrackConfig(
+            float(straight), float(radius), float(width)))
     if random_start:
         lap = OvalTrack(config.track).lap_length
         changes["start_progress_m"] = float(
@@ -77,10 +85,10 @@ def episode_start(config, episode, random_start, start_offset=(0.0, 0.0)):
 
 
 def _collect_shard(config, episode, laps, scenario, recovery_std, out_dir, random_start,
-                   start_offset):
+                   start_offset, random_track):
     """Worker: simulates one episode and writes its shard; returns the manifest entry."""
     std = recovery_std if episode % 2 else 0.0
-    config = episode_start(config, episode, random_start, start_offset)
+    config = episode_start(config, episode, random_start, start_offset, random_track)
     arrays, outcome = collect_episode(config, episode, laps, scenario, (std, 0.0))
     if outcome.crashed:
         raise RuntimeError(f"the expert crashed in episode {episode} at "
@@ -88,11 +96,13 @@ def _collect_shard(config, episode, laps, scenario, recovery_std, out_dir, rando
     return write_shard(out_dir, episode, arrays, laps=laps, recovery_steer_std=std,
                        seed=config.seed + episode, start_progress_m=config.start_progress_m,
                        start_lateral_offset_m=config.start_lateral_offset_m,
-                       start_heading_offset_rad=config.start_heading_offset_rad)
+                       start_heading_offset_rad=config.start_heading_offset_rad,
+                       track=dataclasses.asdict(config.track))
 
 
 def collect(config, laps, out_dir, laps_per_shard=5, scenario="clean", recovery_std=0.0,
-            workers=1, progress=True, random_start=False, start_offset=(0.0, 0.0)):
+            workers=1, progress=True, random_start=False, start_offset=(0.0, 0.0),
+            random_track=()):
     """Collects `laps` laps of expert data into `out_dir` (resuming); returns the manifest.
 
     ``recovery_std`` is the steering noise (std of the OU process) on the executed action,
@@ -105,14 +115,24 @@ def collect(config, laps, out_dir, laps_per_shard=5, scenario="clean", recovery_
     line's images as "full throttle" (docs/design.md §8). ``start_offset`` = (metres,
     radians) starts each episode off the centre line and turned, uniformly within those
     bounds: standing starts away from the line, like the car's after a fail-safe stop.
+    ``random_track`` (6 bounds, see episode_start) drives each episode on its own oval, so
+    that the learners see more than one (a GPS net trained on them reads the track as an
+    input: GpsNet).
     """
+    random_track = [float(v) for v in random_track]
+    if random_track and (len(random_track) != 6 or any(
+            lo > hi or lo <= 0 for lo, hi in zip(random_track[::2], random_track[1::2]))):
+        raise ValueError(f"random_track takes [straight min, max, radius min, max, width min, "
+                         f"max], each 0 < min <= max, in metres; got {random_track}")
     episodes = math.ceil(laps / laps_per_shard)
     settings = {"config": dataclasses.asdict(config), "laps": laps,
                 "laps_per_shard": laps_per_shard, "scenario": scenario,
                 "recovery_steer_std": recovery_std, "recovery_episodes": "odd",
-                "random_start": random_start, "start_offset": [float(v) for v in start_offset]}
+                "random_start": random_start, "start_offset": [float(v) for v in start_offset],
+                "random_track": random_track}
     # Settings added since a dataset was collected had their defaults then.
-    defaults = {"config": dataclasses.asdict(Config()), "start_offset": [0.0, 0.0]}
+    defaults = {"config": dataclasses.asdict(Config()), "start_offset": [0.0, 0.0],
+                "random_track": []}
     writer = DatasetWriter(out_dir, settings, defaults)
     if writer.manifest["shards"]:
         forget_missing_shards(out_dir)
@@ -121,7 +141,7 @@ def collect(config, laps, out_dir, laps_per_shard=5, scenario="clean", recovery_
     frames = sum(s["frames"] for s in writer.manifest["shards"])
     jobs = [{"config": config, "episode": e, "laps": laps_per_shard, "scenario": scenario,
              "recovery_std": recovery_std, "out_dir": out_dir, "random_start": random_start,
-             "start_offset": start_offset}
+             "start_offset": start_offset, "random_track": random_track}
             for e in todo]
     with tqdm(total=episodes * laps_per_shard, initial=(episodes - len(todo)) * laps_per_shard,
               unit="lap", desc="collecting", disable=not progress) as bar:

@@ -1,5 +1,6 @@
 """The builder helpers wire each component to the right ports (read off the built diagram)."""
 
+import numpy as np
 import pytest
 
 from ebnn_drake import builder as b
@@ -51,6 +52,21 @@ def test_each_policy_reads_its_own_sensor_and_feeds_its_own_selector_inputs(
                            ("gps", source("gps", "gps"))):
         assert producer_of(diagram, steering, port) == producer
     assert ensemble.control == steering.GetOutputPort("control")
+
+
+def test_a_gps_learner_that_reads_the_track_gets_the_worlds_oval_after_the_fix(world_builder):
+    from ebnn_drake.learning.models import build_model, model_spec
+    builder, world = world_builder
+    model = build_model(model_spec("gps", "tiny", track="input")).requires_grad_(False)
+    policy = b.add_policy(builder, world, "gps", model)
+    diagram = builder.Build()
+    context = diagram.CreateDefaultContext()
+    observation = policy.GetInputPort("observation").Eval(
+        policy.GetMyContextFromRoot(context))
+    fix = world.gps.GetOutputPort("gps").Eval(world.gps.GetMyContextFromRoot(context))
+    track = world.config.track
+    assert np.array_equal(observation, np.r_[fix, track.straight_length_m, track.radius_m,
+                                             track.width_m], equal_nan=True)
 
 
 @pytest.mark.parametrize("monitors, gate_gps", [(False, False), (True, False), (True, True)])

@@ -132,6 +132,32 @@ def test_start_offsets_put_each_episode_off_the_line_and_turned(small, tmp_path)
     assert len(offsets) == 2
 
 
+def test_random_tracks_drive_each_episode_on_its_own_oval(small, tmp_path):
+    """Each episode's oval is drawn within the bounds and recorded in its shard; the expert
+    drove that oval (the first state is where the start says on it), and every frame
+    carries its oval's map (Dataset.track_maps)."""
+    from ebnn_drake.config import TrackConfig
+    from ebnn_drake.track import OvalTrack
+    bounds = [5.0, 7.0, 4.5, 5.5, 2.5, 3.5]
+    manifest = collect_module.collect(small, 2, tmp_path, laps_per_shard=1, progress=False,
+                                      random_start=True, random_track=bounds)
+    assert manifest["settings"]["random_track"] == bounds
+    maps, row = open_dataset(tmp_path).track_maps(), 0
+    for shard in manifest["shards"]:
+        track = TrackConfig(**shard["track"])
+        values = [track.straight_length_m, track.radius_m, track.width_m]
+        assert all(lo <= v <= hi for v, lo, hi in zip(values, bounds[::2], bounds[1::2]))
+        first = np.load(tmp_path / shard["file"])["state"][0]
+        s, lateral, _ = OvalTrack(track).frenet(first)
+        assert (s, lateral) == pytest.approx((shard["start_progress_m"], 0.0), abs=1e-3)
+        assert np.allclose(maps[row:row + shard["frames"]], values)
+        row += shard["frames"]
+    assert row == len(maps)
+    assert manifest["shards"][0]["track"] != manifest["shards"][1]["track"]
+    with pytest.raises(ValueError, match="random_track"):
+        collect_module.collect(small, 2, tmp_path / "bad", random_track=[9.0, 8.0, 4, 5, 2, 3])
+
+
 def test_a_start_offset_off_the_track_is_a_config_error(small):
     import dataclasses
 

@@ -127,6 +127,36 @@ def test_gps_track_features_match_the_track_projection():
     assert np.allclose(np.arctan2(f[:, 9], f[:, 10]), heading_error)
 
 
+def test_a_gps_net_that_reads_the_track_sees_each_rows_oval():
+    """With track "input" each fix carries its oval's map: the features are that oval's
+    lateral and heading errors and its curvature ahead of the car, not the position."""
+    from ebnn_drake.config import TrackConfig
+    from ebnn_drake.learning.models import LOOKAHEAD_M, MAP_SIZE
+    model = build_model(model_spec("gps", "tiny", track="input"))
+    assert model.input_shape == (7 + MAP_SIZE,)
+    rng = np.random.default_rng(0)
+    rows, expected = [], []
+    for straight, radius in ((15.0, 6.0), (10.0, 4.5), (22.0, 8.0)):
+        track = OvalTrack(TrackConfig(straight, radius, 3.0))
+        s = rng.uniform(0, track.lap_length, 40)
+        gps = np.zeros((40, 7))
+        gps[:, :2] = track.point(s, rng.uniform(-1.5, 1.5, 40))
+        gps[:, 2] = track.tangent_angle(s) + rng.uniform(-0.3, 0.3, 40)
+        gps[:, 4] = 5.0
+        progress, lateral, heading_error = track.frenet(gps)
+        curvature = np.stack([track.curvature(progress + d) for d in LOOKAHEAD_M], 1)
+        rows.append(np.c_[gps, np.tile([straight, radius, 3.0], (40, 1))])
+        expected.append(np.c_[lateral, heading_error, curvature])
+    f = model.features(torch.from_numpy(np.concatenate(rows))).numpy()
+    expected = np.concatenate(expected)
+    assert np.allclose(f[:, 0], expected[:, 0])
+    assert np.allclose(np.arctan2(f[:, 1], f[:, 2]), expected[:, 1])
+    assert np.array_equal(f[:, 3:3 + len(LOOKAHEAD_M)], expected[:, 2:])
+    assert np.allclose(f[:, -3], 5.0)  # V_x; the position and yaw are not features.
+    with pytest.raises(ValueError, match="one reading"):
+        model_spec("gps", "tiny", track="input", readings=2)
+
+
 def test_camera_net_layer_structure_and_paper_size():
     tiny = build_model(model_spec("left", "tiny"))
     convs = [m for m in tiny.modules() if isinstance(m, nn.Conv2d)]

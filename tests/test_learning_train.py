@@ -26,14 +26,19 @@ from ebnn_drake.track import OvalTrack
 FRAMES_PER_LAP = 12
 
 
-def write_tiny_dataset(directory, episodes=2, laps=3):
+def write_tiny_dataset(directory, episodes=2, laps=3, tracks=None):
     """A dataset with the real on-disk format: frames spread along the track, the label a
-    smooth function of the state."""
-    writer = DatasetWriter(directory, {"config": dataclasses.asdict(Config())})
-    track = OvalTrack()
+    smooth function of the state; with ``tracks`` (a TrackConfig per episode) each episode on
+    its own oval, as ``collect --random-track`` records it."""
+    settings = {"config": dataclasses.asdict(Config())}
+    if tracks:
+        settings["random_track"] = [1.0] * 6  # Any bounds: only their presence matters.
+    writer = DatasetWriter(directory, settings)
     rng = np.random.default_rng(0)
     n = laps * FRAMES_PER_LAP
     for episode in range(episodes):
+        track = OvalTrack(tracks[episode] if tracks else None)
+        info = {"track": dataclasses.asdict(track.config)} if tracks else {}
         s = np.linspace(0, laps * track.lap_length, n, endpoint=False)
         xy = track.point(s, rng.normal(0, 0.3, n))
         state = np.zeros((n, 7), np.float32)
@@ -46,13 +51,33 @@ def write_tiny_dataset(directory, episodes=2, laps=3):
             executed=label.astype(np.float32),
             left=rng.integers(0, 256, (n, 64, 128, 3), dtype=np.uint8),
             right=rng.integers(0, 256, (n, 64, 128, 3), dtype=np.uint8))
-        writer.record(write_shard(directory, episode, arrays, laps=laps))
+        writer.record(write_shard(directory, episode, arrays, laps=laps, **info))
     return directory
 
 
 @pytest.fixture(scope="module")
 def dataset_dir(tmp_path_factory):
     return write_tiny_dataset(tmp_path_factory.mktemp("data"))
+
+
+def test_a_gps_net_trained_on_many_ovals_reads_the_track(tmp_path):
+    """On data from more than one oval the GPS net reads each frame's oval as an input, and
+    its jump check moves each fix off its own oval."""
+    from ebnn_drake.config import GpsConfig, TrackConfig
+    from ebnn_drake.learning.evaluate import gps_jump
+    tracks = [TrackConfig(10.0, 4.5, 3.0), TrackConfig(22.0, 8.0, 2.5)]
+    data = write_tiny_dataset(tmp_path / "data", tracks=tracks)
+    metrics = run(data, tmp_path / "gps")
+    model = load_policy(tmp_path / "gps" / CHECKPOINT)
+    assert model.track_input and model.input_shape == (10,)
+    assert np.isfinite(metrics["variance_ratio"]["ratio"])
+    rows = np.array([[0.0, -4.5, 0, 0, 5, 0, 0, 10.0, 4.5, 3.0],
+                     [0.0, -8.0, 0, 0, 5, 0, 0, 22.0, 8.0, 2.5]] * 20)
+    jumped = gps_jump(rows, None, GpsConfig(), np.random.default_rng(0))
+    for row in jumped:
+        track = OvalTrack(TrackConfig(*row[7:]))
+        assert abs(track.frenet(row[:7])[1]) > track.half_width
+    assert np.array_equal(jumped[:, 2:], rows[:, 2:])
 
 
 def run(dataset_dir, out, learner="gps", epochs=2, **options):

@@ -23,6 +23,7 @@ SPECS = {
     "gps_ensemble": ("gps", {"ensemble_members": 2}),
     "camera_ensemble": ("left", {"ensemble_members": 2}),
     "gps_readings": ("gps", {"track": TRACK, "readings": 2}),
+    "gps_track_input": ("gps", {"track": "input"}),
     "camera_readings": ("left", {"readings": 3}),
 }
 
@@ -37,6 +38,8 @@ def observation(model_name):
     """One reading, or for temporal context that many different ones stacked."""
     learner, options = SPECS[model_name]
     x = GPS if learner == "gps" else IMAGE
+    if options.get("track") == "input":  # The fix and its oval's map.
+        return np.r_[GPS, np.float32([15.0, 6.0, 3.0])]
     return np.concatenate([np.roll(x, j, 0) for j in range(options.get("readings", 1))], -1)
 
 

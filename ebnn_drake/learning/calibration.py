@@ -104,6 +104,7 @@ def _held_out(models_dir, dataset_dir, learners):
         state = load_checkpoint(path)
         model = model_from_checkpoint(state, path).requires_grad_(False)
         val_fraction = state.get("train_config", {}).get("val_fraction", 0.1)
-        out[learner] = (model, *held_out_frames(dataset, learner, val_fraction, model.readings),
+        out[learner] = (model, *held_out_frames(dataset, learner, val_fraction, model.readings,
+                                                getattr(model, "track_input", False)),
                         directory)
     return out

@@ -19,7 +19,7 @@ from pathlib import Path
 
 import numpy as np
 
-from ebnn_drake.config import LEARNERS
+from ebnn_drake.config import LEARNERS, TrackConfig
 from ebnn_drake.files import write_json
 
 MANIFEST = "manifest.json"
@@ -154,6 +154,20 @@ class Dataset:
             raise DatasetError(f"dataset shard {path} is corrupt (checksum mismatch); {hint}")
         with np.load(path) as data:
             return {key: data[key] for key in keys}
+
+    def track_maps(self, episodes=None):
+        """(N, 3) float32 [straight_length_m, radius_m, width_m] of the oval each frame of
+        `episodes` (default all) was driven on: its shard's ``track``, or (shards written
+        before tracks were recorded, and datasets of one oval) the dataset config's."""
+        default = self.config.get("track", {})
+        chosen = self.episodes() if episodes is None else list(episodes)
+        shards = {s["episode"]: s for s in self.manifest["shards"]}
+        rows = []
+        for episode in chosen:
+            track = TrackConfig(**shards[episode].get("track", default))
+            rows.append(np.tile(np.float32([track.straight_length_m, track.radius_m,
+                                            track.width_m]), (shards[episode]["frames"], 1)))
+        return np.concatenate(rows)
 
     def load(self, keys=FRAME_KEYS, episodes=None):
         """{key: array} of all frames of `episodes` (default all), concatenated in order."""

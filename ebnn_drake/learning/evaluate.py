@@ -8,9 +8,11 @@ import numpy as np
 from sklearn.metrics import roc_auc_score
 
 from ebnn_drake.config import CameraConfig, GpsConfig, TrackConfig
+from ebnn_drake.dynamics import NUM_STATES
 from ebnn_drake.fault_effects import CAMERA_EFFECTS, add_bars, gps_noise, off_track_position
 from ebnn_drake.faults import CameraFault
 from ebnn_drake.learning.inference import mc_predict_batch
+from ebnn_drake.learning.models import MAP_SIZE
 from ebnn_drake.track import OvalTrack
 
 OUTPUT_NAMES = ("steer", "throttle")
@@ -34,10 +36,13 @@ def prediction_metrics(prediction, labels):
 
 
 def gps_jump(gps, track, gps_config, rng):
-    """Copies of GPS rows with the position replaced as the GpsSensor's JUMP fault does."""
+    """Copies of GPS rows with the position replaced as the GpsSensor's JUMP fault does; off
+    ``track``, or for rows that carry their oval's map (a track-input GpsNet's) off that."""
     out = np.array(gps, copy=True)
+    maps = out.shape[1] == NUM_STATES + MAP_SIZE
     for row in out:
-        row[:2] = off_track_position(track, gps_config, rng.random(3))
+        oval = OvalTrack(TrackConfig(*row[NUM_STATES:].tolist())) if maps else track
+        row[:2] = off_track_position(oval, gps_config, rng.random(3))
     return out
 
 

@@ -33,6 +33,11 @@ from ebnn_drake.learning.concrete_dropout import ConcreteDropout, run_layers
 
 GPS_FEATURES = 8  # [p_x, p_y, sin yaw, cos yaw, roll, V_x, V_y, yaw_rate]
 TRACK_FEATURES = 3  # [lateral error, sin heading error, cos heading error]
+# A GPS net with ``track: "input"`` reads the oval it drives on after the fix (the map:
+# [straight_length_m, radius_m, width_m]) and sees the track's curvature at these distances
+# ahead of the car instead of its position and yaw.
+MAP_SIZE = 3
+LOOKAHEAD_M = tuple(float(d) for d in range(10))
 OUTPUTS = 2       # [steer, throttle]
 VGG16_BLOCKS = (2, 2, 3, 3, 3)
 VGG16_WIDTHS = (64, 128, 256, 512, 512)
@@ -52,6 +57,7 @@ def model_spec(learner, profile="cpu", image_shape=IMAGE_SHAPE, track=None, min_
                readings=1, camera_width=None):
     """The architecture dict of a learner ("gps", "left" or "right") in a named profile.
     ``track`` (a TrackConfig as a dict) adds the GPS network's track-relative features;
+    ``track="input"``: the GPS network reads the track as an input (see GpsNet);
     ``min_p`` is the dropout-probability floor of every layer but the first, which has
     ``input_min_p`` (see ConcreteDropout). The ablation options, written to the spec only
     when not at their defaults (so a default spec is the same as before they existed):
@@ -73,7 +79,10 @@ def model_spec(learner, profile="cpu", image_shape=IMAGE_SHAPE, track=None, min_
         fixed_p = 0.0
     p = PROFILES[profile]
     if learner == "gps":
-        oval = {k: float(track[k]) for k in ("straight_length_m", "radius_m")} if track else None
+        oval = track if track in (None, "input") else {
+            k: float(track[k]) for k in ("straight_length_m", "radius_m")}
+        if oval == "input" and readings > 1:
+            raise ValueError("a GPS net that reads the track takes one reading (readings: 1)")
         spec = {"kind": "gps", "profile": profile, "hidden": list(p["gps_hidden"]),
                 "track": oval, "min_p": min_p, "input_min_p": input_min_p}
     else:
@@ -177,6 +186,34 @@ class _Heads(nn.Module):
         return mean, s
 
 
+def _oval_frenet(fix, straight, radius, lookahead=()):
+    """OvalTrack.project in torch, for an oval given by its straight length and radius
+    (floats, or (N, 1) tensors: one oval per fix): (lateral error, heading error, and the
+    centre line's curvature at each ``lookahead`` distance ahead of the car's arc length),
+    each (N, 1), (N, 1), (N, len(lookahead))."""
+    x, y, yaw = fix[:, 0:1], fix[:, 1:2], fix[:, 2:3]
+    half = 0.5 * straight
+    if isinstance(half, float):
+        dx = x - x.clamp(-half, half)
+    else:
+        dx = x - torch.minimum(torch.maximum(x, -half), half)
+    angle = torch.atan2(y, dx)
+    lateral = radius - torch.hypot(dx, y)
+    heading_error = yaw - angle - 0.5 * math.pi
+    if not lookahead:
+        return lateral, heading_error, None
+    turn = math.pi * radius
+    lap = 2 * straight + 2 * turn
+    s = torch.where(x > half, half + radius * (angle + 0.5 * math.pi), torch.where(
+        x < -half, half + turn + straight
+        + radius * (torch.remainder(angle, 2 * math.pi) - 0.5 * math.pi),
+        torch.where(y >= 0, half + turn + half - x, x)))
+    ahead = torch.remainder(s + torch.tensor(lookahead, dtype=fix.dtype), lap)
+    on_turn = (((ahead >= half) & (ahead < half + turn))
+               | ((ahead >= half + turn + straight) & (ahead < half + 2 * turn + straight)))
+    return lateral, heading_error, on_turn.to(fix.dtype) / radius
+
+
 class GpsNet(nn.Module):
     """FC policy on the measured GPS 7-vector; ``forward(gps (N, 7))`` → (mean, s), each (N, 2).
 
@@ -189,17 +226,25 @@ class GpsNet(nn.Module):
 
     With ``readings`` h > 1 the input is (N, 7h), the newest fix first, and the features also
     hold the newest fix minus each older one (yaw wrapped to (-pi, pi]).
+
+    With ``track="input"`` the net drives any oval: its input is the fix followed by the map of
+    the oval it is on, (N, 7 + MAP_SIZE) (builder.add_policy appends the world's), and its
+    features are the track-relative ones, the curvature at LOOKAHEAD_M ahead along the centre
+    line, roll and the velocities; not the position or yaw, which tie a net to one oval.
     """
 
     def __init__(self, hidden=(1024, 512, 256, 128), track=None, min_p=0.0, input_min_p=0.0,
                  fixed_p=None, log_var_bounds=None, readings=1):
         super().__init__()
-        self.track = dict(track) if track else None
+        self.track_input = track == "input"
+        self.track = None if self.track_input or not track else dict(track)
         self.readings = int(readings)
         self.reading_shape = (NUM_STATES,)  # One reading; input_shape holds them all.
-        self.input_shape = (NUM_STATES * self.readings,)
+        self.input_shape = (NUM_STATES * self.readings + MAP_SIZE * self.track_input,)
         n_features = (GPS_FEATURES + (TRACK_FEATURES if track else 0)
                       + NUM_STATES * (self.readings - 1))
+        if self.track_input:
+            n_features = TRACK_FEATURES + len(LOOKAHEAD_M) + NUM_STATES - 3
         self.register_buffer("feature_mean", torch.zeros(n_features))
         self.register_buffer("feature_std", torch.ones(n_features))
         self.body = nn.Sequential(*_fc_stack([n_features, *hidden], min_p, input_min_p,
@@ -211,13 +256,16 @@ class GpsNet(nn.Module):
         """(N, 7h) GPS tensor → (N, 8 or 11, + 7(h - 1)) unnormalised features."""
         now = gps[:, :NUM_STATES]
         yaw = now[:, 2:3]
+        if self.track_input:
+            oval = gps[:, NUM_STATES:NUM_STATES + 2]
+            lateral, heading_error, curvature = _oval_frenet(now, oval[:, :1], oval[:, 1:2],
+                                                             LOOKAHEAD_M)
+            return torch.cat([lateral, torch.sin(heading_error), torch.cos(heading_error),
+                              curvature, now[:, 3:]], 1)
         parts = [now[:, :2], torch.sin(yaw), torch.cos(yaw), now[:, 3:]]
         if self.track:
-            # OvalTrack.project in torch: offset from the oval's core segment.
-            half = 0.5 * self.track["straight_length_m"]
-            dx, dy = now[:, 0:1] - now[:, 0:1].clamp(-half, half), now[:, 1:2]
-            lateral = self.track["radius_m"] - torch.hypot(dx, dy)
-            heading_error = yaw - torch.atan2(dy, dx) - 0.5 * math.pi
+            lateral, heading_error, _ = _oval_frenet(now, self.track["straight_length_m"],
+                                                     self.track["radius_m"])
             parts += [lateral, torch.sin(heading_error), torch.cos(heading_error)]
         for j in range(1, self.readings):
             change = now - gps[:, NUM_STATES * j:NUM_STATES * (j + 1)]
@@ -367,6 +415,7 @@ class DeepEnsemble(nn.Module):
         self.members = nn.ModuleList(members)
         self.readings, self.input_shape = members[0].readings, members[0].input_shape
         self.reading_shape = members[0].reading_shape
+        self.track_input = getattr(members[0], "track_input", False)
 
     def set_normalization(self, inputs):
         for member in self.members:

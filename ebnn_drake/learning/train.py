@@ -147,10 +147,20 @@ def _val_nll(model, x, y, device, chunk=256):
     return total / max(len(x), 1)
 
 
-def _load_data(dataset, learner, readings=1):
+def reads_track(dataset, learner, cfg):
+    """Whether the learner's net reads the track as an input (a GPS net with track features
+    on data from many ovals, collect's ``random_track``)."""
+    return (learner == "gps" and cfg.gps_track_features
+            and bool(dataset.settings.get("random_track")))
+
+
+def _load_data(dataset, learner, readings=1, track_input=False):
     """(inputs, labels, laps, frames dropped) of the frames whose ``readings`` last readings
-    (dataset.stack_history, within an episode) are all clean and finite."""
+    (dataset.stack_history, within an episode) are all clean and finite; with
+    ``track_input`` each GPS fix followed by its oval's map (Dataset.track_maps)."""
     data = dataset.load([learner, "label", "lap", "episode", f"{learner}_fault_present"])
+    if track_input:
+        data[learner] = np.concatenate([data[learner], dataset.track_maps()], 1)
     bad = data[f"{learner}_fault_present"] != 0
     if learner == "gps":
         bad |= ~np.isfinite(data["gps"]).all(1)
@@ -161,11 +171,11 @@ def _load_data(dataset, learner, readings=1):
             int((~keep).sum()))
 
 
-def held_out_frames(dataset, learner, val_fraction, readings=1):
+def held_out_frames(dataset, learner, val_fraction, readings=1, track_input=False):
     """(inputs, lap of each) of the clean validation frames ``train`` holds out, in time
     order within each lap, and the inputs of its training frames (each input its
-    ``readings`` last readings)."""
-    inputs, _, laps, _ = _load_data(dataset, learner, readings)
+    ``readings`` last readings, with its map for a track-input net)."""
+    inputs, _, laps, _ = _load_data(dataset, learner, readings, track_input)
     train, val, _, _ = split_by_lap(laps, val_fraction)
     return inputs[val], laps[val], inputs[train]
 
@@ -212,12 +222,14 @@ def train(dataset_dir, learner="gps", profile="cpu", out_dir="runs/learner", epo
     out.mkdir(parents=True, exist_ok=True)
     dataset = (open_dataset(dataset_dir) if isinstance(dataset_dir, (str, os.PathLike))
                else dataset_dir)
-    inputs, labels, laps, dropped = _load_data(dataset, learner, cfg.readings)
+    track_input = reads_track(dataset, learner, cfg)
+    inputs, labels, laps, dropped = _load_data(dataset, learner, cfg.readings, track_input)
     train_mask, val_mask, val_laps, rule = split_by_lap(laps, val_fraction)
     x_train, y_train = inputs[train_mask], labels[train_mask]
     x_val, y_val = inputs[val_mask], labels[val_mask]
     run_config = _run_config(dataset)
-    track = run_config.get("track", {}) if cfg.gps_track_features else None
+    track = "input" if track_input else (
+        run_config.get("track", {}) if cfg.gps_track_features else None)
     image_shape = [*inputs.shape[1:-1], inputs.shape[-1] // cfg.readings]
     spec = model_spec(learner, profile, image_shape=image_shape, track=track,
                       min_p=cfg.min_p, input_min_p=cfg.input_min_p, fixed_p=cfg.fixed_p,

@@ -31,7 +31,8 @@ class BnnPolicy(LeafSystem):
 
     ``observation`` is the GPS 7-vector (GpsNet) or the camera's (64, 128, 3) uint8 image
     (CameraNet); for a learner with temporal context (``model.readings`` > 1) its sensor's
-    last readings stacked, as a ReadingHistory outputs them. Each tick the observation is
+    last readings stacked, as a ReadingHistory outputs them; for a GpsNet that reads the
+    track, the fix followed by the track's map (models.MAP_SIZE). Each tick the observation is
     repeated ``n_mc`` times in one batch and passed
     once through the network with fresh dropout masks per copy (ebnn_drake.learning.inference.
     mc_predictor, in ``runtime`` "onnx" (ONNX Runtime, its noise seeded by ``seed``) or
