@@ -39,7 +39,6 @@ from ebnn_drake.study import StudyConfig
 from ebnn_drake.systems.min_variance_selector import SelectorConfig
 
 SPECS_DIR = Path(__file__).parent / "campaigns"
-SHIPPED = "shipped"  # A learner set's ``models: shipped``: the package's learners.
 CONTROLLERS = (*LEARNERS, "ensemble")
 
 # Every TrainConfig field a learner set may override; None keeps the learner's default
@@ -175,10 +174,8 @@ class Plan:
 def _models_dir(models):
     """``shipped`` (the package's default learners), ``shipped/NAME`` (another shipped set,
     e.g. shipped/cpu_s1) or a directory."""
-    if models == SHIPPED or models.startswith(f"{SHIPPED}/"):
-        from ebnn_drake.weights import shipped_models
-        return shipped_models(models.partition("/")[2] or "cpu")
-    return Path(models).resolve()
+    from ebnn_drake.weights import models_directory
+    return models_directory(models)
 
 
 def plan(spec, out):

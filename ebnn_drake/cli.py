@@ -29,9 +29,9 @@ def _drive(args):
     except ValueError as e:
         raise ConfigError(str(e)) from None
     models = args.models
-    if args.controller in (*LEARNERS, "ensemble") and models is None:
-        from ebnn_drake.weights import shipped_models
-        models = shipped_models()
+    if args.controller in (*LEARNERS, "ensemble"):
+        from ebnn_drake.weights import models_directory
+        models = models_directory(models)
     summary = drive(config, args.controller, args.laps, args.scenario, args.out,
                     models_dir=models, selector_config=selector, live=args.meshcat,
                     replay=not args.no_replay)
@@ -96,9 +96,9 @@ def _calibrate(args):
 def _sensitivity(args):
     from ebnn_drake.files import write_json
     from ebnn_drake.learning.calibration import sensitivity
-    from ebnn_drake.weights import shipped_models
+    from ebnn_drake.weights import models_directory
 
-    models_dir = args.models or shipped_models()
+    models_dir = models_directory(args.models)
     learners = LEARNERS if args.learner == "all" else (args.learner,)
     result = sensitivity(models_dir, args.data, learners, args.laps)
     lines = [("| learner | fault | frames | AUROC variance | AUROC epistemic | AUROC aleatoric "
@@ -159,8 +159,8 @@ def _bench(args):
     from ebnn_drake.bench import run_benchmark, run_ensemble_benchmark
     config = load_config(args.config)
     if args.ensemble:
-        from ebnn_drake.weights import shipped_models
-        result = run_ensemble_benchmark(config, args.models or shipped_models(), args.quick)
+        from ebnn_drake.weights import models_directory
+        result = run_ensemble_benchmark(config, models_directory(args.models), args.quick)
     else:
         result = run_benchmark(config, quick=args.quick)
     print(json.dumps(result, indent=2))
@@ -181,8 +181,9 @@ def make_parser():
     drive = commands.add_parser("drive", help="drive laps with a controller and write results")
     drive.add_argument("--controller", default="expert",
                        help="expert, gps, left, right or ensemble")
-    drive.add_argument("--models", help="trained learners (ebnn-drake train --out DIR; "
-                                        "default: the shipped ones)")
+    drive.add_argument("--models", help="trained learners (ebnn-drake train --out DIR), or "
+                                        "shipped/NAME, a shipped set such as "
+                                        "shipped/cpu_ovals (default: the shipped ones)")
     drive.add_argument("--selector", default="min_variance",
                        help="ensemble rule: min_variance, inverse_variance or hysteresis")
     drive.add_argument("--fail-safe", default="calibrated",
@@ -270,7 +271,8 @@ def make_parser():
     sensitivity = commands.add_parser(
         "sensitivity", help="how each learner's variance sees every fault type, offline on "
                             "held-out frames (AUROC, fault/clean ratio)")
-    sensitivity.add_argument("--models", help="learners (default: the shipped ones)")
+    sensitivity.add_argument("--models", help="learners, or shipped/NAME (default: the "
+                                              "shipped ones)")
     sensitivity.add_argument("--data", required=True, help="the dataset they were trained on")
     sensitivity.add_argument("--learner", choices=(*LEARNERS, "all"), default="all")
     sensitivity.add_argument("--laps", type=_positive_int, default=2,
@@ -317,7 +319,8 @@ def make_parser():
     bench.add_argument("--quick", action="store_true", help="fewer samples")
     bench.add_argument("--ensemble", action="store_true",
                        help="the ensemble's tick latency, GFLOP/s and closed-loop realtime factor")
-    bench.add_argument("--models", help="with --ensemble: learners (default: the shipped ones)")
+    bench.add_argument("--models", help="with --ensemble: learners, or shipped/NAME (default: "
+                                        "the shipped ones)")
     bench.set_defaults(run=_bench)
     return parser
 

@@ -75,3 +75,22 @@ def test_a_learner_drives_with_the_shipped_weights_when_no_models_are_given(tmp_
                  "--no-replay", "--inference", inference]) == 0
     summary = json.loads((tmp_path / "summary.json").read_text())
     assert summary["controller"] == "gps" and summary["laps_completed"] == 1
+
+
+def test_the_many_oval_gps_learner_drives_an_oval_it_never_saw(tmp_path):
+    """shipped/cpu_ovals (trained on 100 drawn ovals) reads the world's oval: a lap of the
+    tight oval (10 m straights, 4.5 m radius), which the default learners leave in its first
+    turn (docs/results/many_ovals)."""
+    config = tmp_path / "tight.yaml"
+    config.write_text("track: {straight_length_m: 10.0, radius_m: 4.5}\n")
+    assert main(["drive", "--controller", "gps", "--models", "shipped/cpu_ovals", "--laps",
+                 "1", "--config", str(config), "--out", str(tmp_path / "out"),
+                 "--no-replay"]) == 0
+    summary = json.loads((tmp_path / "out" / "summary.json").read_text())
+    assert summary["laps_completed"] == 1 and not summary["crashed"]
+
+
+def test_an_unknown_shipped_set_names_the_shipped_ones(tmp_path, capsys):
+    assert main(["drive", "--controller", "gps", "--models", "shipped/nope", "--laps", "1",
+                 "--out", str(tmp_path), "--no-replay"]) == 2
+    assert "cpu_ovals" in capsys.readouterr().err

@@ -12,14 +12,18 @@
 #  - each learner alone, 2 clean laps; the ensemble (today's default selector), 3 laps, clean
 #    and with the paper's faults for 10 s from lap 1 on the GPS, the left camera, all three;
 #  - the paper schedule on the default oval, drive seeds 0-2.
+# The trained set replaces the shipped one as the default only if: no ensemble drive here
+# leaves the track; every clean ensemble drive on the ovals inside the training range
+# completes its laps; the paper schedule: 0 of 3 crash and Table I's four drops hold; and
+# then the fault_matrix campaign with it keeps issue #9's drive criteria.
 #   ebnn-drake campaign --spec many_ovals --out runs/campaigns/many_ovals
 # Results: docs/results/many_ovals/README.md.
 name: many_ovals
 learner_sets:
-  - {name: shipped, models: shipped}
   - name: ovals
     seeds: [0]
     dataset: {path: runs/datasets/ovals100, random_track: [8.0, 24.0, 4.0, 9.0, 2.2, 3.6]}
+  - {name: shipped, models: shipped}
 drives:
   - &oval
     name: tight

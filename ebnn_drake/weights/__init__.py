@@ -15,7 +15,8 @@ def shipped_models(name="cpu"):
     """The directory of a shipped learner set (the layout ``ebnn-drake train`` writes):
     ``cpu`` (training seed 0, the default everywhere), ``cpu_s1``, ``cpu_s2`` (seeds 1 and 2),
     all trained on the study's standing-start data; ``cpu_expert100`` (the seed-0 set before
-    it, on 20 five-lap episodes: the earlier reports in docs/results ran on it)."""
+    it, on 20 five-lap episodes: the earlier reports in docs/results ran on it); ``cpu_ovals``
+    (trained on 100 ovals, one per episode: the many_ovals campaign, docs/results/many_ovals)."""
     directory = WEIGHTS_DIR.parent / name
     missing = [n for n in LEARNERS if not (directory / n / "checkpoint.pt").exists()]
     if missing:
@@ -24,6 +25,18 @@ def shipped_models(name="cpu"):
                           f"(shipped: {shipped}); reinstall the package, or run `ebnn-drake "
                           "reproduce` and pass --models to `ebnn-drake drive`")
     return directory
+
+
+SHIPPED = "shipped"  # ``shipped``: the default set; ``shipped/NAME``: another shipped set.
+
+
+def models_directory(models=None):
+    """A learners directory from what a user passes: None or ``shipped`` (the default
+    shipped set), ``shipped/NAME`` (another shipped set, e.g. shipped/cpu_ovals) or a path."""
+    models = SHIPPED if models is None else str(models)
+    if models == SHIPPED or models.startswith(f"{SHIPPED}/"):
+        return shipped_models(models.partition("/")[2] or "cpu")
+    return Path(models).resolve()
 
 
 def ship(study_dir, dest=WEIGHTS_DIR):
