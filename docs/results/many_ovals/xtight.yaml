@@ -1,0 +1,1 @@
+track: {straight_length_m: 6.0, radius_m: 3.8}
