@@ -31,7 +31,8 @@ drives:
     controllers: [ensemble]
     scenarios: [clean, "stretch:gps=jump@1", "stretch:left=bars@1",
                 "stretch:gps=jump,left=bars,right=bars@1"]
-    seeds: [0]
+    # Drive seeds 1-2 added after the first results (seed 0 alone ran first).
+    seeds: [0, 1, 2]
     laps: 3
     replay: false
   - {<<: *oval, name: long, config: {track: {straight_length_m: 22.0, radius_m: 8.0}}}
