@@ -47,7 +47,7 @@ from ebnn_drake.systems.reading_history import ReadingHistory
 from ebnn_drake.systems.track_departure_monitor import TrackDepartureMonitor
 from ebnn_drake.systems.vehicle_geometry import VehicleGeometry
 from ebnn_drake.systems.vehicle_plant import VehiclePlant
-from ebnn_drake.track import OvalTrack
+from ebnn_drake.track import OvalTrack, track_map
 
 CONTROLLERS = ("expert", *LEARNERS, "ensemble")
 
@@ -196,11 +196,9 @@ def add_policy(builder, world, learner, model, n_mc=DEFAULT_N_MC, density=None):
     policy = builder.AddNamedSystem(
         f"{learner}_policy", BnnPolicy(model, n_mc, world.config.inference, seed, density))
     observation = observation_port(world, learner)
-    if getattr(model, "track_input", False):
-        # The oval as the learner's map: its straight, radius and width after the fix.
-        track = world.track
+    if model.track_input:
         source = builder.AddNamedSystem(f"{learner}_track_map", ConstantVectorSource(
-            [track.straight_length, track.radius, track.width]))
+            track_map(world.config.track)))
         with_map = builder.AddNamedSystem(f"{learner}_with_map", Multiplexer([
             observation.size(), MAP_SIZE]))
         builder.Connect(observation, with_map.get_input_port(0))

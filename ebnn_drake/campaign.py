@@ -37,6 +37,7 @@ from ebnn_drake.learning.models import PROFILES
 from ebnn_drake.learning.train import LEARNER_DEFAULTS, TrainConfig
 from ebnn_drake.study import StudyConfig
 from ebnn_drake.systems.min_variance_selector import SelectorConfig
+from ebnn_drake.weights import models_directory
 
 SPECS_DIR = Path(__file__).parent / "campaigns"
 CONTROLLERS = (*LEARNERS, "ensemble")
@@ -171,13 +172,6 @@ class Plan:
             grids.index(t.args["grid"]) if t.kind == "drive" else -1))
 
 
-def _models_dir(models):
-    """``shipped`` (the package's default learners), ``shipped/NAME`` (another shipped set,
-    e.g. shipped/cpu_s1) or a directory."""
-    from ebnn_drake.weights import models_directory
-    return models_directory(models)
-
-
 def plan(spec, out):
     """Every task of ``spec`` (Plan); raises ConfigError on a bad spec. Paths in the tasks are
     absolute: a worker on another node may start in another working directory."""
@@ -204,7 +198,7 @@ def _add_learner_set(entry, out, the_plan):
     unknown = set(entry.learners) - set(LEARNERS)
     if unknown:
         raise ConfigError(f"{where}: unknown learners {sorted(unknown)}; choose from {LEARNERS}")
-    base = _models_dir(entry.models) if entry.models else None
+    base = models_directory(entry.models) if entry.models else None
     if not entry.seeds:
         if base is None:
             raise ConfigError(f"{where}: give models (a directory) or training seeds")

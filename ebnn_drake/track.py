@@ -20,6 +20,12 @@ def stadium_offset(px, py, half_length):
     return px - qx, py
 
 
+def track_map(config):
+    """An oval's map as a track-reading learner takes it after the fix: [straight_length_m,
+    radius_m, width_m], TrackConfig's field order (so ``TrackConfig(*map)`` inverts it)."""
+    return np.array([config.straight_length_m, config.radius_m, config.width_m])
+
+
 class OvalTrack:
     """Geometry of a closed oval; all methods are vectorised over points."""
 

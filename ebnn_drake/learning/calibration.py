@@ -105,6 +105,6 @@ def _held_out(models_dir, dataset_dir, learners):
         model = model_from_checkpoint(state, path).requires_grad_(False)
         val_fraction = state.get("train_config", {}).get("val_fraction", 0.1)
         out[learner] = (model, *held_out_frames(dataset, learner, val_fraction, model.readings,
-                                                getattr(model, "track_input", False)),
+                                                model.track_input),
                         directory)
     return out

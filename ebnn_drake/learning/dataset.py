@@ -21,6 +21,7 @@ import numpy as np
 
 from ebnn_drake.config import LEARNERS, TrackConfig
 from ebnn_drake.files import write_json
+from ebnn_drake.track import track_map
 
 MANIFEST = "manifest.json"
 FORMAT_VERSION = 1
@@ -162,12 +163,9 @@ class Dataset:
         default = self.config.get("track", {})
         chosen = self.episodes() if episodes is None else list(episodes)
         shards = {s["episode"]: s for s in self.manifest["shards"]}
-        rows = []
-        for episode in chosen:
-            track = TrackConfig(**shards[episode].get("track", default))
-            rows.append(np.tile(np.float32([track.straight_length_m, track.radius_m,
-                                            track.width_m]), (shards[episode]["frames"], 1)))
-        return np.concatenate(rows)
+        return np.concatenate([
+            np.tile(track_map(TrackConfig(**shards[e].get("track", default))).astype(np.float32),
+                    (shards[e]["frames"], 1)) for e in chosen])
 
     def load(self, keys=FRAME_KEYS, episodes=None):
         """{key: array} of all frames of `episodes` (default all), concatenated in order."""

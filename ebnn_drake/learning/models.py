@@ -241,10 +241,11 @@ class GpsNet(nn.Module):
         self.readings = int(readings)
         self.reading_shape = (NUM_STATES,)  # One reading; input_shape holds them all.
         self.input_shape = (NUM_STATES * self.readings + MAP_SIZE * self.track_input,)
-        n_features = (GPS_FEATURES + (TRACK_FEATURES if track else 0)
-                      + NUM_STATES * (self.readings - 1))
-        if self.track_input:
+        if self.track_input:  # Track errors, curvature ahead, [roll, V_x, V_y, yaw_rate].
             n_features = TRACK_FEATURES + len(LOOKAHEAD_M) + NUM_STATES - 3
+        else:
+            n_features = (GPS_FEATURES + (TRACK_FEATURES if track else 0)
+                          + NUM_STATES * (self.readings - 1))
         self.register_buffer("feature_mean", torch.zeros(n_features))
         self.register_buffer("feature_std", torch.ones(n_features))
         self.body = nn.Sequential(*_fc_stack([n_features, *hidden], min_p, input_min_p,
@@ -298,6 +299,8 @@ class CameraNet(nn.Module):
     newest frame first, and the first convolution sees 3h channels: the newest frame and its
     difference from each older one, each standardised with its training mean/std.
     """
+
+    track_input = False  # Only a GpsNet reads the track (GpsNet).
 
     def __init__(self, width=1.0, fc=4096, image_shape=IMAGE_SHAPE, min_p=0.0, input_min_p=0.0,
                  fixed_p=None, log_var_bounds=None, readings=1):
@@ -415,7 +418,7 @@ class DeepEnsemble(nn.Module):
         self.members = nn.ModuleList(members)
         self.readings, self.input_shape = members[0].readings, members[0].input_shape
         self.reading_shape = members[0].reading_shape
-        self.track_input = getattr(members[0], "track_input", False)
+        self.track_input = members[0].track_input
 
     def set_normalization(self, inputs):
         for member in self.members:
