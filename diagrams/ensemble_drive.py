@@ -4,7 +4,7 @@
         [--selector min_variance|inverse_variance|hysteresis] [--out runs/ensemble_drive]
 
 The diagram of docs/design.md §1 (``ebnn-drake drive --controller ensemble`` builds the same),
-built and simulated here in plain view. ``--models`` defaults to the shipped cpu-profile
+built and simulated here in plain view. ``--models`` defaults to the default shipped
 learners. Writes summary.json (with usage per lap block), trajectory.png coloured by the
 learner driving, variance.png, log.npz and replay.html.
 """

@@ -4,7 +4,7 @@
         [--laps 6] [--out runs/learner_drive]
 
 The diagram of ``ebnn-drake drive --controller LEARNER``, built and simulated here in plain
-view. ``--models`` defaults to the shipped cpu-profile learners. Writes summary.json,
+view. ``--models`` defaults to the default shipped learners. Writes summary.json,
 trajectory.png, variance.png, log.npz and replay.html.
 """
 

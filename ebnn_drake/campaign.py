@@ -68,7 +68,7 @@ class DatasetSpec:
     start_offset: list[float] = field(default_factory=lambda: list(_RECIPE.start_offset))
     # Each episode on its own oval, drawn within [straight min, max, radius min, max, width
     # min, max] metres (collect.episode_start); empty: the config's oval.
-    random_track: list[float] = field(default_factory=list)
+    random_track: list[float] = field(default_factory=lambda: list(_RECIPE.random_track))
     config: Config = field(default_factory=Config)  # The world the expert drives in.
 
 

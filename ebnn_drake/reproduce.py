@@ -43,7 +43,8 @@ def reproduce(out_dir, study=None, config=None, models_dir=None, progress=True, 
         started = time.perf_counter()
         collect(config, study.collect_laps, out / "data", study.laps_per_shard,
                 recovery_std=study.recovery_std, progress=progress,
-                random_start=study.random_start, start_offset=tuple(study.start_offset))
+                random_start=study.random_start, start_offset=tuple(study.start_offset),
+                random_track=study.random_track)
         timings.setdefault("collect_s", time.perf_counter() - started)
         for learner in LEARNERS:
             started = time.perf_counter()

@@ -57,6 +57,10 @@ class StudyConfig:
     # in every state (docs/design.md §8).
     laps_per_shard: int = 1
     start_offset: list[float] = field(default_factory=lambda: [0.5, 0.35])
+    # Each episode on its own oval within [straight min, max, radius min, max, width min, max]
+    # m (collect.collect); empty: the config's oval, the paper's. The default learners'
+    # recipe is [8, 24, 4, 9, 2.2, 3.6] (docs/results/many_ovals/study.yaml).
+    random_track: list[float] = field(default_factory=list)
     # Per learner; batch size and learning rate are learning.train.LEARNER_DEFAULTS'.
     epochs: dict[str, int] = field(default_factory=lambda: {
         n: d["epochs"] for n, d in LEARNER_DEFAULTS.items()})

@@ -14,11 +14,15 @@ from ebnn_drake.study import StudyConfig, evaluate, planned_runs, usage_drops, u
 from ebnn_drake.weights import ship
 
 
+# Each episode on its own oval near the small one, as the default learners were trained.
+TINY_OVALS = [5.0, 7.0, 4.5, 5.5, 2.8, 3.2]
+
+
 def tiny_study(**overrides):
     return StudyConfig(profile="tiny", collect_laps=2, recovery_std=0.1,
                        epochs={"gps": 1, "left": 1, "right": 1}, laps=1, corrupted_trials=1,
                        ensemble_trials=1, laps_per_shard=1, start_offset=[0.3, 0.2],
-                       **overrides)
+                       random_track=TINY_OVALS, **overrides)
 
 
 @pytest.fixture(scope="module")
@@ -32,6 +36,9 @@ def study_dir(tmp_path_factory, small):
 def test_study_writes_every_stage_and_the_report(study_dir):
     settings = json.loads((study_dir / "data" / "manifest.json").read_text())["settings"]
     assert (settings["laps_per_shard"], settings["start_offset"]) == (1, [0.3, 0.2])
+    assert settings["random_track"] == TINY_OVALS
+    assert load_checkpoint(study_dir / "models" / "gps" / "checkpoint.pt")["spec"]["track"] \
+        == "input"
     for learner in ("gps", "left", "right"):
         assert (study_dir / "models" / learner / "metrics.json").exists()
     names = [r.name for r in planned_runs(tiny_study())]
@@ -205,3 +212,20 @@ def test_unknown_selector_in_the_study_is_exit_2(tmp_path, capsys):
     assert main(["reproduce", "--study", str(study), "--models", str(tmp_path),
                  "--out", str(tmp_path / "o")]) == 2
     assert "fastest" in capsys.readouterr().err
+
+
+def test_the_default_learners_study_is_the_many_ovals_campaigns_recipe():
+    """docs/results/many_ovals/study.yaml makes `reproduce` collect what the many_ovals
+    campaign trained the default learners on."""
+    from pathlib import Path
+
+    from ebnn_drake.campaign import load_spec
+    from ebnn_drake.study import load_study_config
+
+    study = load_study_config(Path(__file__).parents[1] / "docs/results/many_ovals/study.yaml")
+    data = next(s for s in load_spec("many_ovals").learner_sets if s.seeds).dataset
+    assert (study.random_track, study.collect_laps, study.laps_per_shard, study.recovery_std,
+            study.random_start, study.start_offset) == (
+        data.random_track, data.laps, data.laps_per_shard, data.recovery_std,
+        data.random_start, data.start_offset)
+    assert StudyConfig().random_track == []  # Plain `reproduce`: the paper's one oval.

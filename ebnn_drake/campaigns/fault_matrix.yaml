@@ -14,7 +14,7 @@
 # gray levels (cameras).
 name: fault_matrix
 learner_sets:
-  - {name: shipped, models: shipped}
+  - {name: shipped, models: shipped/cpu}
 drives:
   - name: constant
     selectors: [{density_gate: true, monitors: {enabled: true}}]

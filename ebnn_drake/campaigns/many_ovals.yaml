@@ -23,7 +23,7 @@ learner_sets:
   - name: ovals
     seeds: [0]
     dataset: {path: runs/datasets/ovals100, random_track: [8.0, 24.0, 4.0, 9.0, 2.2, 3.6]}
-  - {name: shipped, models: shipped}
+  - {name: shipped, models: shipped/cpu}
 drives:
   - &oval
     name: tight

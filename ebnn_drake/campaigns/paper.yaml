@@ -6,7 +6,7 @@ name: paper
 learner_sets:
   # Training seed 0: the shipped learners (ebnn_drake/weights/cpu/provenance.json), trained
   # with the same settings on the dataset below (its manifest SHA-256 is in provenance.json).
-  - {name: shipped, group: paper, models: shipped}
+  - {name: shipped, group: paper, models: shipped/cpu}
   # Seeds 1 and 2, trained here on the study's data (a learner set's default dataset: 100
   # expert laps, one-lap episodes, each a standing start at a random place on the lap, off
   # the line and turned, half with DART-style recovery noise; what `ebnn-drake reproduce`

@@ -1,4 +1,4 @@
-"""The shipped cpu-profile learners, produced by ``ebnn-drake reproduce`` (see provenance.json).
+"""The shipped cpu-profile learner sets (each set's provenance.json names its command).
 
 Each learner's ``<learner>/checkpoint.pt`` holds the weights only (no optimizer state) and its
 ``metrics.json`` the training metrics; ``provenance.json`` names the command, the seeds and the
@@ -8,15 +8,19 @@ from pathlib import Path
 
 from ebnn_drake.config import LEARNERS, ConfigError
 
-WEIGHTS_DIR = Path(__file__).parent / "cpu"
+WEIGHTS_DIR = Path(__file__).parent / "cpu"  # Where `reproduce` ships (python -m ...weights).
+# The set every command drives with unless told otherwise (docs/results/many_ovals).
+DEFAULT_SET = "cpu_ovals"
 
 
-def shipped_models(name="cpu"):
+def shipped_models(name=DEFAULT_SET):
     """The directory of a shipped learner set (the layout ``ebnn-drake train`` writes):
-    ``cpu`` (training seed 0, the default everywhere), ``cpu_s1``, ``cpu_s2`` (seeds 1 and 2),
-    all trained on the study's standing-start data; ``cpu_expert100`` (the seed-0 set before
-    it, on 20 five-lap episodes: the earlier reports in docs/results ran on it); ``cpu_ovals``
-    (trained on 100 ovals, one per episode: the many_ovals campaign, docs/results/many_ovals)."""
+    ``cpu_ovals`` (the default: training seed 0 on 100 drawn ovals, one per episode, its GPS
+    net reading the oval; the many_ovals campaign), ``cpu_ovals_s1``, ``cpu_ovals_s2`` (seeds
+    1 and 2); ``cpu``, ``cpu_s1``, ``cpu_s2`` (seeds 0-2 on the study's standing-start data on
+    the default oval, what ``reproduce`` trains: the default before, and what most reports in
+    docs/results ran on); ``cpu_expert100`` (the seed-0 set before those, on 20 five-lap
+    episodes)."""
     directory = WEIGHTS_DIR.parent / name
     missing = [n for n in LEARNERS if not (directory / n / "checkpoint.pt").exists()]
     if missing:
@@ -32,10 +36,10 @@ SHIPPED = "shipped"  # ``shipped``: the default set; ``shipped/NAME``: another s
 
 def models_directory(models=None):
     """A learners directory from what a user passes: None or ``shipped`` (the default
-    shipped set), ``shipped/NAME`` (another shipped set, e.g. shipped/cpu_ovals) or a path."""
+    shipped set), ``shipped/NAME`` (another shipped set, e.g. shipped/cpu) or a path."""
     models = SHIPPED if models is None else str(models)
     if models == SHIPPED or models.startswith(f"{SHIPPED}/"):
-        return shipped_models(models.partition("/")[2] or "cpu")
+        return shipped_models(models.partition("/")[2] or DEFAULT_SET)
     return Path(models).resolve()
 
 

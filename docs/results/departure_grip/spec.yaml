@@ -8,7 +8,7 @@
 #   ebnn-drake campaign --spec docs/results/departure_grip/spec.yaml --out runs/campaigns/departure_grip
 name: departure_grip
 learner_sets:
-  - {name: s0, group: shipped, models: shipped}
+  - {name: s0, group: shipped, models: shipped/cpu}
 drives:
   - name: narrow_departure
     config: {track: {width_m: 2.4}}

@@ -8,7 +8,7 @@
 #   ebnn-drake campaign --spec docs/results/departure_monitor/spec.yaml --out runs/campaigns/departure_monitor
 name: departure_monitor
 learner_sets:
-  - {name: s0, group: shipped, models: shipped}
+  - {name: s0, group: shipped, models: shipped/cpu}
   - {name: s1, group: shipped, models: shipped/cpu_s1}
   - {name: s2, group: shipped, models: shipped/cpu_s2}
 drives:

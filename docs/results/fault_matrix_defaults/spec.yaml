@@ -6,7 +6,7 @@
 #   ebnn-drake campaign --spec docs/results/fault_matrix_defaults/spec.yaml --out runs/campaigns/fault_matrix_defaults
 name: fault_matrix_defaults
 learner_sets:
-  - {name: s0, group: shipped, models: shipped}
+  - {name: s0, group: shipped, models: shipped/cpu}
   - {name: s1, group: shipped, models: shipped/cpu_s1}
   - {name: s2, group: shipped, models: shipped/cpu_s2}
 drives:

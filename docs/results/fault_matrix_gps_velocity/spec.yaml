@@ -8,7 +8,7 @@
 #   ebnn-drake campaign --spec docs/results/fault_matrix_gps_velocity/spec.yaml --out runs/campaigns/fault_matrix_gps_velocity
 name: fault_matrix_gps_velocity
 learner_sets:
-  - {name: s0, group: shipped, models: shipped}
+  - {name: s0, group: shipped, models: shipped/cpu}
   - {name: s1, group: shipped, models: shipped/cpu_s1}
   - {name: s2, group: shipped, models: shipped/cpu_s2}
 drives:

@@ -4,7 +4,7 @@
 #   ebnn-drake campaign --spec docs/results/fault_matrix_more_seeds/spec.yaml --out runs/campaigns/fault_matrix_more_seeds
 name: fault_matrix_more_seeds
 learner_sets:
-  - {name: s0, group: shipped, models: shipped}
+  - {name: s0, group: shipped, models: shipped/cpu}
   - {name: s1, group: shipped, models: shipped/cpu_s1}
   - {name: s2, group: shipped, models: shipped/cpu_s2}
 drives:

@@ -7,7 +7,7 @@
 #   ebnn-drake campaign --spec docs/results/fault_probe/spec.yaml --out runs/campaigns/fault_probe
 name: fault_probe
 learner_sets:
-  - {name: s0, group: shipped, models: shipped}
+  - {name: s0, group: shipped, models: shipped/cpu}
 drives:
   - name: from_start
     scenarios: ["stretch:gps=jump/0-10", "stretch:gps=freeze/0-10", "stretch:gps=dropout/0-10",

@@ -7,7 +7,7 @@
 #   ebnn-drake campaign --spec docs/results/other_tracks/spec.yaml --out runs/campaigns/other_tracks
 name: other_tracks
 learner_sets:
-  - {name: s0, group: shipped, models: shipped}
+  - {name: s0, group: shipped, models: shipped/cpu}
   - {name: s1, group: shipped, models: shipped/cpu_s1}
   - {name: s2, group: shipped, models: shipped/cpu_s2}
 drives:

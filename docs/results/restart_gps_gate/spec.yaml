@@ -17,7 +17,7 @@
 #   ebnn-drake campaign --spec docs/results/restart_gps_gate/spec.yaml --out runs/campaigns/restart_gps_gate
 name: restart_gps_gate
 learner_sets:
-  - {name: s0, group: shipped, models: shipped}
+  - {name: s0, group: shipped, models: shipped/cpu}
   - {name: s1, group: shipped, models: shipped/cpu_s1}
   - {name: s2, group: shipped, models: shipped/cpu_s2}
 drives:
