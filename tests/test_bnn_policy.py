@@ -57,6 +57,15 @@ def test_wrong_image_shape_is_a_clear_error(runtime):
         update(policy, context, np.zeros((32, 32, 3), np.uint8))
 
 
+def test_a_fix_without_the_map_is_a_clear_error_for_a_track_reading_net():
+    from ebnn_drake.learning.checkpoint import load_models
+    from ebnn_drake.weights import shipped_models
+
+    gps = BnnPolicy(load_models(shipped_models("cpu_ovals"), ["gps"])["gps"], runtime="torch")
+    with pytest.raises(ValueError, match=r"GpsNet: .*\(7,\), expected \(10,\).*track_map"):
+        gps.predict(np.zeros(7))
+
+
 @pytest.fixture(scope="module")
 def shipped():
     from ebnn_drake.config import LEARNERS

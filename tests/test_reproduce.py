@@ -13,7 +13,6 @@ from ebnn_drake.reproduce import reproduce
 from ebnn_drake.study import StudyConfig, evaluate, planned_runs, usage_drops, usage_table
 from ebnn_drake.weights import ship
 
-
 # Each episode on its own oval near the small one, as the default learners were trained.
 TINY_OVALS = [5.0, 7.0, 4.5, 5.5, 2.8, 3.2]
 
