@@ -28,6 +28,7 @@ from ebnn_drake.campaign_report import _detection
 from ebnn_drake.cli import main
 from ebnn_drake.config import ConfigError
 from ebnn_drake.faults import CameraFault, GpsFault
+from ebnn_drake.learning.checkpoint import load_models
 from ebnn_drake.systems.min_variance_selector import SelectorConfig
 
 SCENARIO = """name: short_faults
@@ -152,6 +153,13 @@ def test_killed_campaign_resumes_without_rerunning_finished_tasks(tmp_path):
                    "trajectory_mix_shipped_ensemble_clean_min_variance.png"):
         assert (out / figure).stat().st_size > 10_000
     assert json.loads((out / "campaign.json").read_text())["tasks"]["total"] == 9
+    # The set it trained, shipped as the package's sets are (python -m ebnn_drake.weights).
+    shipped = tmp_path / "shipped_tiny"
+    subprocess.run([sys.executable, "-m", "ebnn_drake.weights", str(out), "tiny_s0",
+                    str(shipped), str(spec)], check=True, capture_output=True)
+    provenance = json.loads((shipped / "provenance.json").read_text())
+    assert provenance["learner_set"] == "tiny_s0" and provenance["learners"]["gps"]["seed"] == 0
+    assert str(spec) in provenance["command"] and load_models(shipped, ["gps"])["gps"]
 
 
 def free_port():
