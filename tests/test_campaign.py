@@ -236,17 +236,22 @@ def test_the_shipped_specs_plan(tmp_path, monkeypatch):
     drives = [t for t in paper.tasks.values() if t.kind == "drive"]
     assert len(paper.sets) == 3 and len(drives) == 3 * 5 + 3 * 3 + 3 * 3 * 3
     assert {c["group"] for c in paper.conditions} == {"paper"}
+    # The default learners' three shipped training seeds: nothing to train.
+    assert [p["gps"].parent.name for p in paper.sets.values()] == [
+        "cpu_ovals", "cpu_ovals_s1", "cpu_ovals_s2"] and len(drives) == len(paper.tasks)
     order = paper.submission_order(paper.tasks.values())
-    assert order[0].kind == "collect" and order[-1].set == "trained_s2"
+    assert [t.args["grid"] for t in order if t.set == "shipped"] == sorted(
+        [t.args["grid"] for t in order if t.set == "shipped"],
+        key=["paper", "alone_clean", "alone_corrupted"].index)
     # Set after set (trainings, then drives grid after grid), so each set completes early.
+    many = plan(load_spec("many_ovals"), "runs/x")
+    order = many.submission_order(many.tasks.values())
+    assert order[0].kind == "collect" and order[-1].set == "shipped"
     sets = [t.set for t in order[1:]]
-    assert sets == sorted(sets, key=list(paper.sets).index)
-    for name in paper.sets:
-        mine = [t for t in order if t.set == name]
-        kinds = [t.kind for t in mine]
+    assert sets == sorted(sets, key=list(many.sets).index)
+    for name in many.sets:
+        kinds = [t.kind for t in order if t.set == name]
         assert kinds == sorted(kinds, key=["train", "drive"].index)
-        grids = [t.args["grid"] for t in mine if t.kind == "drive"]
-        assert grids == sorted(grids, key=["paper", "alone_clean", "alone_corrupted"].index)
     # The ablations' baseline: the shipped training seeds 0, 1 and 2.
     monkeypatch.chdir(tmp_path)
     ablations = plan(load_spec("ablations"), "out")

@@ -185,13 +185,13 @@ def test_sensor_monitors_pass_over_a_stale_gps_fix(tmp_path):
 
 def test_on_an_oval_the_learners_never_saw_the_departure_monitor_stops_the_car(tmp_path):
     """The shipped learners trained on the default oval only (cpu, the default before
-    cpu_ovals), on a tighter one (4.5 m radius): they leave it in the first turn; the TrackDepartureMonitor hands the car to the fail-safe
-    stop first (docs/results/other_tracks)."""
+    cpu_ovals), on a tighter one (4.5 m radius): they leave it in the first turn; the
+    TrackDepartureMonitor hands the car to the fail-safe stop first (docs/results/other_tracks)."""
     config = load_config()
     config.track.straight_length_m, config.track.radius_m = 10.0, 4.5
     summaries = {fraction: drive(
         config, "ensemble", 1, Scenario("clean", 1, []), tmp_path / str(fraction),
-        models_dir=shipped_models(), progress=False, replay=False, max_time_s=11.0,
+        models_dir=shipped_models("cpu"), progress=False, replay=False, max_time_s=11.0,
         selector_config=SelectorConfig(monitors=MonitorConfig(departure_fraction=fraction)))
         for fraction in (0.0, 0.4)}
     assert summaries[0.0]["crashed"] and summaries[0.0]["fail_safe_ticks"] < 10
