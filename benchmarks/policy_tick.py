@@ -13,12 +13,11 @@ import time
 
 import numpy as np
 
-from ebnn_drake.builder import load_densities
+from ebnn_drake.builder import gps_observation, load_densities
 from ebnn_drake.config import LEARNERS, TrackConfig
 from ebnn_drake.learning.checkpoint import load_models
 from ebnn_drake.learning.inference import INFERENCE_THREADS, set_threads
 from ebnn_drake.systems.bnn_policy import BnnPolicy
-from ebnn_drake.track import track_map
 from ebnn_drake.weights import shipped_models
 
 if __name__ == "__main__":
@@ -28,9 +27,8 @@ if __name__ == "__main__":
         shipped_models(), LEARNERS)
     policies = {n: BnnPolicy(models[n], 10, runtime, density=densities[n]) for n in LEARNERS}
     rng = np.random.default_rng(0)
-    fix = [1.0, -6.0, 0.1, 0.0, 5.0, 0.0, 0.1]  # A track-reading GPS net gets the oval after it.
-    world = track_map(TrackConfig()) if models["gps"].track_input else []
-    observations = {"gps": np.concatenate([fix, world]),
+    fix = [1.0, -6.0, 0.1, 0.0, 5.0, 0.0, 0.1]
+    observations = {"gps": gps_observation(models["gps"], fix, TrackConfig()),
                     **{side: rng.integers(0, 256, (64, 128, 3), dtype=np.uint8)
                        for side in ("left", "right")}}
     times = {n: [] for n in ("tick", *LEARNERS)}

@@ -16,7 +16,7 @@ from ebnn_drake.config import LEARNERS, TICK_S
 from ebnn_drake.learning.checkpoint import load_models
 from ebnn_drake.learning.timing import matmul_gflops, timings_ms
 from ebnn_drake.run import drive
-from ebnn_drake.track import OvalTrack, track_map
+from ebnn_drake.track import OvalTrack
 
 
 def machine():
@@ -195,7 +195,7 @@ def run_ensemble_benchmark(config, models_dir, quick=False, n_mc=10):
     drive (cameras rendering) in the config's runtime, whose tick figures are also the
     top-level ``ensemble_tick_ms_*``, with the bound that rendering two frames and the tick
     alone would allow."""
-    from ebnn_drake.builder import load_densities
+    from ebnn_drake.builder import gps_observation, load_densities
     from ebnn_drake.config import INFERENCE_RUNTIMES
     from ebnn_drake.learning.inference import INFERENCE_THREADS, set_threads, threads
     from ebnn_drake.learning.models import conv_linear_flops
@@ -210,10 +210,9 @@ def run_ensemble_benchmark(config, models_dir, quick=False, n_mc=10):
     track, diagram = OvalTrack(config.track), build_camera_scene(config)
     context = diagram.CreateDefaultContext()
     observations = []
-    world = track_map(config.track) if models["gps"].track_input else []  # See add_policy.
     for s in np.linspace(0.0, track.lap_length, 20, endpoint=False):
         state = track.start_state(config.target_speed_mps, s)
-        observations.append({"gps": np.concatenate([state, world]), **{
+        observations.append({"gps": gps_observation(models["gps"], state, config.track), **{
             k: v.copy() for k, v in render(diagram, context, state).items()}})
     selector, memory, tick = SelectorConfig(fail_safe="off"), INITIAL_MEMORY, [0]
     thresholds = selector.thresholds(LEARNERS)

@@ -317,6 +317,12 @@ def policy_logs(policies):
             for name in (*OUTPUTS, *(("density",) if policy.density else ()))}
 
 
+def gps_observation(model, fix, track_config):
+    """What a GPS net takes outside a diagram: the fix, and for a net that reads the track
+    the oval's map after it (what add_policy's Multiplexer gives it in the loop)."""
+    return np.concatenate([fix, track_map(track_config) if model.track_input else []])
+
+
 def load_densities(models_dir, learners):
     """{learner: FeatureDensity} of the learners of ``models_dir`` that have one."""
     densities = {learner: FeatureDensity.load(directory) for learner, directory in

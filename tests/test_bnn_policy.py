@@ -80,16 +80,16 @@ def test_shipped_gps_learner_knows_when_the_fix_is_off_the_track(shipped, runtim
     3 m outside the track its steering variance is above its calibrated fail-safe threshold
     (the median of 9 MC predictions). A net that reads the track gets the default oval's map
     after the fix, as builder.add_policy wires it."""
+    from ebnn_drake.builder import gps_observation
     from ebnn_drake.config import TrackConfig
     from ebnn_drake.learning.calibration import fail_safe_thresholds
-    from ebnn_drake.track import track_map
     from ebnn_drake.weights import shipped_models
 
     threshold = fail_safe_thresholds({"gps": shipped_models() / "gps"}, "steer")["gps"]
     torch.manual_seed(0)
     gps = BnnPolicy(shipped["gps"], runtime=runtime)
-    world = track_map(TrackConfig()) if shipped["gps"].track_input else []
-    reading = lambda y: np.concatenate([[1.0, y, 0.0, 0.0, 5.0, 0.0, 0.0], world])
+    reading = lambda y: gps_observation(shipped["gps"], [1.0, y, 0.0, 0.0, 5.0, 0.0, 0.0],
+                                        TrackConfig())
     steering = lambda fix: np.median([gps.predict(fix)["variance"][0] for _ in range(9)])
     assert abs(gps.predict(reading(-6.0))["control"][0]) < 0.15
     assert steering(reading(-6.0)) < threshold / 5

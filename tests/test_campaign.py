@@ -240,9 +240,8 @@ def test_the_shipped_specs_plan(tmp_path, monkeypatch):
     assert [p["gps"].parent.name for p in paper.sets.values()] == [
         "cpu_ovals", "cpu_ovals_s1", "cpu_ovals_s2"] and len(drives) == len(paper.tasks)
     order = paper.submission_order(paper.tasks.values())
-    assert [t.args["grid"] for t in order if t.set == "shipped"] == sorted(
-        [t.args["grid"] for t in order if t.set == "shipped"],
-        key=["paper", "alone_clean", "alone_corrupted"].index)
+    grids = [t.args["grid"] for t in order if t.set == "shipped"]
+    assert grids == sorted(grids, key=["paper", "alone_clean", "alone_corrupted"].index)
     # Set after set (trainings, then drives grid after grid), so each set completes early.
     many = plan(load_spec("many_ovals"), "runs/x")
     order = many.submission_order(many.tasks.values())

@@ -73,8 +73,8 @@ class BnnPolicy(LeafSystem):
         """{output name: (2,) array} for one observation."""
         x = np.asarray(observation)
         if x.shape != self._shape:
-            layout = " (the fix, then the oval's map: track.track_map)" * bool(
-                self.model.track_input)
+            layout = (" (the fix, then the oval's map: track.track_map)"
+                      if self.model.track_input else "")
             raise ValueError(f"{self.get_name() or type(self.model).__name__}: observation of "
                              f"shape {x.shape}, expected {self._shape}{layout}")
         if self.is_gps:
