@@ -191,10 +191,12 @@ def add_policy(builder, world, learner, model, n_mc=DEFAULT_N_MC, density=None):
     the track gets the world's oval after the fix, from a ConstantVectorSource
     ``<learner>_track_map``), its MC inference in the
     config's runtime (``inference``; the ONNX noise seeded by the config's seed and the
-    learner), with its FeatureDensity ``density`` if given."""
+    learner), with its FeatureDensity ``density`` if given (and, with the config's
+    ``density_variance``, its out-of-distribution variance)."""
     seed = [world.config.seed, LEARNERS.index(learner)]
     policy = builder.AddNamedSystem(
-        f"{learner}_policy", BnnPolicy(model, n_mc, world.config.inference, seed, density))
+        f"{learner}_policy", BnnPolicy(model, n_mc, world.config.inference, seed, density,
+                                       world.config.density_variance))
     observation = observation_port(world, learner)
     if model.track_input:
         source = builder.AddNamedSystem(f"{learner}_track_map", ConstantVectorSource(

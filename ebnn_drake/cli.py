@@ -100,17 +100,22 @@ def _sensitivity(args):
 
     models_dir = models_directory(args.models)
     learners = LEARNERS if args.learner == "all" else (args.learner,)
-    result = sensitivity(models_dir, args.data, learners, args.laps)
+    severity = load_config(args.config) if args.config else None
+    result = sensitivity(models_dir, args.data, learners, args.laps, severity=severity)
     lines = [("| learner | fault | frames | AUROC variance | AUROC epistemic | AUROC aleatoric "
-              "| AUROC density | median variance ratio | median density ratio |"),
-             "|---|---|---|---|---|---|---|---|---|"]
+              "| AUROC density | AUROC variance with density | median variance ratio | median "
+              "density ratio | median ratio of the variance with density |"),
+             "|---|---|---|---|---|---|---|---|---|---|---|"]
     for learner, faults in result.items():
         for fault, e in faults.items():
             a, r = e["auroc"], e["median_ratio"]
+            nan = float("nan")
             lines.append(f"| {learner} | {fault} | {e['frames']} | {a['variance']:.3f} | "
                          f"{a['epistemic']:.3f} | {a['aleatoric']:.3f} | "
-                         f"{a.get('density', float('nan')):.3f} | {r['variance']:.3g} | "
-                         f"{r.get('density', float('nan')):.3g} |")
+                         f"{a.get('density', nan):.3f} | "
+                         f"{a.get('variance_with_density', nan):.3f} | {r['variance']:.3g} | "
+                         f"{r.get('density', nan):.3g} | "
+                         f"{r.get('variance_with_density', nan):.3g} |")
     print("\n".join(lines))
     if args.out:
         write_json(args.out, {"models": str(models_dir), "data": str(args.data), **result})
@@ -277,6 +282,9 @@ def make_parser():
     sensitivity.add_argument("--learner", choices=(*LEARNERS, "all"), default="all")
     sensitivity.add_argument("--laps", type=_positive_int, default=2,
                              help="held-out laps to use (about 270 frames each)")
+    sensitivity.add_argument("--config", help="a run config YAML whose gps and cameras "
+                                              "severities the faults take (default: the "
+                                              "dataset's)")
     sensitivity.add_argument("--out", help="also write the numbers to this JSON file")
     sensitivity.set_defaults(run=_sensitivity)
 

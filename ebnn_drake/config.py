@@ -227,6 +227,9 @@ class Config:
     expert: ExpertConfig = field(default_factory=ExpertConfig)
     # The learners' in-the-loop MC inference: "torch" or "onnx" (ONNX Runtime).
     inference: str = DEFAULT_INFERENCE
+    # Whether a learner with a feature density adds its out-of-distribution variance to its
+    # epistemic variance (learning/density.py, BnnPolicy; docs/design.md §10).
+    density_variance: bool = True
 
     def validate(self):
         """Raises ConfigError naming the first invalid key."""

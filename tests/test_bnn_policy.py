@@ -155,6 +155,31 @@ def test_with_a_density_it_scores_the_observation_and_flags_it_out_of_distributi
     assert outputs() == {"density": np.inf, "out_of_distribution": 1.0}
 
 
+@pytest.mark.parametrize("runtime", ["torch", "onnx"])
+def test_out_of_distribution_the_density_adds_the_prior_variance_to_the_epistemic(runtime):
+    from ebnn_drake.learning.density import PRIOR_VARIANCE, FeatureDensity
+    torch.manual_seed(0)
+    model = build_model(model_spec("gps", "tiny"))
+    rng = np.random.default_rng(0)
+    clean = (GPS + 0.05 * rng.standard_normal((300, 7))).astype(np.float32)
+    density = FeatureDensity.fit(model, clean[:200], clean[200:])
+    jumped = GPS + np.array([0.0, 5.0, 0, 0, 0, 0, 0])
+    with_term, without = (BnnPolicy(model, 10, runtime, seed=1, density=density,
+                                    density_variance=on) for on in (True, False))
+    def predict(policy, observation):
+        torch.manual_seed(2)  # The torch runtime's masks: the same draws for both.
+        return policy.predict(observation)
+
+    for observation in (GPS, jumped):
+        a, b = predict(with_term, observation), predict(without, observation)
+        ood = density.ood_variance(a["density"][0])
+        np.testing.assert_allclose(a["epistemic"], b["epistemic"] + ood, rtol=1e-6)
+        np.testing.assert_allclose(a["variance"], a["epistemic"] + a["aleatoric"], rtol=1e-6)
+        np.testing.assert_array_equal(a["control"], b["control"])  # The mean is the net's.
+    assert density.ood_variance(with_term.predict(GPS)["density"][0]) < 1e-6
+    assert np.all(with_term.predict(jumped)["variance"] > PRIOR_VARIANCE)
+
+
 def test_without_a_density_there_are_no_density_ports():
     policy, _ = make("gps")
     assert not policy.HasOutputPort("density") and policy.density is None

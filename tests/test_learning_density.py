@@ -5,7 +5,12 @@ import pytest
 import torch
 
 from ebnn_drake.learning.checkpoint import CheckpointError
-from ebnn_drake.learning.density import DENSITY, FeatureDensity, first_layer
+from ebnn_drake.learning.density import (
+    DENSITY,
+    PRIOR_VARIANCE,
+    FeatureDensity,
+    first_layer,
+)
 from ebnn_drake.learning.models import build_model, model_spec
 
 
@@ -65,3 +70,14 @@ def test_save_load_round_trip_and_a_corrupt_file_says_what_to_do(tmp_path):
     (tmp_path / DENSITY).write_bytes(b"not an npz")
     with pytest.raises(CheckpointError, match="unreadable.*ebnn-drake calibrate"):
         FeatureDensity.load(tmp_path)
+
+
+def test_the_out_of_distribution_variance_is_none_in_distribution_and_the_prior_far_out():
+    model, rng = tiny("gps"), np.random.default_rng(0)
+    density = FeatureDensity.fit(model, gps_frames(rng, 2000), gps_frames(rng, 500))
+    clean = density.score(model, gps_frames(rng, 500))
+    assert np.median(density.ood_variance(clean)) < 1e-2 * PRIOR_VARIANCE
+    np.testing.assert_allclose(density.ood_probability([1.0, np.inf]), [0.5, 1.0])
+    far = density.ood_variance(np.array([2.0, 50.0, 1e9, np.inf]))
+    np.testing.assert_allclose(far, PRIOR_VARIANCE, rtol=1e-6)
+    assert np.all(np.diff(density.ood_probability(np.linspace(0, 3, 50))) >= 0)

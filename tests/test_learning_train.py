@@ -293,6 +293,18 @@ def test_sensitivity_covers_every_fault_of_each_sensor(dataset_dir, tmp_path, ca
     assert result["gps"]["freeze"]["frames"] == 2 * (FRAMES_PER_LAP - 10)
     assert result["left"]["blackout"]["frames"] == 2 * FRAMES_PER_LAP
     assert "| left | blackout |" in capsys.readouterr().out
+    # The variance as BnnPolicy outputs it, with the density's out-of-distribution term.
+    assert result["gps"]["dropout"]["auroc"]["variance_with_density"] == 1.0
+    # Another severity from a run config: a 3-pixel blur blurs less than the default 9.
+    mild = tmp_path / "mild.yaml"
+    mild.write_text("cameras: {blur_kernel_px: 3}\n")
+    assert main(["sensitivity", "--models", str(tmp_path), "--data", str(dataset_dir),
+                 "--learner", "left", "--laps", "2", "--config", str(mild),
+                 "--out", str(out)]) == 0
+    milder = json.loads(out.read_text())["left"]
+    assert milder["blur"]["median_ratio"]["density"] < result["left"]["blur"]["median_ratio"][
+        "density"]
+    assert milder["blackout"] == result["left"]["blackout"]  # Its severity is not in question.
 
 
 def test_a_device_without_cuda_is_a_clear_error_before_any_work(dataset_dir, tmp_path,

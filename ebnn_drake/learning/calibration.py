@@ -67,14 +67,19 @@ def calibrate(models_dir, dataset_dir, learners, n_mc=10, seed=0):
     return records
 
 
-def sensitivity(models_dir, dataset_dir, learners, laps=2, seed=0):
+def sensitivity(models_dir, dataset_dir, learners, laps=2, seed=0, severity=None):
     """{learner: evaluate.fault_sensitivity on the first ``laps`` of its held-out laps, with
-    its feature density where it has one}."""
+    its feature density where it has one}. The faults' severities are the dataset's run
+    config's, or those of ``severity`` (a Config: its ``gps`` and ``cameras``)."""
+    from dataclasses import asdict
+
     from ebnn_drake.learning.dataset import open_dataset
     from ebnn_drake.learning.density import FeatureDensity
     from ebnn_drake.learning.evaluate import fault_sensitivity
 
     run_config = open_dataset(dataset_dir).config or {}
+    if severity is not None:
+        run_config = {**run_config, "gps": asdict(severity.gps)}
     result = {}
     for learner, (model, frames, frame_laps, _, directory) in _held_out(
             models_dir, dataset_dir, learners).items():
@@ -82,7 +87,8 @@ def sensitivity(models_dir, dataset_dir, learners, laps=2, seed=0):
         torch.manual_seed(seed)
         result[learner] = fault_sensitivity(model, learner, frames[keep], frame_laps[keep],
                                             run_config, np.random.default_rng(seed),
-                                            density=FeatureDensity.load(directory))
+                                            density=FeatureDensity.load(directory),
+                                            camera_config=severity and severity.cameras)
     return result
 
 

@@ -8,6 +8,11 @@ its threshold, the FAIL_SAFE_QUANTILE quantile of the same distance on the held-
 ``SelectorConfig.density_gate``, the selector passes the learner over. Nothing about any fault
 goes into it: it is fitted on clean frames only, like the learner itself.
 
+The score also enters the learner's own variance (``Config.density_variance``, BnnPolicy):
+``ood_variance`` is PRIOR_VARIANCE times the probability that the observation is out of the
+training distribution (``ood_probability``), added to the MC-dropout epistemic variance. Far
+from its training data a learner knows no more of the control than its range, and says so.
+
 The first layer because that is where a corrupted image still differs from every clean one;
 deeper features are trained to keep only what steers, and a blacked-out or blurred frame
 lands among the clean ones there (docs/design.md §10 has the measurement per layer). The
@@ -32,6 +37,9 @@ from ebnn_drake.learning.models import GpsNet, members_of
 DENSITY = "density.npz"
 # Training frames the Gaussian is fitted to (a seeded random subset when there are more).
 FIT_FRAMES = 6000
+# The variance of a control drawn uniformly from its range [-1, 1]: what a learner knows of
+# the control for an observation unlike all it was trained on.
+PRIOR_VARIANCE = 1.0 / 3.0
 
 
 def first_layer_activations(model, x):
@@ -105,6 +113,19 @@ class FeatureDensity:
     def score_features(self, features):
         """(N,) distances of first-layer activations (N, F) in units of the threshold."""
         return self.distance(features) / self.threshold
+
+    def ood_probability(self, scores):
+        """P(out of distribution | score), by Bayes' rule between the fitted Gaussian (log
+        density -D^2 / 2) and a flat density, the two equally likely at the threshold:
+        sigmoid(threshold x (score - 1) / 2). About 0 at the clean median, 1/2 at the
+        threshold, 1 for a non-finite observation (score inf)."""
+        z = np.clip(self.threshold * (1.0 - np.asarray(scores, dtype=float)) / 2.0, -700, 700)
+        return 1.0 / (1.0 + np.exp(z))
+
+    def ood_variance(self, scores):
+        """The variance the learner adds to its epistemic part for observations of these
+        ``scores``: PRIOR_VARIANCE x ood_probability."""
+        return PRIOR_VARIANCE * self.ood_probability(scores)
 
     def save(self, directory):
         path = Path(directory) / DENSITY

@@ -138,22 +138,27 @@ def faulted_inputs(learner, inputs, laps, run_config, rng, camera_config=None, r
     }
 
 
-def fault_sensitivity(model, learner, inputs, laps, run_config, rng, n_mc=10, density=None):
+def fault_sensitivity(model, learner, inputs, laps, run_config, rng, n_mc=10, density=None,
+                      camera_config=None):
     """Per fault type of the learner's sensor: AUROC of the steering variance (and of its
-    epistemic and aleatoric parts, and of the FeatureDensity score ``density`` if given)
-    separating faulted from clean copies of the same held-out frames, and the ratio of their
-    medians. A non-finite score (a NaN input) is the largest."""
+    epistemic and aleatoric parts, and with the FeatureDensity ``density`` if given of its
+    score and of ``variance_with_density``, the variance plus its ood_variance, as BnnPolicy
+    outputs it with Config.density_variance) separating faulted from clean copies of the same
+    held-out frames, and the ratio of their medians. A non-finite score (a NaN input) is the
+    largest."""
     def scores(x):
         p = mc_predict_batch(model, x, n_mc)
         out = {part: getattr(p, part)[:, 0] for part in ("variance", "epistemic", "aleatoric")}
         if density is not None:
             out["density"] = density.score(model, x)
+            out["variance_with_density"] = out["variance"] + density.ood_variance(
+                out["density"])
         return out
 
     clean = scores(inputs)
     result = {}
     for fault, (rows, faulted) in faulted_inputs(learner, inputs, laps, run_config, rng,
-                                                   readings=model.readings).items():
+                                                   camera_config, model.readings).items():
         entry = {"frames": len(rows), "auroc": {}, "median_ratio": {}}
         for part, values in scores(faulted).items():
             c = clean[part][rows]

@@ -42,7 +42,10 @@ class BnnPolicy(LeafSystem):
 
     With ``density`` (the learner's learning.density.FeatureDensity) it also outputs the
     observation's ``density`` score (1-vector, in units of its threshold) and
-    ``out_of_distribution`` (1.0 where that score is above 1, else 0.0).
+    ``out_of_distribution`` (1.0 where that score is above 1, else 0.0); and with
+    ``density_variance`` its ``epistemic`` (so its ``variance``) gains the density's
+    ``ood_variance`` on both outputs: the MC-dropout moments alone do not rise far on a
+    corrupted frame (docs/design.md §10).
 
     A non-finite observation (e.g. GPS dropout) gives control = NaN and variance = inf (and
     density = inf, out of distribution): the selector never picks it. A wrong image shape
@@ -50,9 +53,10 @@ class BnnPolicy(LeafSystem):
     """
 
     def __init__(self, model, n_mc=DEFAULT_N_MC, runtime=DEFAULT_INFERENCE, seed=0,
-                 density=None):
+                 density=None, density_variance=True):
         super().__init__()
         self.model, self.n_mc, self.runtime, self.density = model, int(n_mc), runtime, density
+        self.density_variance = density_variance and density is not None
         self._mc_predict = mc_predictor(model, self.n_mc, runtime, seed,
                                         features=density is not None)
         self.is_gps = isinstance(model, GpsNet)
@@ -87,7 +91,11 @@ class BnnPolicy(LeafSystem):
         out = {"control": p.mean, "variance": p.variance, "epistemic": p.epistemic,
                "aleatoric": p.aleatoric}
         if self.density is not None:
-            out.update(self._density_outputs(self.density.score_features(p.features[None])[0]))
+            score = self.density.score_features(p.features[None])[0]
+            out.update(self._density_outputs(score))
+            if self.density_variance:
+                ood = self.density.ood_variance(score)
+                out["epistemic"], out["variance"] = p.epistemic + ood, p.variance + ood
         return out
 
     def _density_outputs(self, score):
