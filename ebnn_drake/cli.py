@@ -16,7 +16,10 @@ def _drive(args):
     from ebnn_drake.run import drive
     from ebnn_drake.systems.min_variance_selector import SelectorConfig
 
-    config = load_config(args.config, **({"inference": args.inference} if args.inference else {}))
+    overrides = {"inference": args.inference} if args.inference else {}
+    if args.density_variance:
+        overrides["density_variance"] = args.density_variance == "on"
+    config = load_config(args.config, **overrides)
     try:
         selector = SelectorConfig(strategy=args.selector, fail_safe=args.fail_safe,
                                   stop_steering=args.stop_steering,
@@ -205,6 +208,9 @@ def make_parser():
                        default=on_off(SelectorConfig().density_gate),
                        help="ensemble passes over a learner whose observation is out of its "
                             "training distribution (its density.npz, see README)")
+    drive.add_argument("--density-variance", choices=("on", "off"),
+                       help="each learner adds its density's out-of-distribution variance "
+                            "to its own (default: the config's density_variance, on)")
     drive.add_argument("--monitors", choices=("on", "off"),
                        default=on_off(MonitorConfig().enabled),
                        help="ensemble passes over a learner whose sensor stream its monitor "

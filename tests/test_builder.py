@@ -153,3 +153,18 @@ def test_the_departure_monitor_reads_the_gps_estimate_and_flags_every_learner(
         adder = diagram.GetSubsystemByName(f"{learner}_flags")
         assert {producer_of(diagram, adder, f"u{i}") for i in range(2)} == {
             source(f"{learner}_monitor", "suspect"), source("departure_monitor", "departing")}
+
+
+@pytest.mark.parametrize("density_variance", [True, False])
+def test_each_policy_adds_its_density_variance_as_the_config_says(small, tiny_models,
+                                                                 density_variance):
+    import dataclasses
+
+    from pydrake.systems.framework import DiagramBuilder
+    builder = DiagramBuilder()
+    world = b.add_world(builder, dataclasses.replace(small, density_variance=density_variance))
+    plain = SelectorConfig(density_gate=False, monitors=MonitorConfig(enabled=False))
+    policies = b.add_ensemble(builder, world, load_models(tiny_models, LEARNERS), plain,
+                              calibrated=b.calibrated_thresholds(tiny_models, plain),
+                              densities=b.load_densities(tiny_models, LEARNERS)).policies
+    assert {p.density_variance for p in policies.values()} == {density_variance}

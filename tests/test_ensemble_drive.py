@@ -199,3 +199,20 @@ def test_on_an_oval_the_learners_never_saw_the_departure_monitor_stops_the_car(t
     log = np.load(tmp_path / "0.4" / "log.npz")
     assert log["departing"][:, 0].any()
     assert np.abs(log["frenet"][:, 1]).max() < config.track.width_m / 2
+
+
+@pytest.mark.parametrize("flag, expected", [([], True), (["--density-variance", "off"], False),
+                                            (["--density-variance", "on"], True)])
+def test_drive_density_variance_flag_sets_the_config(tiny_models, tmp_path, monkeypatch, flag,
+                                                     expected):
+    import ebnn_drake.run
+    seen = {}
+
+    def fake_drive(config, *args, **kwargs):
+        seen["config"] = config
+        return {"laps_completed": 1, "crashed": False, "mean_speed_mps": 5.0,
+                "rms_lateral_error_m": 0.0, "realtime_factor": 1.0}
+
+    monkeypatch.setattr(ebnn_drake.run, "drive", fake_drive)
+    main([*drive_args(tiny_models, tmp_path, "ensemble"), *flag])
+    assert seen["config"].density_variance is expected
