@@ -135,21 +135,28 @@ def test_seeded_onnx_policies_repeat_and_seeds_differ():
     assert np.array_equal(a, b) and not np.array_equal(a, c)
 
 
-@pytest.mark.parametrize("runtime", ["torch", "onnx"])
-def test_with_a_density_it_scores_the_observation_and_flags_it_out_of_distribution(runtime):
+JUMPED = GPS + np.array([0.0, 5.0, 0, 0, 0, 0, 0])  # 5 m off: out of distribution.
+
+
+def gps_with_density():
+    """A tiny GPS net and the FeatureDensity of its activations on fixes near GPS."""
     from ebnn_drake.learning.density import FeatureDensity
     torch.manual_seed(0)
     model = build_model(model_spec("gps", "tiny"))
-    rng = np.random.default_rng(0)
-    clean = (GPS + 0.05 * rng.standard_normal((300, 7))).astype(np.float32)
-    policy = BnnPolicy(model, 10, runtime, density=FeatureDensity.fit(model, clean[:200],
-                                                                       clean[200:]))
+    clean = (GPS + 0.05 * np.random.default_rng(0).standard_normal((300, 7))).astype(np.float32)
+    return model, FeatureDensity.fit(model, clean[:200], clean[200:])
+
+
+@pytest.mark.parametrize("runtime", ["torch", "onnx"])
+def test_with_a_density_it_scores_the_observation_and_flags_it_out_of_distribution(runtime):
+    model, density = gps_with_density()
+    policy = BnnPolicy(model, 10, runtime, density=density)
     context = policy.CreateDefaultContext()
     outputs = lambda: {n: policy.GetOutputPort(n).Eval(context)[0]
                        for n in ("density", "out_of_distribution")}
     update(policy, context, GPS)
     assert outputs()["density"] < 1.0 and outputs()["out_of_distribution"] == 0.0
-    update(policy, context, GPS + np.array([0.0, 5.0, 0, 0, 0, 0, 0]))
+    update(policy, context, JUMPED)
     assert outputs()["density"] > 1.0 and outputs()["out_of_distribution"] == 1.0
     update(policy, context, np.full(7, np.nan))
     assert outputs() == {"density": np.inf, "out_of_distribution": 1.0}
@@ -157,27 +164,23 @@ def test_with_a_density_it_scores_the_observation_and_flags_it_out_of_distributi
 
 @pytest.mark.parametrize("runtime", ["torch", "onnx"])
 def test_out_of_distribution_the_density_adds_the_prior_variance_to_the_epistemic(runtime):
-    from ebnn_drake.learning.density import PRIOR_VARIANCE, FeatureDensity
-    torch.manual_seed(0)
-    model = build_model(model_spec("gps", "tiny"))
-    rng = np.random.default_rng(0)
-    clean = (GPS + 0.05 * rng.standard_normal((300, 7))).astype(np.float32)
-    density = FeatureDensity.fit(model, clean[:200], clean[200:])
-    jumped = GPS + np.array([0.0, 5.0, 0, 0, 0, 0, 0])
+    from ebnn_drake.learning.density import PRIOR_VARIANCE
+    model, density = gps_with_density()
     with_term, without = (BnnPolicy(model, 10, runtime, seed=1, density=density,
                                     density_variance=on) for on in (True, False))
+
     def predict(policy, observation):
         torch.manual_seed(2)  # The torch runtime's masks: the same draws for both.
         return policy.predict(observation)
 
-    for observation in (GPS, jumped):
+    for observation in (GPS, JUMPED):
         a, b = predict(with_term, observation), predict(without, observation)
         ood = density.ood_variance(a["density"][0])
         np.testing.assert_allclose(a["epistemic"], b["epistemic"] + ood, rtol=1e-6)
         np.testing.assert_allclose(a["variance"], a["epistemic"] + a["aleatoric"], rtol=1e-6)
         np.testing.assert_array_equal(a["control"], b["control"])  # The mean is the net's.
     assert density.ood_variance(with_term.predict(GPS)["density"][0]) < 1e-6
-    assert np.all(with_term.predict(jumped)["variance"] > PRIOR_VARIANCE)
+    assert np.all(with_term.predict(JUMPED)["variance"] > PRIOR_VARIANCE)
 
 
 def test_without_a_density_there_are_no_density_ports():
