@@ -109,6 +109,9 @@ class DriveGrid:
     config: Config = field(default_factory=Config)
     # Write replay.html for the first seed of each condition in its first learner set.
     replay: bool = True
+    # The ensemble the grid measures, for issue #9's survival criteria: they are checked over
+    # the grids of each variant apart ("": the spec's own; an ablation names its own).
+    variant: str = ""
 
 
 @dataclass
@@ -268,8 +271,9 @@ def _add_grid(grid, out, the_plan):
         raise ConfigError(f"{where}: {e}") from None
     for run in _runs(grid, where):
         for group, members in groups.items():
-            condition = {"grid": grid.name, "group": group, **{k: run[k] for k in (
-                "controller", "scenario", "selector")}, "drives": []}
+            condition = {"grid": grid.name, "variant": grid.variant, "group": group,
+                         **{k: run[k] for k in ("controller", "scenario", "selector")},
+                         "drives": []}
             for set_index, set_name in enumerate(members):
                 for seed_index, seed in enumerate(grid.seeds):
                     key = f"drives/{grid.name}/{set_name}/{run['name']}_s{seed}"

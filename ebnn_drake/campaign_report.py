@@ -53,10 +53,20 @@ def write_campaign(out, spec, plan, errors, wall_s):
         "errors": list(errors.values()),
         "learner_sets": {name: _learner_metrics(learners) for name, learners in plan.sets.items()},
         "conditions": [{k: v for k, v in c.items() if k != "done"} for c in conditions],
-        "survival_criteria": survival_criteria(conditions)}
+        **_survival_by_variant(conditions)}
     write_json(out / "campaign.json", campaign)
     _write_markdown(out, campaign, conditions)
     return campaign
+
+
+def _survival_by_variant(conditions):
+    """{"survival_criteria": the criteria over the conditions of the spec's own variant,
+    "survival_criteria_by_variant": {variant: its criteria} for the others that have any}."""
+    by_variant = {v: survival_criteria([c for c in conditions if c["variant"] == v])
+                  for v in dict.fromkeys(c["variant"] for c in conditions)}
+    own = by_variant.pop("", None)
+    return {"survival_criteria": own,
+            "survival_criteria_by_variant": {v: c for v, c in by_variant.items() if c}}
 
 
 def _learner_metrics(learners):
@@ -76,7 +86,8 @@ def _condition(out, condition, spec, tasks):
                if (r := read_json(out / key / "result.json"))]
     sets = list(dict.fromkeys(r["set"] for _, r in results))
     results.sort(key=lambda kr: sets.index(kr[1]["set"]))  # Drives numbered set after set.
-    row = {k: condition[k] for k in ("grid", "group", "controller", "scenario", "selector")}
+    row = {k: condition[k] for k in ("grid", "variant", "group", "controller", "scenario",
+                                     "selector")}
     row.update(planned=len(condition["drives"]), drives=len(results), learner_sets=sets,
                done=dict(results),  # key -> result.json
                # Drives whose selector or config differ from this plan's (run before a
@@ -289,16 +300,20 @@ def _write_markdown(out, campaign, conditions):
             add(f"![ROC {grid}](roc_{grid}.png)\n")
     if campaign["survival_criteria"]:
         _survival(add, campaign["survival_criteria"])
+    for variant, criteria in campaign["survival_criteria_by_variant"].items():
+        _survival(add, criteria, variant)
     for c in conditions:
         if c.get("table_i"):
             _table_i(out, add, c, pct)
     (out / "campaign.md").write_text("\n".join(lines))
 
 
-def _survival(add, criteria):
+def _survival(add, criteria, variant=""):
     verdict = lambda ok: "–" if ok is None else ("**yes**" if ok else "**no**")
-    add("## Survival criteria (issue #9; ebnn_drake/survival_criteria.py)\n")
-    add("Over the ensemble's finished drives.\n")
+    of = f" of `{variant}`" if variant else ""
+    add(f"## Survival criteria{of} (issue #9; ebnn_drake/survival_criteria.py)\n")
+    add(f"Over the ensemble's finished drives of the grids of variant `{variant}`.\n" if variant
+        else "Over the ensemble's finished drives of the grids without a variant.\n")
     add("| criterion | drives | holds | value | broken by |")
     add("|---|---|---|---|---|")
     for r in criteria["drives"]:

@@ -149,6 +149,14 @@ def test_killed_campaign_resumes_without_rerunning_finished_tasks(tmp_path):
     assert survival["drives"][0]["value"].startswith(f"{crashes} of ")
     assert [(r["learner"], r["fault"], r["score"]) for r in survival["detection"]] == [
         ("gps", "jump", "selector"), ("left", "bars", "selector")]
+    # The same drives as an ablation's: checked apart from the spec's own (which has none).
+    spec.write_text(spec.read_text().replace("  - name: mix\n",
+                                             "  - name: mix\n    variant: ablation\n"))
+    apart = run_campaign(load_spec(spec), out, workers=2, progress=False, run=False)
+    assert apart["survival_criteria"] is None
+    assert list(apart["survival_criteria_by_variant"]) == ["ablation"]
+    assert apart["survival_criteria_by_variant"]["ablation"]["drives"] == survival["drives"]
+    assert "## Survival criteria of `ablation`" in (out / "campaign.md").read_text()
     for figure in ("roc_mix.png", "table_i_mix_shipped_ensemble_clean_min_variance.png",
                    "trajectory_mix_shipped_ensemble_clean_min_variance.png"):
         assert (out / figure).stat().st_size > 10_000

@@ -4,7 +4,8 @@
 # from 15 s to 25 s (faults.stretch_scenario), the shipped learners, the ensemble with min
 # variance, the calibrated fail-safe steered along the track, the density gate, the sensor
 # monitors and the track-departure monitor, and without the gate and the monitors (the
-# *_no_flags grids: the learners' own uncertainty alone).
+# *_no_flags grids: the learners' own uncertainty alone; issue #9's survival criteria are
+# checked on them apart, as variant no_flags).
 #   ebnn-drake campaign --spec fault_matrix --out runs/campaigns/fault_matrix
 # Development faults (methods are chosen and tuned on these only): GPS jump, freeze, drift;
 # camera bars, blackout, blur. Held out (reported, never tuned on): GPS dropout, noise;
@@ -77,6 +78,7 @@ drives:
   # The density gate and the sensor monitors (separate, ablated components): the same drives
   # without them.
   - name: constant_no_flags
+    variant: no_flags
     selectors: [{density_gate: false, monitors: {enabled: false}}]
     seeds: [0, 1, 2]
     scenarios:
@@ -106,6 +108,7 @@ drives:
       - stretch:left=blackout,right=blackout@1
       - stretch:gps=freeze,left=blackout,right=blackout@1
   - name: intermittent_no_flags
+    variant: no_flags
     selectors: [{density_gate: false, monitors: {enabled: false}}]
     seeds: [0, 1, 2]
     scenarios:

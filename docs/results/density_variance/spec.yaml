@@ -9,6 +9,9 @@
 #    default selector (gate and monitors) and with the learners' own uncertainty alone.
 # 3. Issue #9's matrix with it and today's default selector, drive seed 0 (the same
 #    scenarios as docs/results/many_ovals/fault_matrix.yaml, which ran without it).
+# Issue #9's survival criteria are reported per variant (own: the learners' own uncertainty
+# with the term; own_mc: without it; unset: today's default). The variants were added while
+# the drives ran: they group the report, they change no drive.
 name: density_variance
 learner_sets:
   - {name: shipped, group: paper, models: shipped}
@@ -16,6 +19,7 @@ learner_sets:
   - {name: shipped_s2, group: paper, models: shipped/cpu_ovals_s2}
 drives:
   - name: own_constant
+    variant: own
     learner_sets: [shipped]
     selectors: [{density_gate: false, monitors: {enabled: false}}]
     seeds: [0]
@@ -23,6 +27,7 @@ drives:
     laps: 3
     scenarios: [clean, "stretch:gps=jump@1", "stretch:gps=freeze@1", "stretch:gps=dropout@1", "stretch:gps=drift@1", "stretch:gps=noise@1", "stretch:left=bars@1", "stretch:left=blackout@1", "stretch:left=frozen@1", "stretch:left=blur@1", "stretch:left=overexposure@1", "stretch:left=noise@1", "stretch:right=bars@1", "stretch:right=blackout@1", "stretch:right=frozen@1", "stretch:right=blur@1", "stretch:right=overexposure@1", "stretch:right=noise@1", "stretch:gps=jump,left=bars@1", "stretch:gps=jump,right=bars@1", "stretch:left=bars,right=bars@1", "stretch:gps=jump,left=bars,right=bars@1", "stretch:gps=freeze,left=blackout@1", "stretch:gps=freeze,right=blackout@1", "stretch:left=blackout,right=blackout@1", "stretch:gps=freeze,left=blackout,right=blackout@1"]
   - name: own_constant_mc
+    variant: own_mc
     learner_sets: [shipped]
     selectors: [{density_gate: false, monitors: {enabled: false}}]
     seeds: [0]
@@ -31,6 +36,7 @@ drives:
     config: {density_variance: false}
     scenarios: [clean, "stretch:gps=jump@1", "stretch:gps=freeze@1", "stretch:gps=dropout@1", "stretch:gps=drift@1", "stretch:gps=noise@1", "stretch:left=bars@1", "stretch:left=blackout@1", "stretch:left=frozen@1", "stretch:left=blur@1", "stretch:left=overexposure@1", "stretch:left=noise@1", "stretch:right=bars@1", "stretch:right=blackout@1", "stretch:right=frozen@1", "stretch:right=blur@1", "stretch:right=overexposure@1", "stretch:right=noise@1", "stretch:gps=jump,left=bars@1", "stretch:gps=jump,right=bars@1", "stretch:left=bars,right=bars@1", "stretch:gps=jump,left=bars,right=bars@1", "stretch:gps=freeze,left=blackout@1", "stretch:gps=freeze,right=blackout@1", "stretch:left=blackout,right=blackout@1", "stretch:gps=freeze,left=blackout,right=blackout@1"]
   - name: own_mild
+    variant: own
     learner_sets: [shipped]
     selectors: [{density_gate: false, monitors: {enabled: false}}]
     seeds: [0]
@@ -41,6 +47,7 @@ drives:
       cameras: {bar_thickness_px: 1, blur_kernel_px: 3, overexposure_gain: 1.5, noise_std: 10.0}
     scenarios: ["stretch:gps=jump@1", "stretch:gps=freeze@1", "stretch:gps=dropout@1", "stretch:gps=drift@1", "stretch:gps=noise@1", "stretch:left=bars@1", "stretch:left=blackout@1", "stretch:left=frozen@1", "stretch:left=blur@1", "stretch:left=overexposure@1", "stretch:left=noise@1", "stretch:right=bars@1", "stretch:right=blackout@1", "stretch:right=frozen@1", "stretch:right=blur@1", "stretch:right=overexposure@1", "stretch:right=noise@1"]
   - name: own_mild_mc
+    variant: own_mc
     learner_sets: [shipped]
     selectors: [{density_gate: false, monitors: {enabled: false}}]
     seeds: [0]
@@ -52,9 +59,9 @@ drives:
       cameras: {bar_thickness_px: 1, blur_kernel_px: 3, overexposure_gain: 1.5, noise_std: 10.0}
     scenarios: ["stretch:gps=jump@1", "stretch:gps=freeze@1", "stretch:gps=dropout@1", "stretch:gps=drift@1", "stretch:gps=noise@1", "stretch:left=bars@1", "stretch:left=blackout@1", "stretch:left=frozen@1", "stretch:left=blur@1", "stretch:left=overexposure@1", "stretch:left=noise@1", "stretch:right=bars@1", "stretch:right=blackout@1", "stretch:right=frozen@1", "stretch:right=blur@1", "stretch:right=overexposure@1", "stretch:right=noise@1"]
   - {name: paper, learner_sets: [paper], controllers: [ensemble], scenarios: [paper], seeds: [0, 1]}
-  - {name: paper_own, learner_sets: [paper], controllers: [ensemble], scenarios: [paper], seeds: [0],
+  - {name: paper_own, variant: own, learner_sets: [paper], controllers: [ensemble], scenarios: [paper], seeds: [0],
      selectors: [{density_gate: false, monitors: {enabled: false}}]}
-  - {name: paper_own_mc, learner_sets: [paper], controllers: [ensemble], scenarios: [paper], seeds: [0],
+  - {name: paper_own_mc, variant: own_mc, learner_sets: [paper], controllers: [ensemble], scenarios: [paper], seeds: [0],
      selectors: [{density_gate: false, monitors: {enabled: false}}], config: {density_variance: false}}
   - name: constant
     learner_sets: [shipped]
