@@ -186,12 +186,15 @@ def test_sensor_monitors_pass_over_a_stale_gps_fix(tmp_path):
 def test_on_an_oval_the_learners_never_saw_the_departure_monitor_stops_the_car(tmp_path):
     """The shipped learners trained on the default oval only (cpu, the default before
     cpu_ovals), on a tighter one (4.5 m radius): they leave it in the first turn; the
-    TrackDepartureMonitor hands the car to the fail-safe stop first (docs/results/other_tracks)."""
+    TrackDepartureMonitor hands the car to the fail-safe stop first (docs/results/other_tracks).
+    With the density variance the stop begins at 4.8 s as without it, lets go after 1 s (a
+    learner back below its threshold, the car no longer departing) and takes the car again:
+    it stands at 14.5 s (without the term at 9.7 s)."""
     config = load_config()
     config.track.straight_length_m, config.track.radius_m = 10.0, 4.5
     summaries = {fraction: drive(
         config, "ensemble", 1, Scenario("clean", 1, []), tmp_path / str(fraction),
-        models_dir=shipped_models("cpu"), progress=False, replay=False, max_time_s=11.0,
+        models_dir=shipped_models("cpu"), progress=False, replay=False, max_time_s=20.0,
         selector_config=SelectorConfig(monitors=MonitorConfig(departure_fraction=fraction)))
         for fraction in (0.0, 0.4)}
     assert summaries[0.0]["crashed"] and summaries[0.0]["fail_safe_ticks"] < 10
