@@ -109,10 +109,10 @@ def _sensitivity(args):
               "| AUROC density | AUROC variance with density | median variance ratio | median "
               "density ratio | median ratio of the variance with density |"),
              "|---|---|---|---|---|---|---|---|---|---|---|"]
+    nan = float("nan")  # The density's columns for a learner without one.
     for learner, faults in result.items():
         for fault, e in faults.items():
             a, r = e["auroc"], e["median_ratio"]
-            nan = float("nan")
             lines.append(f"| {learner} | {fault} | {e['frames']} | {a['variance']:.3f} | "
                          f"{a['epistemic']:.3f} | {a['aleatoric']:.3f} | "
                          f"{a.get('density', nan):.3f} | "

@@ -217,5 +217,5 @@ def test_drive_density_variance_flag_sets_the_config(tiny_models, tmp_path, monk
                 "rms_lateral_error_m": 0.0, "realtime_factor": 1.0}
 
     monkeypatch.setattr(ebnn_drake.run, "drive", fake_drive)
-    main([*drive_args(tiny_models, tmp_path, "ensemble"), *flag])
+    assert main([*drive_args(tiny_models, tmp_path, "ensemble"), *flag]) == 0
     assert seen["config"].density_variance is expected
