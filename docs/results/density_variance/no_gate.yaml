@@ -30,9 +30,10 @@ drives:
       cameras: {bar_thickness_px: 1, blur_kernel_px: 3, overexposure_gain: 1.5, noise_std: 10.0}
     scenarios: ["stretch:gps=jump@1", "stretch:gps=freeze@1", "stretch:gps=dropout@1", "stretch:gps=drift@1", "stretch:gps=noise@1", "stretch:left=bars@1", "stretch:left=blackout@1", "stretch:left=frozen@1", "stretch:left=blur@1", "stretch:left=overexposure@1", "stretch:left=noise@1", "stretch:right=bars@1", "stretch:right=blackout@1", "stretch:right=frozen@1", "stretch:right=blur@1", "stretch:right=overexposure@1", "stretch:right=noise@1"]
   # Added after seed 0's results (drive seeds 1-2 above, and this grid), to decide whether the
-  # gate can be retired; no setting changed.
+  # gate can be retired; no setting changed. Its drive seeds 1-2 added after seed 0's results
+  # (2026-12-16 evening), for the same decision.
   - name: intermittent
     selectors: [{density_gate: false, monitors: {enabled: true}}]
-    seeds: [0]
+    seeds: [0, 1, 2]
     replay: false
     scenarios: ["stretch:gps=jump@0.7", "stretch:gps=freeze@0.7", "stretch:gps=dropout@0.7", "stretch:gps=drift@0.7", "stretch:gps=noise@0.7", "stretch:left=bars@0.7", "stretch:left=blackout@0.7", "stretch:left=frozen@0.7", "stretch:left=blur@0.7", "stretch:left=overexposure@0.7", "stretch:left=noise@0.7", "stretch:right=bars@0.7", "stretch:right=blackout@0.7", "stretch:right=frozen@0.7", "stretch:right=blur@0.7", "stretch:right=overexposure@0.7", "stretch:right=noise@0.7", "stretch:gps=jump,left=bars@0.7", "stretch:gps=jump,right=bars@0.7", "stretch:left=bars,right=bars@0.7", "stretch:gps=jump,left=bars,right=bars@0.7", "stretch:gps=freeze,left=blackout@0.7", "stretch:gps=freeze,right=blackout@0.7", "stretch:left=blackout,right=blackout@0.7", "stretch:gps=freeze,left=blackout,right=blackout@0.7"]
