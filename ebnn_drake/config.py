@@ -84,6 +84,12 @@ class MonitorConfig:
     # lag's distance 19 mm, largest 39 mm.
     gps_max_innovation_m: float = 0.06
     gps_window_s: float = 2.0
+    # The same window's fixes against each other (GpsInnovationMonitor.window_shift_m): the
+    # mean of the newest fixes' offsets shifted from that of the older ones by more than
+    # this (m, in units of one fix's offset). Clean fixes (30 613 ticks of the ovals100
+    # dataset, 395 201 of logged drives without a GPS fault): at most 35.0 mm. 0: not checked
+    # (the rule before docs/results/gps_window_shift).
+    gps_max_shift_m: float = 0.045
     # A suspect stream is passed again when this many fixes in a row return to the state
     # carried from the last passed fix through the applied controls (the vehicle model):
     # within the limit plus gps_reckoning_growth_mps per second since that fix. Clean fixes

@@ -9,6 +9,7 @@ from ebnn_drake.systems.gps_innovation_monitor import (
     SUBSTEPS,
     GpsInnovationMonitor,
     innovations_m,
+    window_shift_m,
 )
 
 CONTROL = np.array([0.1, 0.05])  # A gentle left turn at about 5 m/s.
@@ -108,14 +109,16 @@ def test_a_stale_fix_of_a_car_speeding_up_from_rest_is_suspect_by_its_velocity()
 
 def test_a_slow_drift_is_suspect_once_it_has_grown_by_the_limit_and_while_it_grows():
     """A 0.2 m/s drift (1 cm per tick) under the 6 cm limit: each step is ordinary, but over
-    the 2 s window the fixes part from dead reckoning after 7 ticks; it stays suspect while it
+    the 2 s window the fixes part from dead reckoning after 7 ticks, and the newest fixes'
+    mean from the older ones' by the 4.5 cm shift limit after 5; it stays suspect while it
     grows (a smooth stream never returns), and once the drift is gone the fixes agree with
     the car's motion from the last passed fix: passed at the second."""
     clean = fixes(100)
     drifting = [shifted(f, 0.01 * min(max(0, k - 5), 80)) for k, f in enumerate(clean)]
     drifting[86:] = clean[86:]
     flags = suspects(drifting, window_s=2.0)
-    assert flags[:12] == [0.0] * 12 and all(flags[12:87]) and flags[87:] == [0.0] * 13
+    assert flags[:10] == [0.0] * 10 and all(flags[10:87]) and flags[87:] == [0.0] * 13
+    assert suspects(drifting, window_s=2.0, gps_max_shift_m=0.0).index(1.0) == 12
     # The one-tick check alone (a window of one tick) never sees it.
     assert not any(suspects(drifting[:40], window_s=TICK_S))
 
@@ -208,3 +211,13 @@ def test_the_monitor_on_a_datasets_episodes_counts_its_flags(tmp_path):
     result = clean_flags(tmp_path)
     assert (result["episodes"], result["ticks"]) == (2, 60)
     assert list(result["flagged_ticks"]) == [1] and result["flagged_ticks"][1][:4] == [10, 11, 12, 13]
+
+
+def test_the_window_shift_is_the_largest_step_between_the_means_of_the_newest_and_older_fixes():
+    assert window_shift_m(np.zeros((1, 2))) == 0.0
+    assert window_shift_m(np.ones((5, 2))) == 0.0
+    offsets = np.zeros((8, 2))
+    offsets[-1] = [0.03, 0.04]  # The newest 5 cm off: the split after it is the largest.
+    assert window_shift_m(offsets) == pytest.approx(0.05 * np.sqrt(7 / 8))
+    offsets[-4:] = [0.0, 0.02]  # The newest 4 stepped by 2 cm: 2 cm * sqrt(4 * 4 / 8).
+    assert window_shift_m(offsets) == pytest.approx(0.02 * np.sqrt(2))

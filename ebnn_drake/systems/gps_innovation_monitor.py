@@ -35,6 +35,23 @@ def innovations_m(fix, history):
     return np.hypot(*(fix[:2] - predicted).T), np.r_[fix, reckoned]
 
 
+def window_shift_m(offsets):
+    """The largest shift (m) of the mean of the newest of ``offsets`` (m, 2; each a fix's
+    position less its dead-reckoned displacement, oldest first) from that of the older ones,
+    in units of one fix's offset: over every split of the window into the newest n and the
+    older m - n, |mean newest - mean older| * sqrt(n (m - n) / m), the likelihood-ratio test of
+    a step in the mean of Gaussian noise. On a clean stream the offsets are the fixes' noise
+    about one constant; a growing bias (a drift) shifts the newest ones together, which this
+    sees about twice as early as any single fix shows it (docs/design.md §6)."""
+    m = len(offsets)
+    if m < 2:
+        return 0.0
+    newest = np.cumsum(offsets[::-1], axis=0)[:-1]  # Sums of the newest 1 .. m - 1.
+    n = np.arange(1, m)[:, None]
+    gap = newest / n - (newest[-1] + offsets[0] - newest) / (m - n)
+    return float((np.hypot(*gap.T) * np.sqrt(n[:, 0] * (m - n[:, 0]) / m)).max())
+
+
 class GpsInnovationMonitor(LeafSystem):
     """A check of the GPS stream against its own motion, beside the GPS learner, that
     trusts the stream again as soon as it returns to the car's motion under the controls
@@ -55,14 +72,15 @@ class GpsInnovationMonitor(LeafSystem):
     the last ``gps_window_s`` predicts for it by dead reckoning (moved by the fixes' own
     velocities and yaws since), and its velocity with that of the carried state below;
     ``suspect`` (held, like the learners' outputs) is 1.0 when a distance exceeds
-    ``gps_max_innovation_m``, the velocities differ by more than
+    ``gps_max_innovation_m``, the newest fixes shift from the older ones of the window by
+    more than ``gps_max_shift_m`` (window_shift_m), the velocities differ by more than
     ``gps_max_velocity_innovation_mps`` (within ``gps_velocity_max_s`` of the last passed
     fix), the fix repeats the one before in every number (``gps_flag_repeated_fix``, where
     ``gps_config`` gives the GPS noise: a noisy sensor never repeats a fix, so a repeat is a
     stale one however slowly the car moves), or the fix is not finite, else 0.0. A stale fix
     of a moving car (it does not move) or of one speeding up or slowing down (its velocity
     does not change), a jump and large noise are suspect from their first material tick, a
-    drift once its bias has grown by the limit within the window.
+    drift once its bias has grown by the shift limit within the window.
 
     By the window alone a fix after any of these stays suspect until the corrupted ones have
     left the window. So the monitor also carries the last fix it passed through the
@@ -92,6 +110,7 @@ class GpsInnovationMonitor(LeafSystem):
             gps_config.position_noise_m, gps_config.yaw_noise_rad,
             gps_config.velocity_noise_mps, gps_config.yaw_rate_noise_radps) > 0.0
         self._limit = config.gps_max_innovation_m
+        self._shift_limit = config.gps_max_shift_m
         self._growth = config.gps_reckoning_growth_mps
         self._yaw_limit = config.gps_max_yaw_innovation_rad
         self._speed_limit = config.gps_max_velocity_innovation_mps
@@ -135,6 +154,15 @@ class GpsInnovationMonitor(LeafSystem):
                     and elapsed <= self._speed_max_s + 1e-9
                     and np.hypot(*(fix[4:6] - carried[4:6])) > self._speed_limit)
 
+    def _shifted(self, history, row):
+        """Whether the window's fixes, ``row`` the newest, shift by more than the limit."""
+        if not self._shift_limit:
+            return False
+        kept = history[np.isfinite(history[:, 0])]
+        offsets = np.vstack([kept[:, :2] - kept[:, NUM_STATES:NUM_STATES + 2],
+                             row[:2] - row[NUM_STATES:NUM_STATES + 2]])
+        return window_shift_m(offsets) > self._shift_limit
+
     def _update(self, context, discrete_state):
         fix = np.asarray(self._gps.Eval(context), dtype=float)
         value = context.get_discrete_state(self._state).get_value()
@@ -150,8 +178,9 @@ class GpsInnovationMonitor(LeafSystem):
         else:
             distances, row = innovations_m(fix, history)
             repeated = self._flag_repeats and np.array_equal(fix, history[-1, :NUM_STATES])
-            suspect = repeated or bool(np.any(distances > self._limit)) or self._velocity_off(
-                fix, carried, elapsed)
+            suspect = (repeated or bool(np.any(distances > self._limit))
+                       or self._shifted(history, row)
+                       or self._velocity_off(fix, carried, elapsed))
             run = (self._run(fix, distances, history, carried, elapsed)
                    if suspect and self._reacquire and not repeated else 0.0)
             if run >= self._reacquire > 0:
