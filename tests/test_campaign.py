@@ -275,9 +275,10 @@ def test_the_shipped_specs_plan(tmp_path, monkeypatch):
     assert [t.args["options"]["camera_width"] for t in wide] == [0.125, 0.125]
     # Every fault type on every sensor, p = 1 and 0.7, with the default selector (the density
     # gate and the monitors on) and without them, and the mild severities; and the two
-    # runtimes side by side.
+    # runtimes side by side; clean laps; on the default learners.
     matrix = plan(load_spec("fault_matrix"), "out")
-    assert len(matrix.tasks) == (17 + 8) * 2 * 2 * 3 + 17 * 3
+    assert len(matrix.tasks) == (17 + 8) * 2 * 2 * 3 + 17 * 3 + 3
+    assert load_spec("fault_matrix").learner_sets[0].models == "shipped"
     for task in matrix.tasks.values():
         selector = _from_dict(SelectorConfig, task.args["selector"])  # As a drive reads it.
         flags = not task.args["grid"].endswith("_no_flags")

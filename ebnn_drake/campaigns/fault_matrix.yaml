@@ -1,7 +1,9 @@
 # Every fault the project can inject, on each sensor alone, on each pair and on all three,
 # constant (p = 1) and intermittent (p = 0.7), at the default severity and (one sensor at a
 # time) at the mild end of each severity range: short drives of 3 laps with the faults on
-# from 15 s to 25 s (faults.stretch_scenario), the shipped learners, the ensemble with min
+# from 15 s to 25 s (faults.stretch_scenario), the default shipped learners (`shipped`:
+# cpu_ovals since 2026-12-16; the reports in docs/results/fault_matrix_* ran this spec with
+# `shipped/cpu`, the learners trained on the default oval alone), the ensemble with min
 # variance, the calibrated fail-safe steered along the track, the density gate, the sensor
 # monitors and the track-departure monitor, and without the gate and the monitors (the
 # *_no_flags grids: the learners' own uncertainty alone; issue #9's survival criteria are
@@ -15,7 +17,7 @@
 # gray levels (cameras).
 name: fault_matrix
 learner_sets:
-  - {name: shipped, models: shipped/cpu}
+  - {name: shipped, models: shipped}
 drives:
   - name: constant
     selectors: [{density_gate: true, monitors: {enabled: true}}]
@@ -75,6 +77,12 @@ drives:
       - stretch:gps=freeze,right=blackout@0.7
       - stretch:left=blackout,right=blackout@0.7
       - stretch:gps=freeze,left=blackout,right=blackout@0.7
+  # Clean laps: no clean drive may engage the fail-safe.
+  - name: clean
+    selectors: [{density_gate: true, monitors: {enabled: true}}]
+    seeds: [0, 1, 2]
+    laps: 3
+    scenarios: [clean]
   # The density gate and the sensor monitors (separate, ablated components): the same drives
   # without them.
   - name: constant_no_flags
