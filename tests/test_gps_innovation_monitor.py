@@ -54,11 +54,11 @@ def test_fixes_that_follow_from_each_other_are_not_suspect_even_in_a_turn():
 
 def test_a_stale_a_lost_or_a_jumped_fix_is_suspect_and_the_stream_is_trusted_once_it_returns():
     clean = fixes(10)
-    # The repeated fix did not move 25 cm. The first fresh fix breaks off from the stale ones
-    # and agrees with the car's motion from the last passed fix; with the next one agreeing
-    # too, the stream is passed (not held until the stale ones have left the 4-tick window).
+    # The repeated fix did not move 25 cm. A stale fix places nothing and the window starts
+    # over from it, as from a lost fix: the first fresh one is judged by its velocity against
+    # the car's motion from the last passed fix, agrees, and is passed at once.
     stale = clean[:2] + [clean[1]] * 3 + clean[5:]
-    assert suspects(stale) == [0.0, 0.0, 1.0, 1.0, 1.0, 1.0] + [0.0] * 4
+    assert suspects(stale) == [0.0, 0.0, 1.0, 1.0, 1.0] + [0.0] * 5
     lost = clean[:2] + [np.full(7, np.nan)] + clean[3:6]
     assert suspects(lost) == [0.0, 0.0, 1.0, 0.0, 0.0, 0.0]
     jumped = clean[:2] + [shifted(f, 3.0) for f in clean[2:5]] + clean[5:]
@@ -124,15 +124,17 @@ def test_a_slow_drift_is_suspect_once_it_has_grown_by_the_limit_and_while_it_gro
 
 
 def test_the_window_alone_holds_a_returned_stream_and_passes_a_stream_shifted_for_good():
-    """gps_reacquire_ticks 0: after a fault the stream stays suspect until the corrupted fixes
-    have left the window. Either way a stream shifted for good moves as a car does, so it is
-    passed once the window holds none of the fixes before (the monitor judges how a stream
-    moves, not where it is)."""
+    """gps_reacquire_ticks 0: after a jump the stream stays suspect until the jumped fixes
+    have left the window (a stale fix never stays in it: the window starts over from one).
+    Either way a stream shifted for good moves as a car does, so it is passed once the window
+    holds none of the fixes before (the monitor judges how a stream moves, not where it is)."""
     assert MonitorConfig().gps_reacquire_ticks == 2
     assert MonitorConfig().gps_max_velocity_innovation_mps == 0.1
     clean = fixes(10)
+    back = clean[:2] + [shifted(f, 3.0) for f in clean[2:5]] + clean[5:]
+    assert suspects(back, gps_reacquire_ticks=0) == [0.0, 0.0] + [1.0] * 7 + [0.0]
     stale = clean[:2] + [clean[1]] * 3 + clean[5:]
-    assert suspects(stale, gps_reacquire_ticks=0) == [0.0, 0.0] + [1.0] * 7 + [0.0]
+    assert suspects(stale, gps_reacquire_ticks=0) == [0.0, 0.0, 1.0, 1.0, 1.0] + [0.0] * 5
     jumped = clean[:2] + [shifted(f, 3.0) for f in clean[2:]]
     assert suspects(jumped) == [0.0, 0.0] + [1.0] * 4 + [0.0] * 4
 

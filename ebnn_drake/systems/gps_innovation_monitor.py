@@ -8,8 +8,8 @@ from ebnn_drake.dynamics import NUM_CONTROLS, NUM_STATES, vehicle_params, vehicl
 from ebnn_drake.systems.fail_safe_steering import SUBSTEPS  # The same dead reckoning.
 
 # A history row: the fix, the dead-reckoned displacement (x, y) accumulated up to it, the
-# length of the run of returned fixes it ends (see _run) and whether the monitor passed it
-# (1.0) or flagged it (0.0).
+# length of the run of returned fixes it ends (see _run) and whether its position places the
+# car (1.0; 0.0 for a stale repeat of the fix before, see _update).
 ROW = NUM_STATES + 4
 _RUN = ROW - 2
 
@@ -20,17 +20,19 @@ def world_velocity(fix):
     return np.array([vx * np.cos(yaw) - vy * np.sin(yaw), vx * np.sin(yaw) + vy * np.cos(yaw)])
 
 
-def innovations_m(fix, history):
+def innovations_m(fix, history, placing=None):
     """(the distances (m) of ``fix``'s position from where each finite row of ``history``
-    (oldest first, the last a tick ago) predicts it by dead reckoning, the new row without its
-    run and flag). Between consecutive fixes the displacement is the trapezoid rule on their
-    velocities, so the prediction error does not grow with the lag (docs/design.md §6)."""
-    kept = history[np.isfinite(history[:, 0])]
-    if not len(kept):
+    (oldest first, the last a tick ago; with ``placing``, a mask, those rows only) predicts it
+    by dead reckoning, the new row without its run and flag). Between consecutive fixes the
+    displacement is the trapezoid rule on their velocities, so the prediction error does not
+    grow with the lag (docs/design.md §6)."""
+    finite = np.isfinite(history[:, 0])
+    if not finite.any():
         return np.zeros(0), np.r_[fix, 0.0, 0.0]
-    last = kept[-1]
+    last = history[finite][-1]
     reckoned = (last[NUM_STATES:NUM_STATES + 2]
                 + 0.5 * TICK_S * (world_velocity(last) + world_velocity(fix)))
+    kept = history[finite if placing is None else placing]
     predicted = kept[:, :2] + (reckoned - kept[:, NUM_STATES:NUM_STATES + 2])
     return np.hypot(*(fix[:2] - predicted).T), np.r_[fix, reckoned]
 
@@ -141,7 +143,7 @@ class GpsInnovationMonitor(LeafSystem):
                 and abs(np.angle(np.exp(1j * (fix[2] - carried[2])))) <= self._yaw_limit
                 and not self._velocity_off(fix, carried, elapsed)):
             return 0.0
-        if distances[-1] > self._limit:  # It broke off from the fix a tick ago.
+        if distances[-1] > self._limit:  # It broke off from the last fix placing the car.
             return 1.0
         previous = history[-1, _RUN]
         return previous + 1.0 if previous > 0.0 else 0.0
@@ -154,11 +156,18 @@ class GpsInnovationMonitor(LeafSystem):
                     and elapsed <= self._speed_max_s + 1e-9
                     and np.hypot(*(fix[4:6] - carried[4:6])) > self._speed_limit)
 
-    def _shifted(self, history, row):
+    @staticmethod
+    def _placing(history):
+        """The rows whose fix places the car: the finite ones but a stale repeat (it
+        predicts no fix: the one after it is judged by its velocity alone, as after a lost
+        fix)."""
+        return np.isfinite(history[:, 0]) & (history[:, -1] > 0.0)
+
+    def _shifted(self, history, placing, row):
         """Whether the window's fixes, ``row`` the newest, shift by more than the limit."""
         if not self._shift_limit:
             return False
-        kept = history[np.isfinite(history[:, 0])]
+        kept = history[placing]
         offsets = np.vstack([kept[:, :2] - kept[:, NUM_STATES:NUM_STATES + 2],
                              row[:2] - row[NUM_STATES:NUM_STATES + 2]])
         return window_shift_m(offsets) > self._shift_limit
@@ -175,18 +184,24 @@ class GpsInnovationMonitor(LeafSystem):
             elapsed += TICK_S
         if not np.all(np.isfinite(fix)):  # Lost: suspect, and the window starts over.
             suspect, history = True, np.full_like(history, np.nan)
+        elif self._flag_repeats and np.array_equal(fix, history[-1, :NUM_STATES]):
+            # Stale: suspect, and as for a lost fix the window starts over (its rows were
+            # dead-reckoned through it on a stale velocity), kept only to recognise the next
+            # repeat: it places nothing (_placing).
+            suspect, history = True, np.full_like(history, np.nan)
+            history[-1] = np.r_[fix, 0.0, 0.0, 0.0, 0.0]
         else:
-            distances, row = innovations_m(fix, history)
-            repeated = self._flag_repeats and np.array_equal(fix, history[-1, :NUM_STATES])
-            suspect = (repeated or bool(np.any(distances > self._limit))
-                       or self._shifted(history, row)
+            placing = self._placing(history)
+            distances, row = innovations_m(fix, history, placing)
+            suspect = (bool(np.any(distances > self._limit))
+                       or self._shifted(history, placing, row)
                        or self._velocity_off(fix, carried, elapsed))
             run = (self._run(fix, distances, history, carried, elapsed)
-                   if suspect and self._reacquire and not repeated else 0.0)
+                   if suspect and self._reacquire else 0.0)
             if run >= self._reacquire > 0:
                 suspect = False
                 history[:-(self._reacquire - 1) or len(history)] = np.nan
-            history = np.vstack([history[1:], np.r_[row, run, 0.0 if suspect else 1.0]])
+            history = np.vstack([history[1:], np.r_[row, run, 1.0]])
         if not suspect:
             carried, elapsed = fix, 0.0
             # Checked against an earlier fix (the first one of a stream cannot be).
