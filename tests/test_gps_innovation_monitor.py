@@ -84,6 +84,19 @@ def test_a_repeated_fix_is_suspect_however_slowly_the_car_moves_unless_the_gps_h
     assert not replay(np.array(standing), np.zeros((5, 2)), gps_config=noiseless).any()
 
 
+def test_between_stale_fixes_each_fresh_one_is_passed():
+    """An intermittent freeze of a car speeding up (0.1 to 3.5 m/s): each stale fix is suspect
+    and each fresh one between them is passed. A stale fix places nothing, so neither it nor
+    the fixes dead-reckoned across it on its stale velocity judge the next one (before, all of
+    them were suspect until the stale ones had left the window)."""
+    launch = np.array([0.0, 0.4])
+    rng = np.random.default_rng(0)
+    noisy = [f + np.r_[rng.normal(0.0, 0.005, 2), np.zeros(5)] for f in fixes(80, 0.1, launch)]
+    readings = noisy[:10] + [noisy[k - k % 3] for k in range(10, 60)] + noisy[60:]
+    flags = suspects(readings, window_s=2.0, control=launch)
+    assert [k for k, f in enumerate(flags) if f] == [k for k in range(10, 60) if k % 3]
+
+
 def test_a_stream_that_returns_for_single_fixes_stays_suspect():
     """Clean fixes between jumped ones (an intermittent fault) each return alone: fewer in a
     row than gps_reacquire_ticks, so the window decides."""
