@@ -1,8 +1,8 @@
 # The GPS monitor's window shift (MonitorConfig.gps_max_shift_m, on by default since this
 # campaign; docs/design.md §6) in the loop: every drive of the default-oval fault matrix with
 # a GPS fault (constant, intermittent and mild grids, drive seeds 0-2), the default selector
-# with today's defaults. The same drives without the shift are the density_variance (seed 0)
-# and density_variance_seeds (seeds 1-2) campaigns' (the same code and settings otherwise).
+# with today's defaults. The drift drives without the shift: off.yaml (run on the same machine
+# as the fault_matrix_ovals report whose GPS rows these are; README.md).
 # Drives without a GPS fault and the paper drives are not rerun: replaying the monitor on
 # their logged fixes, the shift changes no flag (416 726 clean ticks of 429 drives; the 12
 # paper drives of density_variance), so they are what the defaults drive tick for tick.
