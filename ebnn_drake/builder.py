@@ -41,6 +41,7 @@ from ebnn_drake.systems.gps_innovation_monitor import GpsInnovationMonitor
 from ebnn_drake.systems.gps_sensor import GpsSensor
 from ebnn_drake.systems.image_log_sink import ImageLogSink
 from ebnn_drake.systems.lap_monitor import LapMonitor
+from ebnn_drake.systems.learner_cross_check import LearnerCrossCheck
 from ebnn_drake.systems.min_variance_selector import MinVarianceSelector, SelectorConfig
 from ebnn_drake.systems.mpc_ddp_expert import MpcDdpExpert
 from ebnn_drake.systems.reading_history import ReadingHistory
@@ -223,6 +224,7 @@ class Ensemble:
     selector: MinVarianceSelector
     monitors: dict  # Empty without monitors.
     departure: object  # The TrackDepartureMonitor, or None.
+    cross_check: object  # The LearnerCrossCheck, or None.
     control: object  # The selector's control, or FailSafeSteering's (stop_steering "track").
 
 
@@ -232,7 +234,8 @@ def add_ensemble(builder, world, models, selector_config=None, n_mc=DEFAULT_N_MC
     from `densities` where given) feeding a MinVarianceSelector (with the learners'
     `calibrated` fail-safe thresholds, dict learner -> variance), if the selector config
     enables them a monitor per sensor (and with ``departure_fraction`` a TrackDepartureMonitor
-    on the GPS monitor's estimate, flagging every learner), and with ``stop_steering`` "track"
+    on the GPS monitor's estimate, flagging every learner), with ``cross_check_sigmas`` a
+    LearnerCrossCheck between those flags and the selector, and with ``stop_steering`` "track"
     (and a GPS learner) a FailSafeSteering after the selector; returns the Ensemble. With the config's density
     gate every learner needs a density (the GPS learner's gates it only with
     ``density_gate_gps`` or without the GPS monitor; its density is still output)."""
@@ -258,6 +261,9 @@ def add_ensemble(builder, world, models, selector_config=None, n_mc=DEFAULT_N_MC
             world.track, config.monitors, world.config.vehicle, config.stop_throttle))
         builder.Connect(monitors["gps"].GetOutputPort("estimate"),
                         departure.GetInputPort("estimate"))
+    cross_check = builder.AddNamedSystem("cross_check", LearnerCrossCheck(
+        list(policies), config, selector.fail_safe_thresholds)) \
+        if config.cross_check_sigmas > 0 else None
     for learner, policy in policies.items():
         gated = config.density_gate and (
             learner != "gps" or config.density_gate_gps or learner not in monitors)
@@ -270,7 +276,13 @@ def add_ensemble(builder, world, models, selector_config=None, n_mc=DEFAULT_N_MC
                 builder.Connect(flag, adder.get_input_port(i))
             flags = [adder.get_output_port()]
         if flags:
-            builder.Connect(flags[0], selector.GetInputPort(f"{learner}_suspect"))
+            builder.Connect(flags[0], (cross_check or selector).GetInputPort(f"{learner}_suspect"))
+        if cross_check:
+            for name in ("control", "variance"):
+                builder.Connect(policy.GetOutputPort(name),
+                                cross_check.GetInputPort(f"{learner}_{name}"))
+            builder.Connect(cross_check.GetOutputPort(f"{learner}_suspect"),
+                            selector.GetInputPort(f"{learner}_suspect"))
     control = selector.GetOutputPort("control")
     if config.stop_steering == "track" and "gps" in policies:
         steering = builder.AddNamedSystem("fail_safe_steering", FailSafeSteering(
@@ -282,7 +294,7 @@ def add_ensemble(builder, world, models, selector_config=None, n_mc=DEFAULT_N_MC
         control = steering.GetOutputPort("control")
     if "gps" in monitors:  # It carries the last fix it passed through the applied control.
         builder.Connect(control, monitors["gps"].GetInputPort("control"))
-    return Ensemble(policies, selector, monitors, departure, control)
+    return Ensemble(policies, selector, monitors, departure, cross_check, control)
 
 
 def add_monitors(builder, world, learners, monitor_config):
@@ -360,6 +372,8 @@ def add_controller(builder, world, controller, models_dir=None, selector_config=
                          for n, m in ensemble.monitors.items()},
                       **({"departing": ensemble.departure.GetOutputPort("departing")}
                          if ensemble.departure else {}),
+                      **({f"{n}_disagreement": ensemble.cross_check.GetOutputPort(
+                          f"{n}_disagreement") for n in models} if ensemble.cross_check else {}),
                       **{f"{n}_trusted": system.GetOutputPort(f"{n}_trusted") for n in models}}
         else:
             system = add_policy(builder, world, controller, models[controller], n_mc,

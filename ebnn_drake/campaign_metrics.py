@@ -50,9 +50,10 @@ SCORES = ("variance", "epistemic", "aleatoric")
 # sensor monitor's ``suspect`` flag, and the ensemble's ``selector`` score: the variance it
 # ranks by where it trusted the learner (``<learner>_trusted``), the largest value where it
 # passed the learner over (suspect to the density gate or a monitor, above its fail-safe
-# threshold, not finite). That last one is the detector the selector acts on.
-DENSITY, MONITOR, SELECTOR = "density", "monitor", "selector"
-OPTIONAL_SCORES = (DENSITY, MONITOR, SELECTOR)
+# threshold, not finite). That last one is the detector the selector acts on. And the
+# LearnerCrossCheck's ``disagreement``, where it was on.
+DENSITY, MONITOR, SELECTOR, CROSS_CHECK = "density", "monitor", "selector", "cross_check"
+OPTIONAL_SCORES = (DENSITY, MONITOR, SELECTOR, CROSS_CHECK)
 
 
 # The fault_deviation beyond which a fault materially changes a reading: GPS, 4 standard
@@ -84,11 +85,15 @@ def _after_window(scheduled, ticks):
     return after & (scheduled == 0)
 
 
+def _largest_if_not_finite(scores):
+    return np.nan_to_num(scores, nan=np.finfo(float).max, posinf=np.finfo(float).max)
+
+
 def detection_ticks(arrays, rank_by):
     """{learner: {"fault": (ticks,) fault_codes of its sensor, score: (ticks,)}} for the
-    SCORES and, where the drive logged them, DENSITY, MONITOR and SELECTOR (then also the
-    ticks the car was ``standing`` and those ``after_window``). A non-finite score (NaN input)
-    counts as the largest: the selector never picks it."""
+    SCORES and, where the drive logged them, DENSITY, MONITOR, SELECTOR (then also the
+    ticks the car was ``standing`` and those ``after_window``) and CROSS_CHECK. A non-finite
+    score (NaN input) counts as the largest: the selector never picks it."""
     n = len(arrays["time"]) - 1
     ticks = {}
     stood = standing(arrays) if "state" in arrays else np.zeros(n, bool)
@@ -98,10 +103,11 @@ def detection_ticks(arrays, rank_by):
             values = ranking(arrays[f"{learner}_{score}"][:n], rank_by)
             entry[score] = np.nan_to_num(values, nan=np.finfo(float).max)
         if f"{learner}_density" in arrays:
-            entry[DENSITY] = np.nan_to_num(arrays[f"{learner}_density"][:n, 0],
-                                           nan=np.finfo(float).max, posinf=np.finfo(float).max)
+            entry[DENSITY] = _largest_if_not_finite(arrays[f"{learner}_density"][:n, 0])
         if f"{learner}_suspect" in arrays:
             entry[MONITOR] = arrays[f"{learner}_suspect"][:n, 0]
+        if f"{learner}_disagreement" in arrays:
+            entry[CROSS_CHECK] = _largest_if_not_finite(arrays[f"{learner}_disagreement"][:n, 0])
         if f"{learner}_trusted" in arrays:
             entry[SELECTOR] = np.where(arrays[f"{learner}_trusted"][:n, 0] > 0.5,
                                        entry["variance"], np.finfo(float).max)

@@ -275,11 +275,13 @@ def _write_markdown(out, campaign, conditions):
         "sensor monitor's suspect flag, for drives with monitors (a separate component, not "
         "the learner's own uncertainty). AUROC selector: of the score the ensemble's selector "
         "acts on, the variance where it trusted the learner and the largest value where it "
-        "passed it over (density gate, monitor, fail-safe threshold).\n")
+        "passed it over (density gate, monitor, cross-check, fail-safe threshold). AUROC "
+        "cross-check: of the LearnerCrossCheck's disagreement, for drives with it.\n")
     add("| grid | learner sets | controller | scenario | selector | learner | fault "
         "| AUROC variance | AUROC epistemic | AUROC aleatoric | AUROC density | AUROC monitor "
-        "| AUROC selector | latency ticks (median) | windows driving / all | time on corrupted % |")
-    add("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|")
+        "| AUROC selector | AUROC cross-check | latency ticks (median) | windows driving / all "
+        "| time on corrupted % |")
+    add("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|")
     for c in conditions:
         for d in c.get("detection", []):
             windows = (f"{d['windows_driving_at_onset']}/{d['windows']}" if "windows" in d

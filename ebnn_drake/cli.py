@@ -24,6 +24,7 @@ def _drive(args):
         selector = SelectorConfig(strategy=args.selector, fail_safe=args.fail_safe,
                                   stop_steering=args.stop_steering,
                                   density_gate=args.density_gate == "on",
+                                  cross_check_sigmas=args.cross_check,
                                   monitors=MonitorConfig(
                                       enabled=args.monitors == "on",
                                       departure_fraction=MonitorConfig().departure_fraction
@@ -220,6 +221,11 @@ def make_parser():
                        help="with --monitors on: the fail-safe stop takes the car when the "
                             "GPS monitor's estimate of it is about to leave the track, or is "
                             "too fast to brake for a turn ahead")
+    drive.add_argument("--cross-check", type=float, metavar="SIGMAS",
+                       default=SelectorConfig().cross_check_sigmas,
+                       help="ensemble passes over a learner whose mean is more than SIGMAS "
+                            "standard deviations from each of the others, where those agree "
+                            "(LearnerCrossCheck; 0: off)")
     drive.add_argument("--laps", type=_positive_int, default=10)
     drive.add_argument("--scenario", default="clean",
                        help="a built-in scenario name (clean, paper, gps_after_4, ...) or a YAML")

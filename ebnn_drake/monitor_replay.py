@@ -22,6 +22,15 @@ replays the TrackDepartureMonitor instead, on the GPS monitor's estimate (defaul
 through each drive's fixes and controls on the drive's own track, with the defaults and with
 the settings given: where its flags do not change, the drive is the same with the setting up
 to the first tick they do.
+
+    python -m ebnn_drake.monitor_replay --cross-check 'runs/campaigns/X/drives/**/log.npz' 3.0
+
+replays the LearnerCrossCheck at that many sigmas on each drive's logged learner outputs,
+the learners the selector did not trust counting as flagged (drives logged without the
+cross-check): on ticks with no fault scheduled on any sensor, a trusted learner's largest
+disagreement and how often it is flagged (false alarms of the cross-check), and per learner and fault on its own sensor the material ticks, those
+the learner drove and those of these the cross-check would have flagged. The flag would
+have changed the drive from its first such tick on, so these are what it sees, not a drive.
 """
 
 import glob
@@ -31,10 +40,15 @@ from pathlib import Path
 
 import numpy as np
 
+from ebnn_drake.campaign_metrics import fault_codes
 from ebnn_drake.config import TICK_S, MonitorConfig, TrackConfig
+from ebnn_drake.faults import SENSORS, fault_name
 from ebnn_drake.files import read_json
 from ebnn_drake.learning.dataset import open_dataset
+from ebnn_drake.results import logged_learners
 from ebnn_drake.systems.gps_innovation_monitor import GpsInnovationMonitor
+from ebnn_drake.systems.learner_cross_check import disagreement
+from ebnn_drake.systems.min_variance_selector import SelectorConfig
 from ebnn_drake.systems.track_departure_monitor import TrackDepartureMonitor
 from ebnn_drake.track import OvalTrack
 
@@ -87,6 +101,44 @@ def clean_flags(dataset_dir, **settings):
     return out
 
 
+def cross_check_scores(arrays, sigmas):
+    """(ticks, learners): the LearnerCrossCheck's disagreement on each logged tick, the
+    learners the selector did not trust counting as flagged."""
+    n, learners = len(arrays["time"]) - 1, logged_learners(arrays)
+    config = SelectorConfig(cross_check_sigmas=sigmas)
+    u, var, trusted = (np.stack([arrays[f"{x}_{name}"][:n] for x in learners], axis=1)
+                       for name in ("control", "variance", "trusted"))
+    return np.array([disagreement(u[k], var[k], trusted[k, :, 0] < 0.5, config,
+                                  np.full(len(learners), np.inf)) for k in range(n)])
+
+
+def cross_check_replay(paths, sigmas):
+    clean_max, clean_ticks, clean_flags, faults = 0.0, 0, 0, {}
+    for path in paths:
+        arrays = dict(np.load(path))
+        n, learners = len(arrays["time"]) - 1, logged_learners(arrays)
+        score, selected = cross_check_scores(arrays, sigmas), arrays["selected"][:n, 0]
+        clean = np.all([arrays[f"{s}_fault"][:n, 0] == 0 for s in SENSORS], axis=0)
+        # A clean tick's score where the selector trusted the learner: a flag would be new.
+        trusted = np.stack([arrays[f"{x}_trusted"][:n, 0] > 0.5 for x in learners], axis=1)
+        clean_score = score[clean[:, None] & trusted]
+        clean_ticks += int(clean.sum())
+        clean_max = max(clean_max, float(clean_score.max(initial=0.0)))
+        clean_flags += int((clean_score > sigmas).sum())
+        for i, learner in enumerate(learners):
+            codes = fault_codes(arrays, learner, n)
+            for code in np.unique(codes[codes > 0]):
+                cell = faults.setdefault(f"{learner} {fault_name(learner, code)}",
+                                         {"material": 0, "driven": 0, "driven_flagged": 0})
+                driven = (codes == code) & (selected == i)
+                cell["material"] += int((codes == code).sum())
+                cell["driven"] += int(driven.sum())
+                cell["driven_flagged"] += int((driven & (score[:, i] > sigmas)).sum())
+    return {"sigmas": sigmas, "drives": len(paths), "clean_ticks": clean_ticks,
+            "clean_largest_disagreement": round(clean_max, 3), "clean_flags": clean_flags,
+            "faults": dict(sorted(faults.items()))}
+
+
 def _settings(assignments):
     settings = {}
     for item in assignments:
@@ -99,6 +151,10 @@ def _settings(assignments):
 
 
 def main(argv):
+    if argv[:1] == ["--cross-check"]:
+        paths = sorted(glob.glob(argv[1], recursive=True))
+        print(json.dumps(cross_check_replay(paths, float(argv[2])), indent=1))
+        return
     if argv[:1] == ["--clean"]:
         settings = _settings(argv[2:])
         print(json.dumps({"settings": settings, **clean_flags(argv[1], **settings)}, indent=1))

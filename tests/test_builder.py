@@ -155,6 +155,26 @@ def test_the_departure_monitor_reads_the_gps_estimate_and_flags_every_learner(
             source(f"{learner}_monitor", "suspect"), source("departure_monitor", "departing")}
 
 
+@pytest.mark.parametrize("monitors", [True, False])
+def test_the_cross_check_sits_between_the_flags_and_the_selector(world_builder, tiny_models,
+                                                                 monitors):
+    builder, world = world_builder
+    config = SelectorConfig(density_gate=False, cross_check_sigmas=3.0,
+                            monitors=MonitorConfig(enabled=monitors, departure_fraction=0))
+    ensemble = b.add_ensemble(builder, world, load_models(tiny_models, LEARNERS), config,
+                              calibrated=b.calibrated_thresholds(tiny_models, config))
+    diagram = builder.Build()
+    check = ensemble.cross_check
+    for learner in LEARNERS:
+        assert producer_of(diagram, ensemble.selector, f"{learner}_suspect") == source(
+            "cross_check", f"{learner}_suspect")
+        assert producer_of(diagram, check, f"{learner}_variance") == source(
+            f"{learner}_policy", "variance")
+        flags = source(f"{learner}_monitor", "suspect") if monitors else "an unconnected port"
+        assert producer_of(diagram, check, f"{learner}_suspect") == flags
+    np.testing.assert_array_equal(check._thresholds, ensemble.selector.fail_safe_thresholds)
+
+
 @pytest.mark.parametrize("density_variance", [True, False])
 def test_each_policy_adds_its_density_variance_as_the_config_says(small, tiny_models,
                                                                  density_variance):

@@ -15,7 +15,7 @@ from ebnn_drake.faults import FaultWindow, Scenario
 from ebnn_drake.files import write_json
 from ebnn_drake.learning.calibration import CALIBRATION
 from ebnn_drake.learning.density import DENSITY
-from ebnn_drake.monitor_replay import replay
+from ebnn_drake.monitor_replay import cross_check_scores, replay
 from ebnn_drake.run import drive
 from ebnn_drake.systems.min_variance_selector import SelectorConfig
 from ebnn_drake.weights import shipped_models
@@ -181,6 +181,29 @@ def test_sensor_monitors_pass_over_a_stale_gps_fix(tmp_path):
     assert {"left_suspect", "right_suspect"} <= set(log)
     # The monitor replayed on the logged fixes and controls is the monitor in the loop.
     np.testing.assert_array_equal(replay(log["gps"], log["control"])[:-1], suspect)
+
+
+def test_the_cross_check_alone_passes_over_a_drifting_gps_learner(tmp_path):
+    """The shipped learners, no monitor and no density gate, the cross-check at 3 sigmas: the
+    GPS fix drifts from 0.5 s at 0.2 m/s; once the GPS net's steering is more than 3 sigmas
+    from the two camera nets' (which agree), it is passed over; nothing is flagged before."""
+    config = load_config()
+    config.initial_speed_mps = config.target_speed_mps
+    selector = SelectorConfig(cross_check_sigmas=3.0, density_gate=False,
+                              monitors=MonitorConfig(enabled=False))
+    scenario = Scenario("drift", 1, [FaultWindow("gps", "drift", 0.5, 4.0, "seconds")])
+    drive(config, "ensemble", 1, scenario, tmp_path, selector_config=selector, progress=False,
+          replay=False, max_time_s=4.0, models_dir=shipped_models())
+    log = np.load(tmp_path / "log.npz")
+    selected = log["selected"][:-1, 0]
+    onset = np.flatnonzero(log["gps_fault_present"][:-1, 0] > 0)[0]
+    for index, learner in enumerate(LEARNERS):
+        flagged = log[f"{learner}_disagreement"][:-1, 0] > 3.0
+        assert not flagged[:onset].any() and not np.any(selected[flagged] == index)
+    assert np.count_nonzero(log["gps_disagreement"][onset:-1, 0] > 3.0) >= 5
+    # Replayed on the logged outputs (monitor_replay --cross-check), it is the one in the loop.
+    np.testing.assert_allclose(cross_check_scores(dict(log), 3.0), np.stack(
+        [log[f"{learner}_disagreement"][:-1, 0] for learner in LEARNERS], axis=1))
 
 
 def test_on_an_oval_the_learners_never_saw_the_departure_monitor_takes_the_car(tmp_path):

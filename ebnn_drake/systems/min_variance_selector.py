@@ -54,11 +54,16 @@ class SelectorConfig:
     # stop (docs/results/restart_gps_gate) and lost a clean drive on a narrower oval, where
     # the GPS net drove far out of its distribution (docs/results/other_tracks): not adopted.
     density_gate_gps: bool = True
+    # The cross-check between learners (LearnerCrossCheck): a learner whose mean is more than
+    # this many standard deviations of the difference from each of the others, where those
+    # agree, is passed over. 0: none (the default; measured in docs/results/cross_check).
+    cross_check_sigmas: float = 0.0
 
     @property
     def flags(self):
-        """Whether the selector has ``<name>_suspect`` inputs (monitors or density gate)."""
-        return self.monitors.enabled or self.density_gate
+        """Whether the selector has ``<name>_suspect`` inputs (monitors, density gate or
+        cross-check)."""
+        return self.monitors.enabled or self.density_gate or self.cross_check_sigmas > 0
 
     def validate(self):
         if self.strategy not in STRATEGIES:
@@ -68,6 +73,9 @@ class SelectorConfig:
         if self.stop_steering not in STOP_STEERING:
             raise ValueError(f"stop_steering must be one of {STOP_STEERING}, got "
                              f"{self.stop_steering!r}")
+        if not self.cross_check_sigmas >= 0:
+            raise ValueError(f"cross_check_sigmas must be >= 0 (0: no cross-check), got "
+                             f"{self.cross_check_sigmas!r}")
         if self.fail_safe not in FAIL_SAFE_MODES:
             raise ValueError(f"fail_safe must be one of {FAIL_SAFE_MODES}, got "
                              f"{self.fail_safe!r}")
