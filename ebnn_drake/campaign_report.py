@@ -6,6 +6,7 @@ learner sets and the drives within them (campaign_metrics).
 """
 
 import dataclasses
+import importlib.metadata
 import platform
 from pathlib import Path
 
@@ -46,7 +47,7 @@ def write_campaign(out, spec, plan, errors, wall_s):
     done = sum(1 for c in conditions for _ in c["done"])
     campaign = {
         "spec": dataclasses.asdict(spec), "machine": machine(),
-        "python": platform.python_version(),
+        "python": platform.python_version(), "packages": package_versions(),
         "wall_time_s": {"this_run": round(wall_s, 1),
                         "all_runs": round(sum(h["wall_time_s"] for h in history), 1)},
         "tasks": {"total": len(plan.tasks), "drives_done": done, "failed": len(errors)},
@@ -57,6 +58,16 @@ def write_campaign(out, spec, plan, errors, wall_s):
     write_json(out / "campaign.json", campaign)
     _write_markdown(out, campaign, conditions)
     return campaign
+
+
+# What a seeded drive's float rounding depends on, besides the machine (pyproject.toml).
+NUMERIC_PACKAGES = ("drake", "torch", "onnxruntime", "numpy", "numba", "llvmlite", "scipy",
+                    "scikit-learn", "opencv-python-headless")
+
+
+def package_versions():
+    """{package: installed version} of NUMERIC_PACKAGES."""
+    return {name: importlib.metadata.version(name) for name in NUMERIC_PACKAGES}
 
 
 def _survival_by_variant(conditions):
@@ -219,7 +230,9 @@ def _write_markdown(out, campaign, conditions):
     add = lines.append
     pct = round(100 * spec["confidence"])
     add(f"# Campaign `{spec['name']}`\n")
-    add(f"Machine: {campaign['machine']}, Python {campaign['python']}. Wall time "
+    add(f"Machine: {campaign['machine']}, Python {campaign['python']}"
+        + "".join(f", {name} {v}" for name, v in campaign.get("packages", {}).items())
+        + ". Wall time "
         f"{campaign['wall_time_s']['all_runs'] / 60:.1f} min over all invocations "
         f"({campaign['wall_time_s']['this_run'] / 60:.1f} min in the last). Tasks: "
         f"{campaign['tasks']['total']}, failed: {campaign['tasks']['failed']}. Intervals: "

@@ -160,7 +160,9 @@ def test_killed_campaign_resumes_without_rerunning_finished_tasks(tmp_path):
     for figure in ("roc_mix.png", "table_i_mix_shipped_ensemble_clean_min_variance.png",
                    "trajectory_mix_shipped_ensemble_clean_min_variance.png"):
         assert (out / figure).stat().st_size > 10_000
-    assert json.loads((out / "campaign.json").read_text())["tasks"]["total"] == 9
+    written = json.loads((out / "campaign.json").read_text())
+    assert written["tasks"]["total"] == 9
+    assert written["packages"]["numpy"] == np.__version__  # What its float rounding ran on.
     # The set it trained, shipped as the package's sets are (python -m ebnn_drake.weights).
     shipped = tmp_path / "shipped_tiny"
     subprocess.run([sys.executable, "-m", "ebnn_drake.weights", str(out), "tiny_s0",
@@ -380,6 +382,14 @@ def test_the_selector_score_is_the_variance_where_trusted_and_the_largest_where_
     big = np.finfo(float).max
     assert ticks["selector"].tolist() == [1.0, big, 3.0, big, 5.0]
     assert "selector" not in detection_ticks(fake_log([0] * 6, [0] * 6, [0] * 6), "steer")["gps"]
+
+
+def test_the_cross_check_score_is_its_logged_disagreement_where_it_ran():
+    arrays = fake_log([0] * 4, [0] * 4, [0] * 4)
+    assert "cross_check" not in detection_ticks(arrays, "steer")["gps"]
+    arrays["gps_disagreement"] = np.array([0.0, 3.5, np.inf, 1.0])[:, None]
+    assert detection_ticks(arrays, "steer")["gps"]["cross_check"].tolist() == [
+        0.0, 3.5, np.finfo(float).max]
 
 
 def test_the_selector_score_errors_say_where_its_false_alarms_fell():
