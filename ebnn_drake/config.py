@@ -76,7 +76,9 @@ class MonitorConfig:
     over. On by default (an ablated component, docs/design.md §6; measured with the density
     gate in docs/results/fault_matrix_gate). The thresholds were set
     from the clean dataset (docs/design.md §6 has the measurement); the GPS window was added
-    after the first look saw a drift (a development fault) leave the track."""
+    after the first look saw a drift (a development fault) leave the track. The GPS limits
+    hold for the default GpsConfig's noise; with a noisier one the GpsInnovationMonitor
+    multiplies them by its noise over the default's (gps_innovation_monitor.noise_scales)."""
 
     enabled: bool = True
     # A fix this far (m) from where any fix of the last gps_window_s seconds predicts it by

@@ -97,6 +97,19 @@ def test_between_stale_fixes_each_fresh_one_is_passed():
     assert [k for k, f in enumerate(flags) if f] == [k for k in range(10, 60) if k % 3]
 
 
+def test_the_limits_grow_with_a_noisier_gps_and_still_see_a_jump():
+    noisy = GpsConfig(position_noise_m=0.02, yaw_noise_rad=0.004, velocity_noise_mps=0.04,
+                      yaw_rate_noise_radps=0.02)  # 4x the default's noise.
+    std = np.array([0.02, 0.02, 0.004, 0.0, 0.04, 0.04, 0.02])
+    stream = np.array(fixes(200)) + std * np.random.default_rng(0).standard_normal((200, 7))
+    stream[150] = shifted(stream[150], 0.5)
+    controls = np.tile(CONTROL, (200, 1))
+    flags = replay(stream, controls, gps_config=noisy)
+    assert np.flatnonzero(flags).tolist() == [150, 151]  # Passed at the second fresh fix.
+    # Judged by the default GPS's limits, the same clean fixes are suspect again and again.
+    assert replay(stream, controls)[:150].sum() > 10
+
+
 def test_a_stream_that_returns_for_single_fixes_stays_suspect():
     """Clean fixes between jumped ones (an intermittent fault) each return alone: fewer in a
     row than gps_reacquire_ticks, so the window decides."""

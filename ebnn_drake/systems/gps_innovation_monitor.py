@@ -54,6 +54,15 @@ def window_shift_m(offsets):
     return float((np.hypot(*gap.T) * np.sqrt(n[:, 0] * (m - n[:, 0]) / m)).max())
 
 
+def noise_scales(gps_config):
+    """How many times the default GpsConfig's noise ``gps_config`` has in position, yaw and
+    velocity, at least 1 each: what the monitor's limits, measured on the default noise,
+    are multiplied by. (A quieter GPS keeps them: they also hold the model's error.)"""
+    default = GpsConfig()
+    return tuple(max(1.0, getattr(gps_config, name) / getattr(default, name))
+                 for name in ("position_noise_m", "yaw_noise_rad", "velocity_noise_mps"))
+
+
 class GpsInnovationMonitor(LeafSystem):
     """A check of the GPS stream against its own motion, beside the GPS learner, that
     trusts the stream again as soon as it returns to the car's motion under the controls
@@ -102,6 +111,9 @@ class GpsInnovationMonitor(LeafSystem):
     the first fix of a stream passes unjudged, and a stream faulty from its start (a jumped
     first fix) must not place the car. The monitor knows no
     fault type: only how clean fixes relate to each other and to the car's motion.
+
+    The limits were measured on the default GpsConfig's noise; where ``gps_config`` is
+    noisier, the position, yaw and velocity limits grow with its noise (noise_scales).
     """
 
     def __init__(self, config=None, vehicle_config=None, gps_config=None):
@@ -111,11 +123,12 @@ class GpsInnovationMonitor(LeafSystem):
         self._flag_repeats = config.gps_flag_repeated_fix and max(
             gps_config.position_noise_m, gps_config.yaw_noise_rad,
             gps_config.velocity_noise_mps, gps_config.yaw_rate_noise_radps) > 0.0
-        self._limit = config.gps_max_innovation_m
-        self._shift_limit = config.gps_max_shift_m
+        position, yaw, velocity = noise_scales(gps_config)
+        self._limit = config.gps_max_innovation_m * position
+        self._shift_limit = config.gps_max_shift_m * position
         self._growth = config.gps_reckoning_growth_mps
-        self._yaw_limit = config.gps_max_yaw_innovation_rad
-        self._speed_limit = config.gps_max_velocity_innovation_mps
+        self._yaw_limit = config.gps_max_yaw_innovation_rad * yaw
+        self._speed_limit = config.gps_max_velocity_innovation_mps * velocity
         self._speed_max_s = config.gps_velocity_max_s
         self._reacquire = config.gps_reacquire_ticks
         self._rows = max(1, round(config.gps_window_s / TICK_S))
