@@ -1,7 +1,10 @@
+import json
+
 import numpy as np
 import pytest
 
 from ebnn_drake.config import MonitorConfig
+from ebnn_drake.monitor_replay import main
 from ebnn_drake.systems.learner_cross_check import LearnerCrossCheck
 from ebnn_drake.systems.min_variance_selector import SelectorConfig
 
@@ -70,3 +73,24 @@ def test_rank_by_sum_uses_the_larger_of_steering_and_throttle():
 def test_a_negative_limit_is_refused():
     with pytest.raises(ValueError, match="cross_check_sigmas"):
         SelectorConfig(cross_check_sigmas=-1.0, monitors=MonitorConfig()).validate()
+
+
+def test_monitor_replay_counts_what_the_cross_check_would_flag(tmp_path, capsys):
+    """On a logged drive without it: the GPS learner drives a faulted tick on which it is 5
+    sigmas from the agreeing camera nets (flagged), and a clean one 2 sigmas off (not)."""
+    n = 4  # The last row is never decided.
+    log = {"time": np.arange(n) * 0.05, "selected": np.zeros((n, 1))}
+    for i, name in enumerate(NAMES):
+        steer = [0.0, 2 * np.sqrt(0.02), 5 * np.sqrt(0.02), 0.0] if name == "gps" else [0.0] * n
+        log[f"{name}_control"] = np.c_[steer, np.full(n, 0.5)]
+        log[f"{name}_variance"] = np.tile(VAR, (n, 1))
+        log[f"{name}_trusted"] = np.ones((n, 1))
+        faulted = [0, 0, 1, 0] if name == "gps" else [0] * n
+        log[f"{name}_fault"] = np.c_[faulted, faulted]
+        log[f"{name}_fault_present"] = np.c_[faulted]
+    np.savez(tmp_path / "log.npz", **log)
+    main(["--cross-check", str(tmp_path / "*.npz"), "3.0"])
+    out = json.loads(capsys.readouterr().out)
+    assert out["clean_ticks"] == 2 and out["clean_flags"] == 0
+    assert out["clean_largest_disagreement"] == pytest.approx(2.0, abs=1e-3)
+    assert out["faults"] == {"gps jump": {"material": 1, "driven": 1, "driven_flagged": 1}}
