@@ -2,8 +2,8 @@
 # outside the training range), against the same drives without it: a 2-of-3 vote assumes that
 # the learners err independently, and on an unseen oval the two camera nets may err together.
 # The default learners (cpu_ovals), the default selector with and without cross_check_sigmas
-# 3, clean and with the paper's GPS jump or left bars from 15 s to 25 s, drive seed 0, 3 laps.
-# Fixed before any of these drives ran.
+# 3, clean (with a sensor faulted, at most one witness agrees with another learner: the vote
+# needs the two others), drive seed 0, 3 laps. Fixed before any of these drives ran.
 #   ebnn-drake campaign --spec docs/results/cross_check/ovals.yaml --out runs/campaigns/cross_check_ovals
 name: cross_check_ovals
 learner_sets:
@@ -16,7 +16,7 @@ drives:
     selectors:
       - {density_gate: true, monitors: {enabled: true}}
       - {density_gate: true, monitors: {enabled: true}, cross_check_sigmas: 3.0}
-    scenarios: [clean, "stretch:gps=jump@1", "stretch:left=bars@1"]
+    scenarios: [clean]
     seeds: [0]
     laps: 3
     replay: false
