@@ -2,8 +2,8 @@
 # outside the training range), against the same drives without it: a 2-of-3 vote assumes that
 # the learners err independently, and on an unseen oval the two camera nets may err together.
 # The default learners (cpu_ovals), the default selector with and without cross_check_sigmas
-# 3, clean (with a sensor faulted, at most one witness agrees with another learner: the vote
-# needs the two others), drive seed 0, 3 laps. Fixed before any of these drives ran.
+# 3, clean (where a faulted learner is passed over, each other has a single witness and the
+# vote flags nothing), drive seed 0, 3 laps. Fixed before any of these drives ran.
 #   ebnn-drake campaign --spec docs/results/cross_check/ovals.yaml --out runs/campaigns/cross_check_ovals
 name: cross_check_ovals
 learner_sets:
