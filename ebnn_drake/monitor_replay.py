@@ -29,8 +29,10 @@ replays the LearnerCrossCheck at that many sigmas on each drive's logged learner
 the learners the selector did not trust counting as flagged (drives logged without the
 cross-check): on ticks with no fault scheduled on any sensor, a trusted learner's largest
 disagreement and how often it is flagged (false alarms of the cross-check), and per learner and fault on its own sensor the material ticks, those
-the learner drove and those of these the cross-check would have flagged. The flag would
-have changed the drive from its first such tick on, so these are what it sees, not a drive.
+the learner drove and those of these the cross-check would have flagged; and the drives in
+which it would have passed over the learner driving, from which tick (``drives_changed``:
+the others are the same drives with it, tick for tick). A flag changes the drive from its
+first such tick on, so the counts after it are what it sees, not a drive.
 """
 
 import glob
@@ -113,7 +115,7 @@ def cross_check_scores(arrays, sigmas):
 
 
 def cross_check_replay(paths, sigmas):
-    clean_max, clean_ticks, clean_flags, faults = 0.0, 0, 0, {}
+    clean_max, clean_ticks, clean_flags, faults, changed = 0.0, 0, 0, {}, []
     for path in paths:
         arrays = dict(np.load(path))
         n, learners = len(arrays["time"]) - 1, logged_learners(arrays)
@@ -125,6 +127,11 @@ def cross_check_replay(paths, sigmas):
         clean_ticks += int(clean.sum())
         clean_max = max(clean_max, float(clean_score.max(initial=0.0)))
         clean_flags += int((clean_score > sigmas).sum())
+        driving = selected.astype(int)
+        hit = np.flatnonzero((driving >= 0) & (score[np.arange(n), np.maximum(driving, 0)]
+                                               > sigmas))
+        if hit.size:  # It would pass over the learner driving: the drive changes here.
+            changed.append({"log": path, "first_changed_tick": int(hit[0])})
         for i, learner in enumerate(learners):
             codes = fault_codes(arrays, learner, n)
             for code in np.unique(codes[codes > 0]):
@@ -136,7 +143,7 @@ def cross_check_replay(paths, sigmas):
                 cell["driven_flagged"] += int((driven & (score[:, i] > sigmas)).sum())
     return {"sigmas": sigmas, "drives": len(paths), "clean_ticks": clean_ticks,
             "clean_largest_disagreement": round(clean_max, 3), "clean_flags": clean_flags,
-            "faults": dict(sorted(faults.items()))}
+            "drives_changed": changed, "faults": dict(sorted(faults.items()))}
 
 
 def _settings(assignments):

@@ -94,3 +94,4 @@ def test_monitor_replay_counts_what_the_cross_check_would_flag(tmp_path, capsys)
     assert out["clean_ticks"] == 2 and out["clean_flags"] == 0
     assert out["clean_largest_disagreement"] == pytest.approx(2.0, abs=1e-3)
     assert out["faults"] == {"gps jump": {"material": 1, "driven": 1, "driven_flagged": 1}}
+    assert [d["first_changed_tick"] for d in out["drives_changed"]] == [2]
