@@ -28,8 +28,9 @@ to the first tick they do.
 replays the LearnerCrossCheck at that many sigmas on each drive's logged learner outputs,
 the learners the selector did not trust counting as flagged (drives logged without the
 cross-check): on ticks with no fault scheduled on any sensor, a trusted learner's largest
-disagreement and how often it is flagged (false alarms of the cross-check), and per learner and fault on its own sensor the material ticks, those
-the learner drove and those of these the cross-check would have flagged; and the drives in
+disagreement and how often it is flagged (false alarms of the cross-check); per learner and
+fault on its own sensor the material ticks, those the learner drove and those of these the
+cross-check would have flagged; and the drives in
 which it would have passed over the learner driving, from which tick (``drives_changed``:
 the others are the same drives with it, tick for tick). A flag changes the drive from its
 first such tick on, so the counts after it are what it sees, not a drive.
@@ -119,7 +120,7 @@ def cross_check_replay(paths, sigmas):
     for path in paths:
         arrays = dict(np.load(path))
         n, learners = len(arrays["time"]) - 1, logged_learners(arrays)
-        score, selected = cross_check_scores(arrays, sigmas), arrays["selected"][:n, 0]
+        score, selected = cross_check_scores(arrays, sigmas), arrays["selected"][:n, 0].astype(int)
         clean = np.all([arrays[f"{s}_fault"][:n, 0] == 0 for s in SENSORS], axis=0)
         # A clean tick's score where the selector trusted the learner: a flag would be new.
         trusted = np.stack([arrays[f"{x}_trusted"][:n, 0] > 0.5 for x in learners], axis=1)
@@ -127,9 +128,8 @@ def cross_check_replay(paths, sigmas):
         clean_ticks += int(clean.sum())
         clean_max = max(clean_max, float(clean_score.max(initial=0.0)))
         clean_flags += int((clean_score > sigmas).sum())
-        driving = selected.astype(int)
-        hit = np.flatnonzero((driving >= 0) & (score[np.arange(n), np.maximum(driving, 0)]
-                                               > sigmas))
+        hit = np.flatnonzero((selected >= 0) & (score[np.arange(n), np.maximum(selected, 0)]
+                                                > sigmas))
         if hit.size:  # It would pass over the learner driving: the drive changes here.
             changed.append({"log": path, "first_changed_tick": int(hit[0])})
         for i, learner in enumerate(learners):
