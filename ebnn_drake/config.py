@@ -100,6 +100,11 @@ class MonitorConfig:
     # rule before docs/results/fault_matrix_gps_return measured this).
     gps_reacquire_ticks: int = 2
     gps_reckoning_growth_mps: float = 0.02
+    # A return is also judged against the passed fixes still in the window, by the limits
+    # above: an intermittent drift whose last passed fix was still inside them carried its
+    # own bias, and later biased fixes "returned" to it. False: the carried state alone (the
+    # rule before docs/results/gps_return_window).
+    gps_return_checks_window: bool = True
     # Its yaw and the fix's (the same starts): at most 5 mrad apart after a tick, 11 mrad
     # within 10 s.
     gps_max_yaw_innovation_rad: float = 0.03

@@ -46,8 +46,8 @@ def test_fixes_that_follow_from_each_other_are_not_suspect_even_in_a_turn():
                      0.0, omega]) for t in TICK_S * np.arange(41)]
     history = np.full((40, ROW), np.nan)
     for f in arc[:-1]:
-        _, row = innovations_m(f, history)
-        history = np.vstack([history[1:], np.r_[row, 0.0, 1.0]])
+        _, entry = innovations_m(f, history)
+        history = np.vstack([history[1:], np.r_[f, entry, entry, 0.0, 1.0, 1.0]])
     distances, _ = innovations_m(arc[-1], history)
     assert len(distances) == 40 and distances.max() < 0.01
 
@@ -147,6 +147,31 @@ def test_a_slow_drift_is_suspect_once_it_has_grown_by_the_limit_and_while_it_gro
     assert suspects(drifting, window_s=2.0, gps_max_shift_m=0.0).index(1.0) == 12
     # The one-tick check alone (a window of one tick) never sees it.
     assert not any(suspects(drifting[:40], window_s=TICK_S))
+
+
+def test_an_intermittent_drift_does_not_return_to_a_state_anchored_on_its_own_bias():
+    """The same drift present on 70 % of the ticks, noisy fixes: between the clean fixes a
+    biased run breaks off and agrees with the state carried from the last passed fix, which,
+    passed while the bias was inside the limits, carries some of it. Judged by the carried
+    state alone such returns ratchet the anchor along the drift (fixes 10-57 cm off passed in
+    one of these streams); judged also against the passed fixes of the window, none beyond
+    the 6 cm limit is passed, and the clean fixes are passed as often."""
+    clean, ticks = fixes(140), 140
+    passed_biased = {}
+    for seed in range(4):
+        rng = np.random.default_rng(seed)
+        noise = np.c_[0.005 * rng.standard_normal((ticks, 2)), 0.001 * rng.standard_normal(ticks),
+                      np.zeros(ticks), 0.01 * rng.standard_normal((ticks, 2)),
+                      0.005 * rng.standard_normal(ticks)]
+        bias = np.r_[np.zeros(40), 0.01 * np.arange(100) * (rng.random(100) < 0.7)]
+        readings = [shifted(f + n, b) for f, n, b in zip(clean, noise, bias)]
+        for rule in (False, True):
+            flags = np.array(suspects(readings, window_s=2.0, gps_return_checks_window=rule))
+            found = passed_biased.setdefault(rule, [0, 0])
+            found[0] += int(((flags == 0) & (bias > 0.06)).sum())
+            found[1] += int(((flags == 0) & (bias == 0))[40:].sum())
+    assert passed_biased[False][0] > 10 and passed_biased[True][0] == 0
+    assert passed_biased[True][1] >= passed_biased[False][1]
 
 
 def test_the_window_alone_holds_a_returned_stream_and_passes_a_stream_shifted_for_good():

@@ -7,11 +7,14 @@ from ebnn_drake.config import TICK_S, GpsConfig, MonitorConfig
 from ebnn_drake.dynamics import NUM_CONTROLS, NUM_STATES, vehicle_params, vehicle_step
 from ebnn_drake.systems.fail_safe_steering import SUBSTEPS  # The same dead reckoning.
 
-# A history row: the fix, the dead-reckoned displacement (x, y) accumulated up to it, the
-# length of the run of returned fixes it ends (see _run) and whether its position places the
-# car (1.0; 0.0 for a stale repeat of the fix before, see _update).
-ROW = NUM_STATES + 4
-_RUN = ROW - 2
+# A history row: the fix, two dead-reckoned chains of it (each the displacement (x, y)
+# accumulated up to it and the world velocity (x, y) it was reckoned with: the fixes' own
+# velocities, and the car's for a suspect fix, see _agrees_with_passed), the length of the
+# run of returned fixes it ends (see _run), whether its position places the car (1.0; 0.0 for
+# a stale repeat of the fix before, see _update) and whether it was passed (1.0; 0.0: suspect).
+OWN, MODEL = NUM_STATES, NUM_STATES + 4
+ROW = NUM_STATES + 11
+_RUN, _PLACING, _PASSED = ROW - 3, ROW - 2, ROW - 1
 
 
 def world_velocity(fix):
@@ -20,21 +23,23 @@ def world_velocity(fix):
     return np.array([vx * np.cos(yaw) - vy * np.sin(yaw), vx * np.sin(yaw) + vy * np.cos(yaw)])
 
 
-def innovations_m(fix, history, placing=None):
+def innovations_m(fix, history, placing=None, chain=OWN, velocity=None):
     """(the distances (m) of ``fix``'s position from where each finite row of ``history``
     (oldest first, the last a tick ago; with ``placing``, a mask, those rows only) predicts it
-    by dead reckoning, the new row without its run and flag). Between consecutive fixes the
-    displacement is the trapezoid rule on their velocities, so the prediction error does not
-    grow with the lag (docs/design.md §6)."""
+    by dead reckoning along ``chain`` (the column of its displacement), the new chain entry:
+    displacement and velocity). Between consecutive fixes the displacement is the trapezoid
+    rule on their velocities (``velocity``: the world velocity to reckon with in place of the
+    fix's), so the prediction error does not grow with the lag (docs/design.md §6)."""
+    velocity = world_velocity(fix) if velocity is None else velocity
     finite = np.isfinite(history[:, 0])
     if not finite.any():
-        return np.zeros(0), np.r_[fix, 0.0, 0.0]
+        return np.zeros(0), np.r_[0.0, 0.0, velocity]
     last = history[finite][-1]
-    reckoned = (last[NUM_STATES:NUM_STATES + 2]
-                + 0.5 * TICK_S * (world_velocity(last) + world_velocity(fix)))
+    reckoned = (last[chain:chain + 2]
+                + 0.5 * TICK_S * (last[chain + 2:chain + 4] + velocity))
     kept = history[finite if placing is None else placing]
-    predicted = kept[:, :2] + (reckoned - kept[:, NUM_STATES:NUM_STATES + 2])
-    return np.hypot(*(fix[:2] - predicted).T), np.r_[fix, reckoned]
+    predicted = kept[:, :2] + (reckoned - kept[:, chain:chain + 2])
+    return np.hypot(*(fix[:2] - predicted).T), np.r_[reckoned, velocity]
 
 
 def window_shift_m(offsets):
@@ -99,11 +104,15 @@ class GpsInnovationMonitor(LeafSystem):
     the vehicle model (dynamics.vehicle_step, the expert's model), and a stream that *returns*
     is passed again: when ``gps_reacquire_ticks`` fixes in a row agree with each other and
     with that carried state (within the limit plus ``gps_reckoning_growth_mps`` times the
-    time since the passed fix, yaw within ``gps_max_yaw_innovation_rad``), and the first of
-    them broke off from the fix before (further than the limit from its prediction), the
-    window starts over from them. The carried state only judges a return, it is never
-    replaced by a fix it judged: so a suspect stream that moves on smoothly (a drift) never
-    returns, and a faulty fix that happens to lie near the car (noise) anchors nothing.
+    time since the passed fix, yaw within ``gps_max_yaw_innovation_rad``), the first of
+    them broke off from the fix before (further than the limit from its prediction), and the
+    newest agrees by the window's limits with the passed fixes still in the window
+    (``gps_return_checks_window``; reckoned through the suspect fixes with the carried
+    state's velocity), the window starts over from them. The carried state only judges a
+    return, it is never replaced by a fix it judged: so a suspect stream that moves on
+    smoothly (a drift) never returns, and a faulty fix that happens to lie near the car
+    (noise) anchors nothing; nor does a drift present on some ticks only, whose last passed
+    fix carried some of its bias (the passed fixes before it disagree).
     ``speed`` (m/s; NaN before the first passed fix) is the carried state's, the car's speed
     as far as the monitor can tell, which the FrameChangeMonitors use; ``estimate`` is the
     carried state itself (the last passed fix, or its dead reckoning to this tick), which the
@@ -131,6 +140,7 @@ class GpsInnovationMonitor(LeafSystem):
         self._speed_limit = config.gps_max_velocity_innovation_mps * velocity
         self._speed_max_s = config.gps_velocity_max_s
         self._reacquire = config.gps_reacquire_ticks
+        self._return_checks_window = config.gps_return_checks_window
         self._rows = max(1, round(config.gps_window_s / TICK_S))
         self._params = vehicle_params(vehicle_config)
         self._gps = self.DeclareVectorInputPort("gps", NUM_STATES)
@@ -174,16 +184,31 @@ class GpsInnovationMonitor(LeafSystem):
         """The rows whose fix places the car: the finite ones but a stale repeat (it
         predicts no fix: the one after it is judged by its velocity alone, as after a lost
         fix)."""
-        return np.isfinite(history[:, 0]) & (history[:, -1] > 0.0)
+        return np.isfinite(history[:, 0]) & (history[:, _PLACING] > 0.0)
 
-    def _shifted(self, history, placing, row):
+    def _shifted(self, history, placing, row, chain=OWN):
         """Whether the window's fixes, ``row`` the newest, shift by more than the limit."""
         if not self._shift_limit:
             return False
         kept = history[placing]
-        offsets = np.vstack([kept[:, :2] - kept[:, NUM_STATES:NUM_STATES + 2],
-                             row[:2] - row[NUM_STATES:NUM_STATES + 2]])
+        offsets = np.vstack([kept[:, :2] - kept[:, chain:chain + 2],
+                             row[:2] - row[chain:chain + 2]])
         return window_shift_m(offsets) > self._shift_limit
+
+    def _agrees_with_passed(self, fix, history, placing):
+        """Whether a returning ``fix`` agrees with the passed fixes still in the window, by
+        the same innovation and shift limits (``gps_return_checks_window``): a stream that
+        moved on between passed fixes (an intermittent drift, the last one passed still
+        inside the limits) must not return to a carried state anchored on its own bias. The
+        window is reckoned along the MODEL chain here, through each suspect fix with the car's
+        velocity carried from the last passed fix (a suspect fix's own yaw may be corrupt)."""
+        passed = placing & (history[:, _PASSED] > 0.0)
+        if not (self._return_checks_window and passed.any()):
+            return True
+        distances, entry = innovations_m(fix, history, passed, MODEL)
+        row = np.r_[fix, np.full(MODEL - NUM_STATES, np.nan), entry]
+        return not (np.any(distances > self._limit)
+                    or self._shifted(history, passed, row, MODEL))
 
     def _update(self, context, discrete_state):
         fix = np.asarray(self._gps.Eval(context), dtype=float)
@@ -202,19 +227,23 @@ class GpsInnovationMonitor(LeafSystem):
             # dead-reckoned through it on a stale velocity), kept only to recognise the next
             # repeat: it places nothing (_placing).
             suspect, history = True, np.full_like(history, np.nan)
-            history[-1] = np.r_[fix, 0.0, 0.0, 0.0, 0.0]
+            history[-1] = np.r_[fix, np.zeros(ROW - NUM_STATES)]
         else:
             placing = self._placing(history)
-            distances, row = innovations_m(fix, history, placing)
+            distances, own = innovations_m(fix, history, placing)
+            row = np.r_[fix, own]
             suspect = (bool(np.any(distances > self._limit))
                        or self._shifted(history, placing, row)
                        or self._velocity_off(fix, carried, elapsed))
             run = (self._run(fix, distances, history, carried, elapsed)
                    if suspect and self._reacquire else 0.0)
-            if run >= self._reacquire > 0:
+            if run >= self._reacquire > 0 and self._agrees_with_passed(fix, history, placing):
                 suspect = False
                 history[:-(self._reacquire - 1) or len(history)] = np.nan
-            history = np.vstack([history[1:], np.r_[row, run, 1.0]])
+            velocity = (world_velocity(carried) if suspect and np.all(np.isfinite(carried))
+                        else None)
+            _, model = innovations_m(fix, history, chain=MODEL, velocity=velocity)
+            history = np.vstack([history[1:], np.r_[row, model, run, 1.0, float(not suspect)]])
         if not suspect:
             carried, elapsed = fix, 0.0
             # Checked against an earlier fix (the first one of a stream cannot be).
