@@ -1,5 +1,7 @@
 """Figures a person wants to look at: the track with the driven path."""
 
+import textwrap
+
 import matplotlib
 
 matplotlib.use("Agg")
@@ -119,7 +121,7 @@ def plot_roc(path, panels):
         ax.plot([0, 1], [0, 1], color="0.7", lw=0.8)
         ax.set_xlabel("false positive rate")
         ax.set_ylabel("true positive rate")
-        ax.set_title(title, fontsize=9)
+        ax.set_title("\n".join(textwrap.wrap(title, 48)), fontsize=9)
         ax.legend(fontsize=7, loc="lower right")
     for ax in list(axes.flat)[len(panels):]:
         ax.axis("off")
