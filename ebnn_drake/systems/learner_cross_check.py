@@ -1,7 +1,8 @@
 """LearnerCrossCheck: flags a learner whose mean disagrees with the agreeing others."""
 
 import numpy as np
-from pydrake.systems.framework import LeafSystem
+from pydrake.common.value import AbstractValue
+from pydrake.systems.framework import LeafSystem, ValueProducer
 
 from ebnn_drake.dynamics import NUM_CONTROLS
 from ebnn_drake.systems.min_variance_selector import SelectorConfig, ranking, trusted
@@ -49,12 +50,16 @@ class LearnerCrossCheck(LeafSystem):
         self._inputs = [(self.DeclareVectorInputPort(f"{n}_control", NUM_CONTROLS),
                          self.DeclareVectorInputPort(f"{n}_variance", NUM_CONTROLS),
                          self.DeclareVectorInputPort(f"{n}_suspect", 1)) for n in self.names]
+        # (flags, disagreements), once per change of the inputs.
+        self._result = self.DeclareCacheEntry(
+            "check", ValueProducer(allocate=AbstractValue.Make(None).Clone,
+                                   calc=lambda c, value: value.set_value(self._check(c))),
+            {self.all_input_ports_ticket()})
         for i, name in enumerate(self.names):
-            self.DeclareVectorOutputPort(
-                f"{name}_suspect", 1, lambda c, out, i=i: out.SetAtIndex(0, self._check(c)[0][i]))
-            self.DeclareVectorOutputPort(
-                f"{name}_disagreement", 1,
-                lambda c, out, i=i: out.SetAtIndex(0, self._check(c)[1][i]))
+            for part, port in enumerate(("suspect", "disagreement")):
+                self.DeclareVectorOutputPort(
+                    f"{name}_{port}", 1, lambda c, out, i=i, part=part: out.SetAtIndex(
+                        0, self._result.Eval(c)[part][i]))
 
     def _check(self, context):
         u = np.array([c.Eval(context) for c, _, _ in self._inputs])

@@ -3,7 +3,8 @@
 from dataclasses import dataclass, field
 
 import numpy as np
-from pydrake.systems.framework import LeafSystem
+from pydrake.common.value import AbstractValue
+from pydrake.systems.framework import LeafSystem, ValueProducer
 
 from ebnn_drake.config import TICK_S, MonitorConfig
 from ebnn_drake.dynamics import NUM_CONTROLS
@@ -145,31 +146,35 @@ class MinVarianceSelector(LeafSystem):
                           ] if self.config.flags else []
         self._memory = self.DeclareDiscreteState(INITIAL_MEMORY)
         self.DeclarePeriodicDiscreteUpdateEvent(TICK_S, 0.0, self._remember)
-        self.DeclareVectorOutputPort("control", NUM_CONTROLS,
-                                     lambda c, out: out.SetFromVector(self._decide(c)[0]))
-        self.DeclareVectorOutputPort("selected", 1,
-                                     lambda c, out: out.SetAtIndex(0, self._decide(c)[1]))
+        # (control, selected, new memory, trusted), once per change of the inputs or memory.
+        self._decision = self.DeclareCacheEntry(
+            "decision", ValueProducer(allocate=AbstractValue.Make(None).Clone,
+                                      calc=lambda c, value: value.set_value(self._decide(c))),
+            {self.all_input_ports_ticket(), self.discrete_state_ticket(self._memory)})
+        self.DeclareVectorOutputPort(
+            "control", NUM_CONTROLS,
+            lambda c, out: out.SetFromVector(self._decision.Eval(c)[0]))
+        self.DeclareVectorOutputPort(
+            "selected", 1, lambda c, out: out.SetAtIndex(0, self._decision.Eval(c)[1]))
         for i, name in enumerate(self.names):
             self.DeclareVectorOutputPort(
                 f"{name}_trusted", 1,
-                lambda c, out, i=i: out.SetAtIndex(0, float(self._trusted(c)[i])))
+                lambda c, out, i=i: out.SetAtIndex(0, float(self._decision.Eval(c)[3][i])))
 
-    def _read(self, context):
+    def _decide(self, context):
+        """(control, selected, new memory, trusted) for the learners' current outputs."""
         u = np.array([p.Eval(context) for p, _ in self._inputs])
         var = np.array([p.Eval(context) for _, p in self._inputs])
         suspect = np.array([p.Eval(context)[0] > 0.5 for p in self._suspects], dtype=bool)
-        return u, np.where(suspect[:, None], np.inf, var) if suspect.size else var
-
-    def _trusted(self, context):
-        return trusted(*self._read(context), self.config, self.fail_safe_thresholds)
-
-    def _decide(self, context):
-        """(control, selected, new memory) for the learners' current outputs."""
+        if suspect.size:
+            var = np.where(suspect[:, None], np.inf, var)
         memory = context.get_discrete_state(self._memory).get_value()
-        return select(*self._read(context), memory, self.config, self.fail_safe_thresholds)
+        thresholds = self.fail_safe_thresholds
+        return (*select(u, var, memory, self.config, thresholds),
+                trusted(u, var, self.config, thresholds))
 
     def _remember(self, context, discrete_state):
-        discrete_state.set_value(self._memory, self._decide(context)[2])
+        discrete_state.set_value(self._memory, self._decision.Eval(context)[2])
 
 
 # The selector's memory: [previous selection, challenger index, seconds the challenger has been
