@@ -174,6 +174,25 @@ def test_an_intermittent_drift_does_not_return_to_a_state_anchored_on_its_own_bi
     assert passed_biased[True][1] >= passed_biased[False][1]
 
 
+def test_a_return_after_noisy_fixes_is_judged_through_them_with_the_cars_motion():
+    """Large noise on 70 % of the ticks for 2 s corrupts the fixes' yaws too: reckoned through
+    their own headings the window's passed fixes would disagree with every clean fix that
+    returns between them. Reckoned with the carried state's velocity the return is judged as
+    without the check: the same flags, tick for tick, and no noisy fix passed."""
+    clean = fixes(120)
+    for seed in range(4):
+        rng = np.random.default_rng(seed)
+        present = np.r_[np.zeros(40), rng.random(40) < 0.7, np.zeros(40)].astype(bool)
+        readings = [f + np.r_[0.005 * rng.standard_normal(2), 0.001 * rng.standard_normal(), 0.0,
+                              0.01 * rng.standard_normal(2), 0.0]
+                    + p * np.r_[rng.standard_normal(2), 0.3 * rng.standard_normal(), np.zeros(4)]
+                    for f, p in zip(clean, present)]
+        flags = np.array(suspects(readings, window_s=2.0))
+        assert np.array_equal(flags, suspects(readings, window_s=2.0,
+                                              gps_return_checks_window=False))
+        assert flags[present].all() and not flags[82:].any()
+
+
 def test_the_window_alone_holds_a_returned_stream_and_passes_a_stream_shifted_for_good():
     """gps_reacquire_ticks 0: after a jump the stream stays suspect until the jumped fixes
     have left the window (a stale fix never stays in it: the window starts over from one).
