@@ -23,23 +23,30 @@ def world_velocity(fix):
     return np.array([vx * np.cos(yaw) - vy * np.sin(yaw), vx * np.sin(yaw) + vy * np.cos(yaw)])
 
 
-def innovations_m(fix, history, placing=None, chain=OWN, velocity=None):
-    """(the distances (m) of ``fix``'s position from where each finite row of ``history``
-    (oldest first, the last a tick ago; with ``placing``, a mask, those rows only) predicts it
-    by dead reckoning along ``chain`` (the column of its displacement), the new chain entry:
-    displacement and velocity). Between consecutive fixes the displacement is the trapezoid
-    rule on their velocities (``velocity``: the world velocity to reckon with in place of the
-    fix's), so the prediction error does not grow with the lag (docs/design.md §6)."""
+def chain_entry(fix, history, chain=OWN, velocity=None):
+    """``fix``'s entry in a dead-reckoned ``chain`` of ``history`` (the column of its
+    displacement): the displacement accumulated up to it, by the trapezoid rule from the last
+    finite row, and the world velocity it was reckoned with (``velocity``; default the
+    fix's own)."""
     velocity = world_velocity(fix) if velocity is None else velocity
     finite = np.isfinite(history[:, 0])
     if not finite.any():
-        return np.zeros(0), np.r_[0.0, 0.0, velocity]
+        return np.r_[0.0, 0.0, velocity]
     last = history[finite][-1]
-    reckoned = (last[chain:chain + 2]
-                + 0.5 * TICK_S * (last[chain + 2:chain + 4] + velocity))
-    kept = history[finite if placing is None else placing]
-    predicted = kept[:, :2] + (reckoned - kept[:, chain:chain + 2])
-    return np.hypot(*(fix[:2] - predicted).T), np.r_[reckoned, velocity]
+    return np.r_[last[chain:chain + 2] + 0.5 * TICK_S * (last[chain + 2:chain + 4] + velocity),
+                 velocity]
+
+
+def innovations_m(fix, history, placing=None, chain=OWN):
+    """(the distances (m) of ``fix``'s position from where each finite row of ``history``
+    (oldest first, the last a tick ago; with ``placing``, a mask, those rows only) predicts it
+    by dead reckoning along ``chain``, its chain entry: chain_entry). Between consecutive
+    fixes the displacement is the trapezoid rule on their velocities, so the prediction error
+    does not grow with the lag (docs/design.md §6)."""
+    entry = chain_entry(fix, history, chain)
+    kept = history[np.isfinite(history[:, 0]) if placing is None else placing]
+    predicted = kept[:, :2] + (entry[:2] - kept[:, chain:chain + 2])
+    return np.hypot(*(fix[:2] - predicted).T), entry
 
 
 def window_shift_m(offsets):
@@ -186,13 +193,13 @@ class GpsInnovationMonitor(LeafSystem):
         fix)."""
         return np.isfinite(history[:, 0]) & (history[:, _PLACING] > 0.0)
 
-    def _shifted(self, history, placing, row, chain=OWN):
-        """Whether the window's fixes, ``row`` the newest, shift by more than the limit."""
+    def _shifted(self, history, placing, fix, entry, chain=OWN):
+        """Whether the window's fixes, ``fix`` the newest (``entry`` its chain entry), shift
+        by more than the limit."""
         if not self._shift_limit:
             return False
         kept = history[placing]
-        offsets = np.vstack([kept[:, :2] - kept[:, chain:chain + 2],
-                             row[:2] - row[chain:chain + 2]])
+        offsets = np.vstack([kept[:, :2] - kept[:, chain:chain + 2], fix[:2] - entry[:2]])
         return window_shift_m(offsets) > self._shift_limit
 
     def _agrees_with_passed(self, fix, history, placing):
@@ -206,9 +213,8 @@ class GpsInnovationMonitor(LeafSystem):
         if not (self._return_checks_window and passed.any()):
             return True
         distances, entry = innovations_m(fix, history, passed, MODEL)
-        row = np.r_[fix, np.full(MODEL - NUM_STATES, np.nan), entry]
         return not (np.any(distances > self._limit)
-                    or self._shifted(history, passed, row, MODEL))
+                    or self._shifted(history, passed, fix, entry, MODEL))
 
     def _update(self, context, discrete_state):
         fix = np.asarray(self._gps.Eval(context), dtype=float)
@@ -231,9 +237,8 @@ class GpsInnovationMonitor(LeafSystem):
         else:
             placing = self._placing(history)
             distances, own = innovations_m(fix, history, placing)
-            row = np.r_[fix, own]
             suspect = (bool(np.any(distances > self._limit))
-                       or self._shifted(history, placing, row)
+                       or self._shifted(history, placing, fix, own)
                        or self._velocity_off(fix, carried, elapsed))
             run = (self._run(fix, distances, history, carried, elapsed)
                    if suspect and self._reacquire else 0.0)
@@ -242,8 +247,9 @@ class GpsInnovationMonitor(LeafSystem):
                 history[:-(self._reacquire - 1) or len(history)] = np.nan
             velocity = (world_velocity(carried) if suspect and np.all(np.isfinite(carried))
                         else None)
-            _, model = innovations_m(fix, history, chain=MODEL, velocity=velocity)
-            history = np.vstack([history[1:], np.r_[row, model, run, 1.0, float(not suspect)]])
+            model = chain_entry(fix, history, MODEL, velocity)
+            history = np.vstack([history[1:],
+                                 np.r_[fix, own, model, run, 1.0, float(not suspect)]])
         if not suspect:
             carried, elapsed = fix, 0.0
             # Checked against an earlier fix (the first one of a stream cannot be).
