@@ -10,8 +10,9 @@ The experiments (docs/design.md §7), each one drive into ``out_dir/runs/<name>`
 3. ``ensemble_clean`` beside ``expert_clean``: the ensemble's mean lap time within
    LAP_TIME_TOLERANCE of the expert's and its RMS lateral error at most RMS_LATERAL_RATIO_MAX
    times the expert's, without a crash.
-4. ``ensemble_paper_<trial>``: the 17-lap paper schedule, ``ensemble_trials`` seeds, Table I;
-   a pass is every lap without a crash and each corrupted learner used less than when clean.
+4. ``ensemble_paper_<trial>``: the 17-lap paper schedule (or ``ensemble_scenario``),
+   ``ensemble_trials`` seeds, Table I; a pass is every lap without a crash and each corrupted
+   learner used less than when clean.
 
 :func:`evaluate` applies these rules to the runs' summaries; ``study_report`` writes them up
 and ``reproduce`` runs the whole study.
@@ -67,7 +68,10 @@ class StudyConfig:
     train_seed: int = 0
     laps: int = 17                 # Experiments 1 and 3.
     corrupted_trials: int = 10     # Experiment 2, per learner.
-    ensemble_trials: int = 3       # Experiment 4.
+    ensemble_trials: int = 3       # Experiment 4,
+    # on this schedule: a built-in scenario or a scenario YAML whose lap windows fault the
+    # GPS, the left camera, and both cameras (Table I's blocks).
+    ensemble_scenario: str = "paper"
     selector: str = "min_variance"
     experiments: list[int] = field(default_factory=lambda: [1, 2, 3, 4])
 
@@ -106,7 +110,8 @@ def planned_runs(study):
         runs += [Run("expert_clean", 3, "expert", "clean", study.laps),
                  Run("ensemble_clean", 3, "ensemble", "clean", study.laps, replay=True)]
     if 4 in study.experiments:
-        runs += [Run(f"ensemble_paper_{t}", 4, "ensemble", "paper", load_scenario("paper").laps,
+        laps = load_scenario(study.ensemble_scenario).laps
+        runs += [Run(f"ensemble_paper_{t}", 4, "ensemble", study.ensemble_scenario, laps,
                      seed=t, replay=t == 0) for t in range(study.ensemble_trials)]
     return runs
 

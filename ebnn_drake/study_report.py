@@ -1,6 +1,7 @@
 """The study's ``report.md`` (and ``usage.png``) from the results dict of study.evaluate."""
 
 import platform
+from pathlib import Path
 
 from ebnn_drake.bench import machine
 from ebnn_drake.config import LEARNERS
@@ -73,7 +74,9 @@ def write_report(out, results):
         add("![ensemble clean](runs/ensemble_clean/trajectory.png)\n")
     if "4" in ex:
         e4 = ex["4"]
-        add(f"## Experiment 4: the ensemble on the 17-lap schedule — pass: {_yes(e4['pass'])}\n")
+        schedule = Path(results["study"].get("ensemble_scenario", "paper")).stem
+        add(f"## Experiment 4: the ensemble on the {'17-lap' if schedule == 'paper' else schedule} "
+            f"schedule — pass: {_yes(e4['pass'])}\n")
         add(f"{e4['laps_completed']} of {e4['laps_target']} laps completed over "
             f"{len(e4['trials'])} trial(s); crashes: "
             f"{sum(t['crashed'] for t in e4['trials'])}.\n")

@@ -3,6 +3,7 @@ resume, the pass rules and the Table I arithmetic, and shipping the learners it 
 
 import json
 import re
+from pathlib import Path
 
 import pytest
 
@@ -15,13 +16,14 @@ from ebnn_drake.weights import ship
 
 # Each episode on its own oval near the small one, as the default learners were trained.
 TINY_OVALS = [5.0, 7.0, 4.5, 5.5, 2.8, 3.2]
+PAPER_SHORT = str(Path(__file__).parent / "data" / "paper_short.yaml")
 
 
 def tiny_study(**overrides):
     return StudyConfig(profile="tiny", collect_laps=2, recovery_std=0.1,
                        epochs={"gps": 1, "left": 1, "right": 1}, laps=1, corrupted_trials=1,
                        ensemble_trials=1, laps_per_shard=1, start_offset=[0.3, 0.2],
-                       random_track=TINY_OVALS, **overrides)
+                       random_track=TINY_OVALS, ensemble_scenario=PAPER_SHORT, **overrides)
 
 
 @pytest.fixture(scope="module")
@@ -50,7 +52,8 @@ def test_study_writes_every_stage_and_the_report(study_dir):
     headings = dict(re.findall(r"## Experiment (\d): .* pass: \*\*(yes|no)\*\*", report))
     assert headings == {k: "yes" if e["pass"] else "no"
                         for k, e in results["experiments"].items()}
-    assert "Table I" in report
+    assert "Table I" in report and "on the paper_short schedule" in report
+    assert results["experiments"]["4"]["laps_target"] == 5  # The study's schedule's laps.
     # The pass rules hold of these runs (the rules themselves: test_pass_rules below).
     assert results["experiments"]["1"]["pass"] == all(
         not row["crashed"] and row["laps"] == 1
