@@ -92,6 +92,12 @@ class MonitorConfig:
     # dataset, 395 201 of logged drives without a GPS fault): at most 35.0 mm. 0: not checked
     # (the rule before docs/results/gps_window_shift).
     gps_max_shift_m: float = 0.045
+    # The newest fix alone against the mean of the others (the n = 1 split of that shift):
+    # a bias on some fixes only (an intermittent drift) shifts it alone. Clean fixes (443 270
+    # ticks of 457 logged drives without a GPS fault): at most 23.4 mm (99.99th percentile
+    # 22.0); the limit is that maximum with the shift limit's room (45 / 35). 0: not checked
+    # (the rule before docs/results/gps_newest_shift).
+    gps_max_newest_shift_m: float = 0.03
     # A suspect stream is passed again when this many fixes in a row return to the state
     # carried from the last passed fix through the applied controls (the vehicle model):
     # within the limit plus gps_reckoning_growth_mps per second since that fix. Clean fixes

@@ -9,7 +9,7 @@ from ebnn_drake.systems.gps_innovation_monitor import (
     SUBSTEPS,
     GpsInnovationMonitor,
     innovations_m,
-    window_shift_m,
+    window_shifts_m,
 )
 
 CONTROL = np.array([0.1, 0.05])  # A gentle left turn at about 5 m/s.
@@ -71,9 +71,10 @@ def test_a_stale_a_lost_or_a_jumped_fix_is_suspect_and_the_stream_is_trusted_onc
 
 def test_a_repeated_fix_is_suspect_however_slowly_the_car_moves_unless_the_gps_has_no_noise():
     """A slow car's stale fix moves less than the limit and keeps nearly its velocity: only
-    the repeat tells. A repeat never counts towards a return, and a fresh fix after it that
-    follows from the motion is passed at once."""
-    slow = fixes(6, speed=0.5)
+    the repeat tells (at 0.3 m/s its offset grows 1.5 cm a tick, under every limit for two
+    ticks). A repeat never counts towards a return, and a fresh fix after it that follows
+    from the motion is passed at once."""
+    slow = fixes(6, speed=0.3)
     stale = slow[:2] + [slow[1]] * 2 + slow[4:]
     assert suspects(stale, gps_flag_repeated_fix=False) == [0.0] * 6
     assert suspects(stale) == [0.0, 0.0, 1.0, 1.0, 0.0, 0.0]
@@ -135,16 +136,19 @@ def test_a_stale_fix_of_a_car_speeding_up_from_rest_is_suspect_by_its_velocity()
 
 def test_a_slow_drift_is_suspect_once_it_has_grown_by_the_limit_and_while_it_grows():
     """A 0.2 m/s drift (1 cm per tick) under the 6 cm limit: each step is ordinary, but over
-    the 2 s window the fixes part from dead reckoning after 7 ticks, and the newest fixes'
-    mean from the older ones' by the 4.5 cm shift limit after 5; it stays suspect while it
-    grows (a smooth stream never returns), and once the drift is gone the fixes agree with
-    the car's motion from the last passed fix: passed at the second."""
+    the 2 s window the fixes part from dead reckoning after 7 ticks, the newest fixes' mean
+    from the older ones' by the 4.5 cm shift limit after 5, and the newest fix alone from the
+    others' mean by its 3 cm limit after 4; it stays suspect while it grows (a smooth stream
+    never returns), and once the drift is gone the fixes agree with the car's motion from the
+    last passed fix: passed at the second."""
     clean = fixes(100)
     drifting = [shifted(f, 0.01 * min(max(0, k - 5), 80)) for k, f in enumerate(clean)]
     drifting[86:] = clean[86:]
     flags = suspects(drifting, window_s=2.0)
-    assert flags[:10] == [0.0] * 10 and all(flags[10:87]) and flags[87:] == [0.0] * 13
-    assert suspects(drifting, window_s=2.0, gps_max_shift_m=0.0).index(1.0) == 12
+    assert flags[:9] == [0.0] * 9 and all(flags[9:87]) and flags[87:] == [0.0] * 13
+    assert suspects(drifting, window_s=2.0, gps_max_newest_shift_m=0.0).index(1.0) == 10
+    assert suspects(drifting, window_s=2.0, gps_max_newest_shift_m=0.0,
+                    gps_max_shift_m=0.0).index(1.0) == 12
     # The one-tick check alone (a window of one tick) never sees it.
     assert not any(suspects(drifting[:40], window_s=TICK_S))
 
@@ -155,7 +159,9 @@ def test_an_intermittent_drift_does_not_return_to_a_state_anchored_on_its_own_bi
     passed while the bias was inside the limits, carries some of it. Judged by the carried
     state alone such returns ratchet the anchor along the drift (fixes 10-57 cm off passed in
     one of these streams); judged also against the passed fixes of the window, none beyond
-    the 6 cm limit is passed, and the clean fixes are passed as often."""
+    the 6 cm limit is passed, and the clean fixes are passed as often. (Without the newest
+    fix's own shift limit, which flags most of those fixes before any return: see the next
+    test.)"""
     clean, ticks = fixes(140), 140
     passed_biased = {}
     for seed in range(4):
@@ -166,7 +172,8 @@ def test_an_intermittent_drift_does_not_return_to_a_state_anchored_on_its_own_bi
         bias = np.r_[np.zeros(40), 0.01 * np.arange(100) * (rng.random(100) < 0.7)]
         readings = [shifted(f + n, b) for f, n, b in zip(clean, noise, bias)]
         for rule in (False, True):
-            flags = np.array(suspects(readings, window_s=2.0, gps_return_checks_window=rule))
+            flags = np.array(suspects(readings, window_s=2.0, gps_return_checks_window=rule,
+                                      gps_max_newest_shift_m=0.0))
             found = passed_biased.setdefault(rule, [0, 0])
             found[0] += int(((flags == 0) & (bias > 0.06)).sum())
             found[1] += int(((flags == 0) & (bias == 0))[40:].sum())
@@ -251,7 +258,7 @@ def test_monitor_replay_reports_the_flags_a_setting_changes(tmp_path, capsys):
     import json
 
     from ebnn_drake.monitor_replay import main
-    slow = fixes(6, speed=0.5)
+    slow = fixes(6, speed=0.3)
     np.savez(tmp_path / "log.npz", gps=np.array(slow[:2] + [slow[1]] * 2 + slow[4:]),
              control=np.tile(CONTROL, (6, 1)))
     main([str(tmp_path / "*.npz"), "gps_flag_repeated_fix=false"])
@@ -285,11 +292,38 @@ def test_the_monitor_on_a_datasets_episodes_counts_its_flags(tmp_path):
     assert list(result["flagged_ticks"]) == [1] and result["flagged_ticks"][1][:4] == [10, 11, 12, 13]
 
 
-def test_the_window_shift_is_the_largest_step_between_the_means_of_the_newest_and_older_fixes():
-    assert window_shift_m(np.zeros((1, 2))) == 0.0
-    assert window_shift_m(np.ones((5, 2))) == 0.0
+def test_the_window_shifts_are_the_steps_between_the_means_of_the_newest_and_older_fixes():
+    assert window_shifts_m(np.zeros((1, 2))).tolist() == [0.0]
+    assert np.all(window_shifts_m(np.ones((5, 2))) == 0.0)
     offsets = np.zeros((8, 2))
     offsets[-1] = [0.03, 0.04]  # The newest 5 cm off: the split after it is the largest.
-    assert window_shift_m(offsets) == pytest.approx(0.05 * np.sqrt(7 / 8))
+    shifts = window_shifts_m(offsets)
+    assert len(shifts) == 7 and shifts[0] == shifts.max() == pytest.approx(0.05 * np.sqrt(7 / 8))
     offsets[-4:] = [0.0, 0.02]  # The newest 4 stepped by 2 cm: 2 cm * sqrt(4 * 4 / 8).
-    assert window_shift_m(offsets) == pytest.approx(0.02 * np.sqrt(2))
+    shifts = window_shifts_m(offsets)
+    assert shifts.max() == shifts[3] == pytest.approx(0.02 * np.sqrt(2))
+    assert shifts[0] == pytest.approx(0.02 * 4 / 7 * np.sqrt(7 / 8))  # The newest alone.
+
+
+def test_a_sparse_drift_is_seen_in_the_newest_fix_alone():
+    """A 0.2 m/s drift on 30 % of the ticks, noisy fixes: each biased fix sits among clean
+    ones, so the mean of the newest fixes hardly moves and the largest shift (4.5 cm) misses
+    the biased fix until its bias is about 5 cm; the newest fix alone against the others'
+    mean, at its own 3 cm limit (its clean spread is the smallest), passes at most one of
+    them, none beyond 3 cm. The clean streams are flagged nowhere either way."""
+    clean, ticks = fixes(140), 140
+    passed = {0.0: [], 0.03: []}
+    for seed in range(12):
+        rng = np.random.default_rng(seed)
+        noise = np.c_[0.005 * rng.standard_normal((ticks, 2)), 0.001 * rng.standard_normal(ticks),
+                      np.zeros(ticks), 0.01 * rng.standard_normal((ticks, 2)),
+                      0.005 * rng.standard_normal(ticks)]
+        bias = np.r_[np.zeros(40), 0.01 * np.arange(100) * (rng.random(100) < 0.3)]
+        noisy = [f + n for f, n in zip(clean, noise)]
+        assert not any(suspects(noisy, window_s=2.0))
+        readings = [shifted(f, b) for f, b in zip(noisy, bias)]
+        for limit, found in passed.items():
+            flags = np.array(suspects(readings, window_s=2.0, gps_max_newest_shift_m=limit))
+            found += bias[(flags == 0) & (bias > 0.02)].tolist()  # Material: > 4 noise stds.
+    assert len(passed[0.0]) >= 5 and max(passed[0.0]) > 0.04
+    assert len(passed[0.03]) <= 1 and max(passed[0.03], default=0.0) <= 0.03 + 1e-9

@@ -49,21 +49,23 @@ def innovations_m(fix, history, placing=None, chain=OWN):
     return np.hypot(*(fix[:2] - predicted).T), entry
 
 
-def window_shift_m(offsets):
-    """The largest shift (m) of the mean of the newest of ``offsets`` (m, 2; each a fix's
-    position less its dead-reckoned displacement, oldest first) from that of the older ones,
-    in units of one fix's offset: over every split of the window into the newest n and the
-    older m - n, |mean newest - mean older| * sqrt(n (m - n) / m), the likelihood-ratio test of
-    a step in the mean of Gaussian noise. On a clean stream the offsets are the fixes' noise
-    about one constant; a growing bias (a drift) shifts the newest ones together, which this
-    sees about twice as early as any single fix shows it (docs/design.md §6)."""
+def window_shifts_m(offsets):
+    """The shifts (m) of the mean of the newest of ``offsets`` (m, 2; each a fix's position
+    less its dead-reckoned displacement, oldest first) from that of the older ones, in units
+    of one fix's offset, for the newest n = 1 .. m - 1 (at least one value, 0.0 where m < 2):
+    |mean newest - mean older| * sqrt(n (m - n) / m), the likelihood-ratio test of a step in
+    the mean of Gaussian noise. On a clean stream the offsets are the fixes' noise about one
+    constant; a growing bias (a drift) shifts the newest ones together, which the largest
+    shift sees about twice as early as any single fix shows it, and a bias on some fixes only
+    (an intermittent drift) shifts the newest fix alone, n = 1, whose clean spread is the
+    smallest (docs/design.md §6)."""
     m = len(offsets)
     if m < 2:
-        return 0.0
+        return np.zeros(1)
     newest = np.cumsum(offsets[::-1], axis=0)[:-1]  # Sums of the newest 1 .. m - 1.
     n = np.arange(1, m)[:, None]
     gap = newest / n - (newest[-1] + offsets[0] - newest) / (m - n)
-    return float((np.hypot(*gap.T) * np.sqrt(n[:, 0] * (m - n[:, 0]) / m)).max())
+    return np.hypot(*gap.T) * np.sqrt(n[:, 0] * (m - n[:, 0]) / m)
 
 
 def noise_scales(gps_config):
@@ -96,7 +98,8 @@ class GpsInnovationMonitor(LeafSystem):
     velocities and yaws since), and its velocity with that of the carried state below;
     ``suspect`` (held, like the learners' outputs) is 1.0 when a distance exceeds
     ``gps_max_innovation_m``, the newest fixes shift from the older ones of the window by
-    more than ``gps_max_shift_m`` (window_shift_m), the velocities differ by more than
+    more than ``gps_max_shift_m`` or the newest alone by more than ``gps_max_newest_shift_m``
+    (window_shifts_m), the velocities differ by more than
     ``gps_max_velocity_innovation_mps`` (within ``gps_velocity_max_s`` of the last passed
     fix), the fix repeats the one before in every number (``gps_flag_repeated_fix``, where
     ``gps_config`` gives the GPS noise: a noisy sensor never repeats a fix, so a repeat is a
@@ -142,6 +145,7 @@ class GpsInnovationMonitor(LeafSystem):
         position, yaw, velocity = noise_scales(gps_config)
         self._limit = config.gps_max_innovation_m * position
         self._shift_limit = config.gps_max_shift_m * position
+        self._newest_shift_limit = config.gps_max_newest_shift_m * position
         self._growth = config.gps_reckoning_growth_mps
         self._yaw_limit = config.gps_max_yaw_innovation_rad * yaw
         self._speed_limit = config.gps_max_velocity_innovation_mps * velocity
@@ -195,12 +199,14 @@ class GpsInnovationMonitor(LeafSystem):
 
     def _shifted(self, history, placing, fix, entry, chain=OWN):
         """Whether the window's fixes, ``fix`` the newest (``entry`` its chain entry), shift
-        by more than the limit."""
-        if not self._shift_limit:
+        by more than the limit, or ``fix`` alone by more than its own (window_shifts_m)."""
+        if not (self._shift_limit or self._newest_shift_limit):
             return False
         kept = history[placing]
-        offsets = np.vstack([kept[:, :2] - kept[:, chain:chain + 2], fix[:2] - entry[:2]])
-        return window_shift_m(offsets) > self._shift_limit
+        shifts = window_shifts_m(np.vstack([kept[:, :2] - kept[:, chain:chain + 2],
+                                            fix[:2] - entry[:2]]))
+        return bool((self._shift_limit and shifts.max() > self._shift_limit)
+                    or (self._newest_shift_limit and shifts[0] > self._newest_shift_limit))
 
     def _agrees_with_passed(self, fix, history, placing):
         """Whether a returning ``fix`` agrees with the passed fixes still in the window, by
