@@ -29,6 +29,17 @@ def shifted(fix, dy):
     return fix + np.r_[0.0, dy, np.zeros(5)]
 
 
+def noisy_drift(seed, probability, ticks=140):
+    """(the model car's fixes with the default GPS noise, the bias (m) of a 0.2 m/s drift
+    from tick 40 on, present on each tick with ``probability``)."""
+    rng = np.random.default_rng(seed)
+    noise = np.c_[0.005 * rng.standard_normal((ticks, 2)), 0.001 * rng.standard_normal(ticks),
+                  np.zeros(ticks), 0.01 * rng.standard_normal((ticks, 2)),
+                  0.005 * rng.standard_normal(ticks)]
+    bias = np.r_[np.zeros(40), 0.01 * np.arange(ticks - 40) * (rng.random(ticks - 40) < probability)]
+    return [f + n for f, n in zip(fixes(ticks), noise)], bias
+
+
 def suspects(readings, window_s=0.2, control=CONTROL, **config):
     """The monitor's flags under a constant ``control`` (by default a returning stream is
     passed at its second fix)."""
@@ -160,17 +171,12 @@ def test_an_intermittent_drift_does_not_return_to_a_state_anchored_on_its_own_bi
     state alone such returns ratchet the anchor along the drift (fixes 10-57 cm off passed in
     one of these streams); judged also against the passed fixes of the window, none beyond
     the 6 cm limit is passed, and the clean fixes are passed as often. (Without the newest
-    fix's own shift limit, which flags most of those fixes before any return: see the next
-    test.)"""
-    clean, ticks = fixes(140), 140
+    fix's own shift limit, which flags most of those fixes before any return:
+    test_a_sparse_drift_is_seen_in_the_newest_fix_alone.)"""
     passed_biased = {}
     for seed in range(4):
-        rng = np.random.default_rng(seed)
-        noise = np.c_[0.005 * rng.standard_normal((ticks, 2)), 0.001 * rng.standard_normal(ticks),
-                      np.zeros(ticks), 0.01 * rng.standard_normal((ticks, 2)),
-                      0.005 * rng.standard_normal(ticks)]
-        bias = np.r_[np.zeros(40), 0.01 * np.arange(100) * (rng.random(100) < 0.7)]
-        readings = [shifted(f + n, b) for f, n, b in zip(clean, noise, bias)]
+        noisy, bias = noisy_drift(seed, 0.7)
+        readings = [shifted(f, b) for f, b in zip(noisy, bias)]
         for rule in (False, True):
             flags = np.array(suspects(readings, window_s=2.0, gps_return_checks_window=rule,
                                       gps_max_newest_shift_m=0.0))
@@ -311,15 +317,9 @@ def test_a_sparse_drift_is_seen_in_the_newest_fix_alone():
     the biased fix until its bias is about 5 cm; the newest fix alone against the others'
     mean, at its own 3 cm limit (its clean spread is the smallest), passes at most one of
     them, none beyond 3 cm. The clean streams are flagged nowhere either way."""
-    clean, ticks = fixes(140), 140
     passed = {0.0: [], 0.03: []}
     for seed in range(12):
-        rng = np.random.default_rng(seed)
-        noise = np.c_[0.005 * rng.standard_normal((ticks, 2)), 0.001 * rng.standard_normal(ticks),
-                      np.zeros(ticks), 0.01 * rng.standard_normal((ticks, 2)),
-                      0.005 * rng.standard_normal(ticks)]
-        bias = np.r_[np.zeros(40), 0.01 * np.arange(100) * (rng.random(100) < 0.3)]
-        noisy = [f + n for f, n in zip(clean, noise)]
+        noisy, bias = noisy_drift(seed, 0.3)
         assert not any(suspects(noisy, window_s=2.0))
         readings = [shifted(f, b) for f, b in zip(noisy, bias)]
         for limit, found in passed.items():
