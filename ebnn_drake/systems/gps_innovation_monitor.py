@@ -106,7 +106,8 @@ class GpsInnovationMonitor(LeafSystem):
     stale one however slowly the car moves), or the fix is not finite, else 0.0. A stale fix
     of a moving car (it does not move) or of one speeding up or slowing down (its velocity
     does not change), a jump and large noise are suspect from their first material tick, a
-    drift once its bias has grown by the shift limit within the window.
+    drift once its bias has grown by a shift limit within the window (on some ticks only: once
+    one biased fix parts from the others by the newest fix's limit).
 
     By the window alone a fix after any of these stays suspect until the corrupted ones have
     left the window. So the monitor also carries the last fix it passed through the
