@@ -119,11 +119,13 @@ class GpsInnovationMonitor(LeafSystem):
     them broke off from the fix before (further than the limit from its prediction), and the
     newest agrees by the window's limits with the passed fixes still in the window
     (``gps_return_checks_window``; reckoned through the suspect fixes with the carried
-    state's velocity), the window starts over from them. The carried state only judges a
-    return, it is never replaced by a fix it judged: so a suspect stream that moves on
-    smoothly (a drift) never returns, and a faulty fix that happens to lie near the car
-    (noise) anchors nothing; nor does a drift present on some ticks only, whose last passed
-    fix carried some of its bias (the passed fixes before it disagree).
+    state's velocity), the window starts over from them, and the newest becomes the carried
+    state. So a suspect stream that moves on smoothly (a drift) never returns (it never breaks
+    off), one faulty fix that happens to lie near the car (noise) does not return alone, nor
+    does a drift present on some ticks only, whose last passed fix carried some of its bias
+    (the passed fixes before it disagree). Two noisy fixes in a row near the car can: the
+    carried state is then a noisy fix, and the clean fixes after the noise may stay suspect
+    until the window has flushed (docs/results/fault_matrix_2026-12-22).
     ``speed`` (m/s; NaN before the first passed fix) is the carried state's, the car's speed
     as far as the monitor can tell, which the FrameChangeMonitors use; ``estimate`` is the
     carried state itself (the last passed fix, or its dead reckoning to this tick), which the
