@@ -86,7 +86,7 @@ class MonitorConfig:
     # lag's distance 19 mm, largest 39 mm.
     gps_max_innovation_m: float = 0.06
     gps_window_s: float = 2.0
-    # The same window's fixes against each other (GpsInnovationMonitor.window_shift_m): the
+    # The same window's fixes against each other (gps_innovation_monitor.window_shifts_m): the
     # mean of the newest fixes' offsets shifted from that of the older ones by more than
     # this (m, in units of one fix's offset). Clean fixes (30 613 ticks of the ovals100
     # dataset, 395 201 of logged drives without a GPS fault): at most 35.0 mm. 0: not checked
@@ -103,8 +103,11 @@ class MonitorConfig:
     # within the limit plus gps_reckoning_growth_mps per second since that fix. Clean fixes
     # (384 starts on 30 episodes, the model from one noisy fix): largest distance 31 mm after
     # a tick, 60 mm after 2 s, 101 mm after 5 s, 185 mm after 10 s. 0: the window alone (the
-    # rule before docs/results/fault_matrix_gps_return measured this).
-    gps_reacquire_ticks: int = 2
+    # rule before docs/results/fault_matrix_gps_return measured this). Each fix of the run
+    # multiplies the chance that faulty fixes form one by the chance that a faulty fix agrees
+    # with the one before (a few per cent for noise near the limits); each costs a suspect
+    # tick at the end of every fault. 3 since docs/results/gps_reacquire (2 before).
+    gps_reacquire_ticks: int = 3
     gps_reckoning_growth_mps: float = 0.02
     # A return is also judged against the passed fixes still in the window, by the limits
     # above: an intermittent drift whose last passed fix was still inside them carried its

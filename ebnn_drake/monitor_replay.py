@@ -15,6 +15,14 @@ each episode from its start) and counts the flags: the data is clean, so each is
 alarm. Its episodes are seeded apart, so their sensor noise is independent draws, where the
 drives of a campaign with one drive seed share theirs tick for tick.
 
+    python -m ebnn_drake.monitor_replay --noise-sweep [key=value]
+
+replays it on synthetic streams instead: the model car at 5 m/s in a gentle turn, the default
+GPS noise, and the NOISE fault at a range of position stds (the yaw's in the default
+GpsConfig's proportion) from 15 s to 25 s of 30 s, 20 seeds each; per std, with the
+defaults and with the settings given, the share of the fault's material ticks (as the
+campaigns count them) not flagged and the share of the 5 s after the fault flagged.
+
     python -m ebnn_drake.monitor_replay --departure 'runs/campaigns/X/drives/**/log.npz' \
         departure_grip_fraction=0
 
@@ -43,13 +51,15 @@ from pathlib import Path
 
 import numpy as np
 
-from ebnn_drake.campaign_metrics import fault_codes
-from ebnn_drake.config import TICK_S, MonitorConfig, TrackConfig
+from ebnn_drake.campaign_metrics import MATERIAL_DEVIATION, fault_codes
+from ebnn_drake.config import TICK_S, GpsConfig, MonitorConfig, TrackConfig
+from ebnn_drake.dynamics import vehicle_params, vehicle_step
+from ebnn_drake.fault_effects import gps_noise
 from ebnn_drake.faults import SENSORS, fault_name
 from ebnn_drake.files import read_json
 from ebnn_drake.learning.dataset import open_dataset
 from ebnn_drake.results import logged_learners
-from ebnn_drake.systems.gps_innovation_monitor import GpsInnovationMonitor
+from ebnn_drake.systems.gps_innovation_monitor import SUBSTEPS, GpsInnovationMonitor
 from ebnn_drake.systems.learner_cross_check import disagreement
 from ebnn_drake.systems.min_variance_selector import SelectorConfig
 from ebnn_drake.systems.track_departure_monitor import TrackDepartureMonitor
@@ -72,6 +82,43 @@ def replay(gps, control, gps_config=None, estimates=False, **settings):
         flags[k] = monitor.GetOutputPort("suspect").Eval(context)[0]
         estimate[k] = monitor.GetOutputPort("estimate").Eval(context)
     return (flags, estimate) if estimates else flags
+
+
+NOISE_SWEEP_STDS_M = (0.05, 0.1, 0.2, 0.3, 0.5, 1.0)
+
+
+def noise_sweep(seeds=20, stds_m=NOISE_SWEEP_STDS_M, **settings):
+    """{std: {"default": ..., "settings": ...}}, each {"missed_pct", "after_pct"}: the
+    monitor on synthetic noise faults (see the module's doc)."""
+    ticks, on, off = 600, 300, 500
+    control = np.array([0.1, 0.05])  # A gentle left turn.
+    truth = [np.array([0.0, 0.0, 0.0, 0.0, 5.0, 0.0, 0.0])]
+    for _ in range(ticks - 1):
+        truth.append(vehicle_step(truth[-1][None], control[None], vehicle_params(), TICK_S,
+                                  SUBSTEPS)[0])
+    truth, gps = np.array(truth), GpsConfig()
+    clean_std = np.array([gps.position_noise_m] * 2 + [gps.yaw_noise_rad, 0.0]
+                         + [gps.velocity_noise_mps] * 2 + [gps.yaw_rate_noise_radps])
+    out = {}
+    for std in stds_m:
+        fault = GpsConfig(noise_position_std_m=std,
+                          noise_yaw_std_rad=std * gps.noise_yaw_std_rad / gps.noise_position_std_m)
+        counts = {"default": np.zeros(3), "settings": np.zeros(3)}
+        for seed in range(seeds):
+            rng = np.random.default_rng(seed)
+            fixes = truth + clean_std * rng.standard_normal(truth.shape)
+            fixes[on:off] = [gps_noise(f, fault, rng.standard_normal(3)) for f in fixes[on:off]]
+            error = fixes[:, :3] - truth[:, :3]
+            material = np.maximum(np.hypot(*error[:, :2].T) / gps.position_noise_m,
+                                  np.abs(error[:, 2]) / gps.yaw_noise_rad) > MATERIAL_DEVIATION["gps"]
+            material[:on] = material[off:] = False
+            for name, kwargs in (("default", {}), ("settings", settings)):
+                flags = replay(fixes, np.tile(control, (ticks, 1)), **kwargs) > 0.5
+                counts[name] += [(material & ~flags).sum(), material.sum(), flags[off:].sum()]
+        out[std] = {name: {"missed_pct": round(100 * c[0] / c[1], 2),
+                           "after_pct": round(100 * c[2] / (seeds * (ticks - off)), 2)}
+                    for name, c in counts.items()}
+    return out
 
 
 def departure_flags(estimate, track_config, **settings):
@@ -161,6 +208,10 @@ def main(argv):
     if argv[:1] == ["--cross-check"]:
         paths = sorted(glob.glob(argv[1], recursive=True))
         print(json.dumps(cross_check_replay(paths, float(argv[2])), indent=1))
+        return
+    if argv[:1] == ["--noise-sweep"]:
+        settings = _settings(argv[1:])
+        print(json.dumps({"settings": settings, "stds_m": noise_sweep(**settings)}, indent=1))
         return
     if argv[:1] == ["--clean"]:
         settings = _settings(argv[2:])

@@ -42,7 +42,7 @@ def noisy_drift(seed, probability, ticks=140):
 
 def suspects(readings, window_s=0.2, control=CONTROL, **config):
     """The monitor's flags under a constant ``control`` (by default a returning stream is
-    passed at its second fix)."""
+    passed at its third fix)."""
     readings = np.array(readings)
     return list(replay(readings, np.tile(control, (len(readings), 1)), gps_window_s=window_s,
                        **config))
@@ -73,7 +73,7 @@ def test_a_stale_a_lost_or_a_jumped_fix_is_suspect_and_the_stream_is_trusted_onc
     lost = clean[:2] + [np.full(7, np.nan)] + clean[3:6]
     assert suspects(lost) == [0.0, 0.0, 1.0, 0.0, 0.0, 0.0]
     jumped = clean[:2] + [shifted(f, 3.0) for f in clean[2:5]] + clean[5:]
-    assert suspects(jumped) == [0.0, 0.0, 1.0, 1.0, 1.0, 1.0] + [0.0] * 4
+    assert suspects(jumped) == [0.0, 0.0, 1.0, 1.0, 1.0, 1.0, 1.0] + [0.0] * 3  # The third.
     # Returning with a heading 0.1 rad off the car's motion is no return (and such fixes do
     # not move as their heading says: 2.5 cm a tick, so the window holds them too).
     turned = jumped[:5] + [f + np.r_[0.0, 0.0, 0.1, np.zeros(4)] for f in clean[5:]]
@@ -117,7 +117,7 @@ def test_the_limits_grow_with_a_noisier_gps_and_still_see_a_jump():
     stream[150] = shifted(stream[150], 0.5)
     controls = np.tile(CONTROL, (200, 1))
     flags = replay(stream, controls, gps_config=noisy)
-    assert np.flatnonzero(flags).tolist() == [150, 151]  # Passed at the second fresh fix.
+    assert np.flatnonzero(flags).tolist() == [150, 151, 152]  # Passed at the third fresh fix.
     # Judged by the default GPS's limits, the same clean fixes are suspect again and again.
     assert replay(stream, controls)[:150].sum() > 10
 
@@ -128,7 +128,7 @@ def test_a_stream_that_returns_for_single_fixes_stays_suspect():
     clean = fixes(12)
     flickering = clean[:2] + [shifted(f, 3.0) if k % 2 else f
                               for k, f in enumerate(clean[2:8])] + clean[8:]
-    assert suspects(flickering) == [0.0, 0.0, 0.0] + [1.0] * 6 + [0.0] * 3
+    assert suspects(flickering) == [0.0, 0.0, 0.0] + [1.0] * 7 + [0.0] * 2
 
 
 def test_a_stale_fix_of_a_car_speeding_up_from_rest_is_suspect_by_its_velocity():
@@ -136,12 +136,12 @@ def test_a_stale_fix_of_a_car_speeding_up_from_rest_is_suspect_by_its_velocity()
     the 6 cm limit, so a stale fix passes the window; its velocity stays 0 where the car
     under the applied throttle reaches 0.19 m/s in a tick."""
     launch = np.array([0.0, 1.0])
-    clean = fixes(8, speed=0.0, control=launch)
+    clean = fixes(9, speed=0.0, control=launch)
     stale = clean[:2] + [clean[1]] * 4 + clean[6:]
     assert suspects(stale, control=launch, gps_max_velocity_innovation_mps=0.0,
                     gps_flag_repeated_fix=False)[:5] == [0.0] * 5
     flags = suspects(stale, control=launch, gps_flag_repeated_fix=False)
-    assert flags[:2] == [0.0, 0.0] and all(flags[2:6]) and flags[7:] == [0.0]
+    assert flags[:2] == [0.0, 0.0] and all(flags[2:6]) and flags[8:] == [0.0]
     assert not any(suspects(clean, control=launch))
 
 
@@ -151,12 +151,12 @@ def test_a_slow_drift_is_suspect_once_it_has_grown_by_the_limit_and_while_it_gro
     from the older ones' by the 4.5 cm shift limit after 5, and the newest fix alone from the
     others' mean by its 3 cm limit after 4; it stays suspect while it grows (a smooth stream
     never returns), and once the drift is gone the fixes agree with the car's motion from the
-    last passed fix: passed at the second."""
+    last passed fix: passed at the third."""
     clean = fixes(100)
     drifting = [shifted(f, 0.01 * min(max(0, k - 5), 80)) for k, f in enumerate(clean)]
     drifting[86:] = clean[86:]
     flags = suspects(drifting, window_s=2.0)
-    assert flags[:9] == [0.0] * 9 and all(flags[9:87]) and flags[87:] == [0.0] * 13
+    assert flags[:9] == [0.0] * 9 and all(flags[9:88]) and flags[88:] == [0.0] * 12
     assert suspects(drifting, window_s=2.0, gps_max_newest_shift_m=0.0).index(1.0) == 10
     assert suspects(drifting, window_s=2.0, gps_max_newest_shift_m=0.0,
                     gps_max_shift_m=0.0).index(1.0) == 12
@@ -172,14 +172,15 @@ def test_an_intermittent_drift_does_not_return_to_a_state_anchored_on_its_own_bi
     one of these streams); judged also against the passed fixes of the window, none beyond
     the 6 cm limit is passed, and the clean fixes are passed as often. (Without the newest
     fix's own shift limit, which flags most of those fixes before any return:
-    test_a_sparse_drift_is_seen_in_the_newest_fix_alone.)"""
+    test_a_sparse_drift_is_seen_in_the_newest_fix_alone; and with returns of two fixes, the
+    default before docs/results/gps_reacquire: of three, no biased run here is long enough.)"""
     passed_biased = {}
     for seed in range(4):
         noisy, bias = noisy_drift(seed, 0.7)
         readings = [shifted(f, b) for f, b in zip(noisy, bias)]
         for rule in (False, True):
             flags = np.array(suspects(readings, window_s=2.0, gps_return_checks_window=rule,
-                                      gps_max_newest_shift_m=0.0))
+                                      gps_max_newest_shift_m=0.0, gps_reacquire_ticks=2))
             found = passed_biased.setdefault(rule, [0, 0])
             found[0] += int(((flags == 0) & (bias > 0.06)).sum())
             found[1] += int(((flags == 0) & (bias == 0))[40:].sum())
@@ -211,7 +212,7 @@ def test_the_window_alone_holds_a_returned_stream_and_passes_a_stream_shifted_fo
     have left the window (a stale fix never stays in it: the window starts over from one).
     Either way a stream shifted for good moves as a car does, so it is passed once the window
     holds none of the fixes before (the monitor judges how a stream moves, not where it is)."""
-    assert MonitorConfig().gps_reacquire_ticks == 2
+    assert MonitorConfig().gps_reacquire_ticks == 3
     assert MonitorConfig().gps_max_velocity_innovation_mps == 0.1
     clean = fixes(10)
     back = clean[:2] + [shifted(f, 3.0) for f in clean[2:5]] + clean[5:]
@@ -327,3 +328,13 @@ def test_a_sparse_drift_is_seen_in_the_newest_fix_alone():
             found += bias[(flags == 0) & (bias > 0.02)].tolist()  # Material: > 4 noise stds.
     assert len(passed[0.0]) >= 5 and max(passed[0.0]) > 0.04
     assert len(passed[0.03]) <= 1 and max(passed[0.03], default=0.0) <= 0.03 + 1e-9
+
+
+def test_the_noise_sweep_counts_the_missed_fixes_and_the_flags_after_the_fault():
+    """Strong noise: every material fix flagged either way; after it the window alone holds
+    the clean fixes for its 2 s (40 of the 100 ticks after), the return rule for a tick."""
+    from ebnn_drake.monitor_replay import noise_sweep
+    result = noise_sweep(seeds=1, stds_m=(1.0,), gps_reacquire_ticks=0)[1.0]
+    assert result["default"]["missed_pct"] == result["settings"]["missed_pct"] == 0.0
+    assert result["default"]["after_pct"] <= 2.0
+    assert result["settings"]["after_pct"] == 40.0

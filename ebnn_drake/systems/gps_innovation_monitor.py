@@ -123,9 +123,14 @@ class GpsInnovationMonitor(LeafSystem):
     state. So a suspect stream that moves on smoothly (a drift) never returns (it never breaks
     off), one faulty fix that happens to lie near the car (noise) does not return alone, nor
     does a drift present on some ticks only, whose last passed fix carried some of its bias
-    (the passed fixes before it disagree). Two noisy fixes in a row near the car can: the
-    carried state is then a noisy fix, and the clean fixes after the noise may stay suspect
-    until the window has flushed (docs/results/fault_matrix_2026-12-22).
+    (the passed fixes before it disagree). A run of noisy fixes near the car and each other
+    can: the carried state is then a noisy fix, and the clean fixes after the noise may stay
+    suspect until the window has flushed. Each fix the run needs makes that rarer by the
+    chance that a noisy fix agrees with the one before (two fixes did it in
+    docs/results/fault_matrix_2026-12-22, three are the default since
+    docs/results/gps_reacquire). A noisy fix that passes the window's limits by chance
+    anchors the carried state the same way (python -m ebnn_drake.monitor_replay
+    --noise-sweep measures both across noise levels).
     ``speed`` (m/s; NaN before the first passed fix) is the carried state's, the car's speed
     as far as the monitor can tell, which the FrameChangeMonitors use; ``estimate`` is the
     carried state itself (the last passed fix, or its dead reckoning to this tick), which the
