@@ -11,7 +11,9 @@
 #   ebnn-drake campaign --spec fault_matrix --out runs/campaigns/fault_matrix
 # Development faults (methods are chosen and tuned on these only): GPS jump, freeze, drift;
 # camera bars, blackout, blur. Held out (reported, never tuned on): GPS dropout, noise;
-# camera frozen, overexposure, noise; and every mild severity.
+# camera frozen, overexposure, noise; and every mild severity. (GPS noise at its mild
+# severity is not held out for MonitorConfig.gps_reacquire_ticks, chosen after a drive of it:
+# docs/results/gps_reacquire.)
 # Materiality (campaign_metrics.MATERIAL_DEVIATION, docs/design.md §7): a tick counts as
 # faulted only where the fault changes the reading by > 4 noise stds (GPS) or a mean of > 2
 # gray levels (cameras).
