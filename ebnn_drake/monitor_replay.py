@@ -60,6 +60,7 @@ from ebnn_drake.files import read_json
 from ebnn_drake.learning.dataset import open_dataset
 from ebnn_drake.results import logged_learners
 from ebnn_drake.systems.gps_innovation_monitor import SUBSTEPS, GpsInnovationMonitor
+from ebnn_drake.systems.gps_sensor import fault_deviation
 from ebnn_drake.systems.learner_cross_check import disagreement
 from ebnn_drake.systems.min_variance_selector import SelectorConfig
 from ebnn_drake.systems.track_departure_monitor import TrackDepartureMonitor
@@ -87,16 +88,24 @@ def replay(gps, control, gps_config=None, estimates=False, **settings):
 NOISE_SWEEP_STDS_M = (0.05, 0.1, 0.2, 0.3, 0.5, 1.0)
 
 
+GENTLE_TURN = np.array([0.1, 0.05])  # Steering, throttle: a gentle left turn at about 5 m/s.
+
+
+def model_car(ticks, speed=5.0, control=GENTLE_TURN):
+    """(ticks, 7): the model car's states, tick by tick, from the origin heading along x at
+    ``speed`` under a constant ``control``."""
+    states = [np.array([0.0, 0.0, 0.0, 0.0, speed, 0.0, 0.0])]
+    for _ in range(ticks - 1):
+        states.append(vehicle_step(states[-1][None], control[None], vehicle_params(), TICK_S,
+                                   SUBSTEPS)[0])
+    return np.array(states)
+
+
 def noise_sweep(seeds=20, stds_m=NOISE_SWEEP_STDS_M, **settings):
     """{std: {"default": ..., "settings": ...}}, each {"missed_pct", "after_pct"}: the
     monitor on synthetic noise faults (see the module's doc)."""
     ticks, on, off = 600, 300, 500
-    control = np.array([0.1, 0.05])  # A gentle left turn.
-    truth = [np.array([0.0, 0.0, 0.0, 0.0, 5.0, 0.0, 0.0])]
-    for _ in range(ticks - 1):
-        truth.append(vehicle_step(truth[-1][None], control[None], vehicle_params(), TICK_S,
-                                  SUBSTEPS)[0])
-    truth, gps = np.array(truth), GpsConfig()
+    control, truth, gps = GENTLE_TURN, model_car(ticks), GpsConfig()
     clean_std = np.array([gps.position_noise_m] * 2 + [gps.yaw_noise_rad, 0.0]
                          + [gps.velocity_noise_mps] * 2 + [gps.yaw_rate_noise_radps])
     out = {}
@@ -108,10 +117,9 @@ def noise_sweep(seeds=20, stds_m=NOISE_SWEEP_STDS_M, **settings):
             rng = np.random.default_rng(seed)
             fixes = truth + clean_std * rng.standard_normal(truth.shape)
             fixes[on:off] = [gps_noise(f, fault, rng.standard_normal(3)) for f in fixes[on:off]]
-            error = fixes[:, :3] - truth[:, :3]
-            material = np.maximum(np.hypot(*error[:, :2].T) / gps.position_noise_m,
-                                  np.abs(error[:, 2]) / gps.yaw_noise_rad) > MATERIAL_DEVIATION["gps"]
-            material[:on] = material[off:] = False
+            material = np.zeros(ticks, dtype=bool)
+            material[on:off] = [fault_deviation(f, t, gps) > MATERIAL_DEVIATION["gps"]
+                                for f, t in zip(fixes[on:off], truth[on:off])]
             for name, kwargs in (("default", {}), ("settings", settings)):
                 flags = replay(fixes, np.tile(control, (ticks, 1)), **kwargs) > 0.5
                 counts[name] += [(material & ~flags).sum(), material.sum(), flags[off:].sum()]

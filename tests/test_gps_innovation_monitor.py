@@ -2,27 +2,20 @@ import numpy as np
 import pytest
 
 from ebnn_drake.config import TICK_S, GpsConfig, MonitorConfig
-from ebnn_drake.dynamics import vehicle_params, vehicle_step
-from ebnn_drake.monitor_replay import replay
+from ebnn_drake.monitor_replay import GENTLE_TURN, model_car, replay
 from ebnn_drake.systems.gps_innovation_monitor import (
     ROW,
-    SUBSTEPS,
     GpsInnovationMonitor,
     innovations_m,
     window_shifts_m,
 )
 
-CONTROL = np.array([0.1, 0.05])  # A gentle left turn at about 5 m/s.
+CONTROL = GENTLE_TURN
 
 
 def fixes(n, speed=5.0, control=CONTROL):
     """The noise-free fixes of the model car driving under ``control`` for n ticks."""
-    x = np.array([[0.0, 0.0, 0.0, 0.0, speed, 0.0, 0.0]])
-    out = []
-    for _ in range(n):
-        out.append(x[0].copy())
-        x = vehicle_step(x, control[None], vehicle_params(), TICK_S, SUBSTEPS)
-    return out
+    return list(model_car(n, speed, control))
 
 
 def shifted(fix, dy):

@@ -9,6 +9,17 @@ from ebnn_drake.fault_effects import gps_noise, off_track_position
 from ebnn_drake.faults import FAULT_PORT_SIZE, STREAMS, GpsFault, fault_present, tick_rng
 
 
+def fault_deviation(reading, truth, gps_config):
+    """How far a GPS ``reading`` is from the ``truth`` (7-vectors) in units of the healthy
+    sensor's noise (``gps_config``'s): max(|position error| / position_noise_m, |yaw error| /
+    yaw_noise_rad), inf for a non-finite reading."""
+    error = np.asarray(reading[:3], dtype=float) - truth[:3]
+    error[2] = np.angle(np.exp(1j * error[2])) if np.isfinite(error[2]) else np.nan
+    c = gps_config
+    scaled = [np.hypot(*error[:2]) / c.position_noise_m, abs(error[2]) / c.yaw_noise_rad]
+    return max(scaled) if np.all(np.isfinite(scaled)) else np.inf
+
+
 class GpsSensor(LeafSystem):
     """Measures the state [p_x, p_y, yaw, roll, V_x, V_y, yaw_rate] with seeded Gaussian noise.
 
@@ -110,14 +121,8 @@ class GpsSensor(LeafSystem):
 
     def _calc_fault_deviation(self, context, output):
         _, present, reading = self._reading(context)
-        deviation = 0.0
-        if present:
-            error = reading[:3] - self._state_port.Eval(context)[:3]
-            error[2] = np.angle(np.exp(1j * error[2])) if np.isfinite(error[2]) else np.nan
-            c = self._config
-            scaled = [np.hypot(*error[:2]) / c.position_noise_m, abs(error[2]) / c.yaw_noise_rad]
-            deviation = max(scaled) if np.all(np.isfinite(scaled)) else np.inf
-        output.SetAtIndex(0, deviation)
+        output.SetAtIndex(0, fault_deviation(reading, self._state_port.Eval(context),
+                                             self._config) if present else 0.0)
 
     def _hold_fix(self, context, discrete_state):
         code, present, measurement = self._measure(context)
