@@ -151,6 +151,10 @@ def _demo(args):
 
 def _study(out, results):
     print(json.dumps({name: e["pass"] for name, e in results["experiments"].items()}))
+    if "4" in results["experiments"]:
+        drops = results["experiments"]["4"]["usage_drops"]
+        print("experiment 4, Table I's drops: " + "; ".join(
+            f"{k} {d['verdict']}" for k, d in drops.items()))
     print(f"wrote {out}/report.md, results.json and the runs under {out}/runs "
           f"(replay: {out}/runs/ensemble_paper_0/replay.html)")
 

@@ -11,8 +11,9 @@ The experiments (docs/design.md §7), each one drive into ``out_dir/runs/<name>`
    LAP_TIME_TOLERANCE of the expert's and its RMS lateral error at most RMS_LATERAL_RATIO_MAX
    times the expert's, without a crash.
 4. ``ensemble_paper_<trial>``: the 17-lap paper schedule (or ``ensemble_scenario``),
-   ``ensemble_trials`` seeds, Table I; a pass is every lap without a crash and each corrupted
-   learner used less than when clean.
+   ``ensemble_trials`` seeds, Table I; a pass is every lap without a crash and no corrupted
+   learner used more than when clean, each of the four drops judged against the spread of
+   the clean lap blocks (:func:`usage_drops`: shown, within the clean spread, or reversed).
 
 :func:`evaluate` applies these rules to the runs' summaries; ``study_report`` writes them up
 and ``reproduce`` runs the whole study.
@@ -24,6 +25,7 @@ from pathlib import Path
 
 import numpy as np
 from pydrake.common.yaml import yaml_load_typed
+from scipy import stats
 
 from ebnn_drake.config import LEARNERS, YAML_ERRORS, ConfigError
 from ebnn_drake.faults import load_scenario
@@ -43,6 +45,7 @@ CRASH_WITHIN_LAPS = 2          # Experiment 2: a prompt crash is within this man
 PROMPT_CRASH_FRACTION = 0.9    # in at least this fraction of the trials.
 LAP_TIME_TOLERANCE = 0.10      # Experiment 3: |ensemble / expert mean lap time - 1| at most.
 RMS_LATERAL_RATIO_MAX = 2.0    # Experiment 3: ensemble / expert RMS lateral error at most.
+DROP_CONFIDENCE = 0.95         # Experiment 4: the clean blocks' prediction interval.
 
 
 @dataclass
@@ -156,12 +159,13 @@ def evaluate(out, runs, models_dir, study):
         table = usage_table(trials)
         laps = sum(s["laps_completed"] for s in trials)
         target = sum(s["laps_target"] for s in trials)
-        checks = usage_drops(table)
+        drops = usage_drops(trials)
         ex["4"] = {"trials": [_drive_row(s) | {"switches": s["switches"]} for s in trials],
                    "laps_completed": laps, "laps_target": target, "table_i": table,
-                   "usage_drops": checks,
+                   "usage_drops": drops,
+                   "drops_shown": sum(d["verdict"] == "shown" for d in drops.values()),
                    "pass": laps == target and not any(s["crashed"] for s in trials)
-                   and all(checks.values())}
+                   and all(d["verdict"] != "reversed" for d in drops.values())}
     return results
 
 
@@ -180,13 +184,40 @@ def usage_table(summaries):
         for i, n in enumerate((*LEARNERS, "fail_safe"))} for k, c in ticks.items()}
 
 
-def usage_drops(table):
-    """The four bold comparisons of Table I: a corrupted learner is used less than when clean."""
-    clean = table.get("clean", {})
-    pairs = [("GPS noise", "gps"), ("left-camera noise", "left"), ("both cameras", "left"),
-             ("both cameras", "right")]
-    return {f"{learner} in {block}": table[block][learner] < clean[learner]
-            for block, learner in pairs if block in table and clean}
+DROPS = [("GPS noise", "gps"), ("left-camera noise", "left"), ("both cameras", "left"),
+         ("both cameras", "right")]  # The four bold comparisons of Table I.
+
+
+def usage_drops(summaries, confidence=DROP_CONFIDENCE):
+    """{"<learner> in <block>": {"faulted", "clean", "interval", "verdict"}} for the four bold
+    comparisons of Table I over the lap blocks of ``summaries``' drives: a corrupted learner's
+    mean share (%) in the blocks faulting its sensor (``faulted``) against the clean blocks'
+    shares (``clean``) and their ``confidence`` prediction interval for that mean (Student's t
+    over the clean blocks, taken as exchangeable). ``verdict``: "shown" below the interval,
+    "reversed" above it, "within the clean spread" inside (or with fewer than two clean
+    blocks): a learner that drives a few per cent of the clean ticks cannot show its drop in
+    one drive's four clean blocks, and a point comparison would read noise as a verdict."""
+    shares = {}
+    for s in summaries:
+        for block in s["usage"]["blocks"]:
+            name = BLOCK_NAMES.get(tuple(sorted(block["faulted"])))
+            shares.setdefault(name, []).append(block["usage"])
+    clean, out = shares.get("clean", []), {}
+    for name, learner in DROPS:
+        if name not in shares:
+            continue
+        faulted = [u[learner] or 0.0 for u in shares[name]]
+        base = np.array([u[learner] or 0.0 for u in clean])
+        mean, interval, verdict = float(np.mean(faulted)), None, "within the clean spread"
+        if len(base) >= 2:
+            half = (stats.t.ppf(0.5 + confidence / 2, len(base) - 1) * base.std(ddof=1)
+                    * np.sqrt(1 / len(faulted) + 1 / len(base)))
+            interval = [round(float(base.mean() - half), 2), round(float(base.mean() + half), 2)]
+            verdict = ("shown" if mean < interval[0] else "reversed" if mean > interval[1]
+                       else verdict)
+        out[f"{learner} in {name}"] = {"faulted": round(mean, 2), "clean": base.round(2).tolist(),
+                                      "interval": interval, "verdict": verdict}
+    return out
 
 
 def lap_time_close(ratio):

@@ -10,6 +10,7 @@ from ebnn_drake.study import (
     BLOCK_NAMES,
     CORRUPTION_LAPS,
     CRASH_WITHIN_LAPS,
+    DROP_CONFIDENCE,
     LAP_TIME_TOLERANCE,
     PAPER_TABLE_I,
     PROMPT_CRASH_FRACTION,
@@ -90,8 +91,19 @@ def write_report(out, results):
                 paper = PAPER_TABLE_I[key]
                 cells = [f"{ours[n]:.1f} / {p}" for n, p in zip(LEARNERS, paper)]
                 add(f"| {name} | " + " | ".join(cells) + f" | {ours['fail_safe']:.1f} |")
-        add("\nCorrupted learner used less than in the clean blocks: " + ", ".join(
-            f"{k} {_yes(v)}" for k, v in e4["usage_drops"].items()) + ".\n")
+        add(f"\nA corrupted learner's share (%) in its faulted blocks against the clean blocks' "
+            f"shares and their {DROP_CONFIDENCE:.0%} prediction interval; the drops shown by "
+            f"these drives: {e4['drops_shown']} of {len(e4['usage_drops'])} (a pass needs none "
+            "reversed; a learner that drives a few per cent of the clean ticks cannot show its "
+            "drop in one drive: `ebnn-drake campaign --spec paper` judges them over 3 training "
+            "× 5 drive seeds with intervals).\n")
+        add("| drop | faulted | clean blocks | interval | verdict |")
+        add("|---|---|---|---|---|")
+        for k, d in e4["usage_drops"].items():
+            interval = "–" if d["interval"] is None else "[{}, {}]".format(*d["interval"])
+            add(f"| {k} | {d['faulted']:.1f} | {', '.join(f'{c:.1f}' for c in d['clean'])} | "
+                f"{interval} | {d['verdict']} |")
+        add("")
         _drive_table(add, {f"trial {i}": t for i, t in enumerate(e4["trials"])})
         plot_usage(out / "usage.png", e4["table_i"], PAPER_TABLE_I, BLOCK_NAMES, LEARNERS)
         add("![usage](usage.png)\n")

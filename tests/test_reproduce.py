@@ -124,7 +124,8 @@ def block(faulted, ticks, gps, left, right):
 
 PAPER_BLOCKS = {"overall": {}, "blocks": [
     block([], 100, 80.0, 10.0, 10.0), block(["gps"], 50, 10.0, 50.0, 40.0),
-    block(["left"], 50, 90.0, 2.0, 8.0), block(["left", "right"], 50, 96.0, 2.0, 2.0)]}
+    block([], 100, 82.0, 9.0, 9.0), block(["left"], 50, 90.0, 2.0, 8.0),
+    block([], 100, 80.0, 10.0, 10.0), block(["left", "right"], 50, 96.0, 2.0, 2.0)]}
 
 
 def passing_runs(study):
@@ -161,9 +162,11 @@ CHANGES = {  # A change to the passing runs -> the experiment that fails.
         ensemble_clean=drive_summary(3, rms=0.042))),
     "a crash on the paper schedule": ("4", lambda r: r.update(
         ensemble_paper_1=drive_summary(16, crashed=True, usage=PAPER_BLOCKS))),
-    "the GPS used as much under its fault": ("4", lambda r: r.update(
-        ensemble_paper_0=drive_summary(17, usage={"overall": {}, "blocks": [
-            block(["gps"], 500, 95.0, 5.0, 0.0)]}))),
+    "the GPS used more under its fault": ("4", lambda r: [r.update({name: drive_summary(
+        17, usage={"overall": {}, "blocks": [b if b["faulted"] != ["gps"] else
+                                             block(["gps"], 50, 90.0, 5.0, 5.0)
+                                             for b in PAPER_BLOCKS["blocks"]]})})
+        for name in ("ensemble_paper_0", "ensemble_paper_1")]),
 }
 
 
@@ -187,18 +190,32 @@ def test_pass_rules(tmp_path, change):
         k: k != failing for k in ("1", "2", "3", "4")}
 
 
-def test_usage_table_weights_blocks_by_ticks_and_checks_the_drops():
+def test_usage_table_weights_blocks_by_ticks():
     trial = {"usage": {"blocks": [block([], 100, 80.0, 10.0, 10.0),
                                   block(["gps"], 50, 10.0, 50.0, 40.0),
-                                  block([], 300, 60.0, 20.0, 20.0),
-                                  block(["left", "right"], 50, 90.0, 6.0, 4.0)]}}
+                                  block([], 300, 60.0, 20.0, 20.0)]}}
     table = usage_table([trial])
     assert table["clean"]["gps"] == pytest.approx(65.0)  # (80 * 100 + 60 * 300) / 400
     assert table["GPS noise"] == {"gps": 10.0, "left": 50.0, "right": 40.0, "fail_safe": 0.0}
-    assert usage_drops(table) == {"gps in GPS noise": True, "left in both cameras": True,
-                                  "right in both cameras": True}
-    table["both cameras"]["right"] = 30.0
-    assert not usage_drops(table)["right in both cameras"]
+
+
+def test_a_drop_is_judged_against_the_spread_of_the_clean_blocks():
+    """Shown below the clean blocks' prediction interval, reversed above it, and neither
+    inside it (a learner that barely drives) or with one clean block (no spread known)."""
+    trial = {"usage": {"blocks": [block([], 100, 80.0, 3.0, 17.0),
+                                  block(["gps"], 50, 10.0, 50.0, 40.0),
+                                  block([], 100, 82.0, 1.0, 17.0),
+                                  block(["left", "right"], 50, 85.0, 2.5, 30.0),
+                                  block([], 100, 78.0, 2.0, 20.0)]}}
+    drops = usage_drops([trial])
+    assert {k: d["verdict"] for k, d in drops.items()} == {
+        "gps in GPS noise": "shown", "left in both cameras": "within the clean spread",
+        "right in both cameras": "reversed"}
+    gps = drops["gps in GPS noise"]
+    # Mean 80, s = 2, t(0.975, 2) = 4.303, sqrt(1 + 1/3): +- 9.94.
+    assert gps["clean"] == [80.0, 82.0, 78.0] and gps["interval"] == [70.06, 89.94]
+    one_clean = {"usage": {"blocks": trial["usage"]["blocks"][:2]}}
+    assert usage_drops([one_clean])["gps in GPS noise"]["verdict"] == "within the clean spread"
 
 
 def test_bad_study_yaml_is_exit_2(tmp_path, capsys):
