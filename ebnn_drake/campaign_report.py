@@ -32,7 +32,7 @@ from ebnn_drake.config import LEARNERS, TICK_S, TrackConfig
 from ebnn_drake.faults import FaultWindow, Scenario, fault_name
 from ebnn_drake.files import read_json, write_json
 from ebnn_drake.plots import plot_roc, plot_table_i, plot_trajectory_blocks
-from ebnn_drake.study import BLOCK_NAMES, PAPER_TABLE_I
+from ebnn_drake.study import BLOCK_NAMES, DROPS, PAPER_TABLE_I
 from ebnn_drake.survival_criteria import MIN_AUROC, survival_criteria
 from ebnn_drake.track import OvalTrack
 
@@ -144,7 +144,26 @@ def _condition(out, condition, spec, tasks):
         row["table_i"] = {b: {n: ci(weighted_mean([d["table_i"].get(b, {}).get(n, np.nan)
                                                    for d in drives]))
                               for n in (*LEARNERS, "fail_safe")} for b in blocks}
+        row["table_i_drops"] = table_i_drops(drives, ci)
     return row
+
+
+def table_i_drops(drives, ci):
+    """{"<learner> in <block>": ci of the mean drop, with its "verdict"} for Table I's drops
+    paired within each drive (its faulted block's share less its clean blocks', percentage
+    points), so that the spread between learner sets does not hide them: "shown" where the
+    whole interval is below 0, "reversed" above, else "not shown"."""
+    out = {}
+    for block, learner in DROPS:
+        if not any(block in d["table_i"] for d in drives):
+            continue
+        e = ci(weighted_mean([d["table_i"][block][learner] - d["table_i"]["clean"][learner]
+                              if block in d["table_i"] and "clean" in d["table_i"] else np.nan
+                              for d in drives]))
+        e["verdict"] = ("–" if e["mean"] is None else "shown" if e["high"] < 0
+                        else "reversed" if e["low"] > 0 else "not shown")
+        out[f"{learner} in {block}"] = e
+    return out
 
 
 def _detection(drives, ticks, ci):
@@ -384,6 +403,11 @@ def _table_i(out, add, c, pct):
         cells = " | ".join(_ci(usage[n], 1) for n in (*LEARNERS, "fail_safe"))
         reference = " / ".join(map(str, paper[block])) if block in paper else "–"
         add(f"| {block} | {cells} | {reference} |")
+    if c.get("table_i_drops"):
+        add(f"\nThe drops, paired within each drive (the faulted block's share less the clean "
+            f"blocks', percentage points) [{pct}% CI]: " + "; ".join(
+                f"{k} {_ci(d, 1)} ({d['verdict']})" for k, d in c["table_i_drops"].items())
+            + ".\n")
     plot_table_i(out / f"table_i_{name}.png", c["table_i"], paper, LEARNERS,
                  f"Table I: {c['grid']}, {c['group']} ({c['selector']}), {c['drives']} drives "
                  f"of {len(c['learner_sets'])} learner set(s), {pct}% CI")

@@ -24,7 +24,7 @@ from ebnn_drake.campaign_metrics import (
     pooled_ratio,
     weighted_median,
 )
-from ebnn_drake.campaign_report import _detection
+from ebnn_drake.campaign_report import _detection, table_i_drops
 from ebnn_drake.cli import main
 from ebnn_drake.config import ConfigError
 from ebnn_drake.faults import CameraFault, GpsFault
@@ -445,3 +445,21 @@ def test_statistics_on_known_answers():
     e = estimate(pooled_ratio([1, 2], [1, 2]), bootstrap_weights([2], 200), 0.95)
     assert e == {"mean": 1.0, "low": 1.0, "high": 1.0, "n": 2}
     assert int(CameraFault.BARS) == 1
+
+
+def test_table_i_drops_are_paired_within_each_drive():
+    """Two learner sets whose left nets drive 2 % and 12 % of the clean ticks, each less under
+    its fault: the sets' spread hides the drop between the blocks' means, the pairs show it."""
+    def drive(clean_left, faulted_left, faulted_gps):
+        return {"table_i": {"clean": {"gps": 80.0, "left": clean_left},
+                            "left-camera noise": {"gps": 80.0, "left": faulted_left},
+                            "GPS noise": {"gps": faulted_gps, "left": clean_left}}}
+    drives = [drive(2.0, 1.0, 5.0), drive(2.5, 1.5, 90.0), drive(12.0, 10.0, 4.0),
+              drive(11.0, 9.5, 85.0)]
+    weights = bootstrap_weights([2, 2], 500, seed=0)
+    drops = table_i_drops(drives, lambda s: estimate(s, weights, 0.95))
+    assert set(drops) == {"gps in GPS noise", "left in left-camera noise"}
+    left = drops["left in left-camera noise"]
+    assert left["mean"] == pytest.approx(-1.375) and left["high"] < 0
+    assert left["verdict"] == "shown"
+    assert drops["gps in GPS noise"]["verdict"] == "not shown"  # -75, +10, -76, +5.
