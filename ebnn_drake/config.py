@@ -136,6 +136,11 @@ class MonitorConfig:
     # flagged: a standing car's frames do not (0 to 0.7 gray levels) and show it truly. 0: the
     # frames of a standing car are flagged too (the rule before).
     frame_min_speed_mps: float = 0.5
+    # A frame flagged as stale stays flagged below that speed until the camera shows a changed
+    # frame: a slowing car does not make a stale stream live again (a frozen camera whose car
+    # crept below the speed drove it on its stale frame, docs/results/fault_matrix_unseen).
+    # False: a slow car's frames are never flagged (the rule before).
+    frame_stale_until_change: bool = True
     # TrackDepartureMonitor (a monitor of the car, not of a sensor): every learner is passed
     # over, and the fail-safe stop steers the car along the track, while the GPS monitor's
     # estimate of the car, carried departure_horizon_s ahead at its lateral velocity, lies

@@ -81,8 +81,16 @@ def test_calibrated_fail_safe_holds_the_last_steering_and_drives_on():
     set_inputs(selector, context, unsure)
     assert outputs(selector, context) == ([U["gps"][0], -0.5], FAIL_SAFE)  # GPS steered last.
     assert tick(selector, context, unsure) == FAIL_SAFE
-    # Left is back below its threshold: driving on, by the least variance (GPS's).
-    assert tick(selector, context, {"gps": [0.05, 0], "left": [0.15, 0], "right": [0.4, 0]}) == 0
+    # Left is back below its threshold: the stop holds until a learner has been trusted for
+    # fail_safe_release_s (0.5 s: 10 ticks), a tick without one restarting the count; then
+    # driving on, by the least variance (GPS's).
+    back = {"gps": [0.05, 0], "left": [0.15, 0], "right": [0.4, 0]}
+    assert [tick(selector, context, back) for _ in range(5)] == [FAIL_SAFE] * 5
+    assert tick(selector, context, unsure) == FAIL_SAFE
+    assert [tick(selector, context, back) for _ in range(10)] == [FAIL_SAFE] * 9 + [0]
+    selector, context = make(unsure, calibrated=calibrated, fail_safe_release_s=0.0)
+    assert tick(selector, context, unsure) == FAIL_SAFE
+    assert tick(selector, context, back) == 0  # The rule before: at the first trusted tick.
     with pytest.raises(ValueError, match="calibrated thresholds of \\['right'\\]"):
         MinVarianceSelector(NAMES, plain(), {"gps": 1.0, "left": 1.0})
     with pytest.raises(ValueError, match="fail_safe must be"):

@@ -28,7 +28,11 @@ class FrameChangeMonitor(LeafSystem):
     speed) is connected, a frame is judged only while that speed is known and at least
     ``frame_min_speed_mps``; unconnected, always. (Unknown: the GPS has not given a fix the
     monitor passed. Judged then, the frames of a car standing at its start with its GPS out
-    would pass every camera over, and the car would never start.)
+    would pass every camera over, and the car would never start.) A stream flagged stale stays
+    flagged while its frames do not change, whatever the speed (``frame_stale_until_change``):
+    a car that slows down below it, as in the fail-safe stop, does not make a stale camera
+    live, and it must show a changed frame to be trusted again (a frozen frame taken at speed
+    differs from the live one when the fault ends).
     """
 
     def __init__(self, config=None, camera_config=None):
@@ -36,6 +40,7 @@ class FrameChangeMonitor(LeafSystem):
         config = config or MonitorConfig()
         self._limit = config.frame_min_change_levels
         self._min_speed = config.frame_min_speed_mps
+        self._latch = config.frame_stale_until_change
         c = camera_config or CameraConfig()
         self._image = self.DeclareAbstractInputPort(
             "image", AbstractValue.Make(np.zeros((c.height_px, c.width_px, 3), np.uint8)))
@@ -51,7 +56,9 @@ class FrameChangeMonitor(LeafSystem):
         connected = self._speed.HasValue(context)
         speed = self._speed.Eval(context)[0] if connected else np.nan
         unknown = connected and self._min_speed > 0 and np.isnan(speed)
-        suspect = (previous is not None and not speed < self._min_speed and not unknown
+        judged = not speed < self._min_speed and not unknown
+        stale = self._latch and context.get_discrete_state(self._suspect).get_value()[0] > 0.5
+        suspect = (previous is not None and (judged or stale)
                    and np.abs(frame - previous).mean() < self._limit)
         state.get_mutable_abstract_state(self._previous).set_value(frame)
         state.get_mutable_discrete_state(self._suspect).set_value([float(suspect)])

@@ -40,6 +40,12 @@ class SelectorConfig:
     fail_safe: str = "calibrated"
     fail_safe_variance: float = float("inf")
     stop_throttle: float = -0.5
+    # The fail-safe stop holds until some learner has been trusted this long in a row: under
+    # intermittent faults each learner is trusted for a tick or two at a time, and each took
+    # the braking car and gave it full throttle (all three at p = 0.5 left the track,
+    # docs/results/fault_matrix_unseen). 0: it drives on at the first trusted tick (the rule
+    # before).
+    fail_safe_release_s: float = 0.5
     # How the fail-safe stop steers: "track", along the track from the state dead-reckoned
     # from the last trusted GPS fix (FailSafeSteering, after the selector); "hold", the last
     # steering command (the selector alone).
@@ -119,7 +125,8 @@ class MinVarianceSelector(LeafSystem):
     above its threshold (``SelectorConfig.thresholds``; ``calibrated`` is {learner: its
     calibrated threshold}) or non-finite. Then the throttle brakes and the steering holds the
     last command a learner gave, so that a car stopping in a turn stays on its arc; the
-    ensemble drives on as soon as a learner is back below its threshold. A learner whose mean
+    ensemble drives on once a learner has been back below its threshold for
+    ``fail_safe_release_s`` in a row. A learner whose mean
     or variance is NaN/inf is never selected; ties go to the lower index. With
     ``monitors.enabled`` or ``density_gate`` each learner also has a ``<name>_suspect`` input
     (the sum of its sensor monitor's flag and its out_of_distribution flag; above 0.5 =
@@ -212,6 +219,10 @@ def select(u, variance, memory, config, thresholds):
     previous, steer = int(memory[0]), memory[3]
     if not np.any(_within(rank, thresholds)):  # None valid and trusted.
         return np.array([steer, c.stop_throttle]), FAIL_SAFE, np.array([FAIL_SAFE, -1, 0, steer])
+    if previous == FAIL_SAFE and memory[2] + TICK_S < c.fail_safe_release_s - 1e-9:
+        # Stopping: count the ticks with a learner trusted (in the challenger's clock).
+        return (np.array([steer, c.stop_throttle]), FAIL_SAFE,
+                np.array([FAIL_SAFE, -1, memory[2] + TICK_S, steer]))
     best = int(np.argmin(rank))  # argmin takes the first of equal values: ties -> lower index.
     if c.strategy == "inverse_variance":
         weights = np.where(valid[:, None], 1.0 / np.maximum(variance, 1e-12), 0.0)

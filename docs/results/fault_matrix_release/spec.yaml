@@ -1,0 +1,100 @@
+# The fault matrix's default grids (ebnn_drake/campaigns/fault_matrix.yaml: constant,
+# intermittent, clean, mild; drive seeds 0-2; its development and held-out faults as named
+# there) with the two rules docs/results/fault_matrix_unseen led to (MonitorConfig.
+# frame_stale_until_change, SelectorConfig.fail_safe_release_s = 0.5 s). Against
+# docs/results/fault_matrix_reacquire (the defaults before them; another VM's day, so
+# drives differ by the machine too). Rule for keeping them, fixed before any drive ran:
+# every drive criterion holds and no detection criterion that held there fails.
+#   ebnn-drake campaign --spec docs/results/fault_matrix_release/spec.yaml --out runs/campaigns/fault_matrix_release
+name: fault_matrix_release
+learner_sets:
+  - {name: shipped, models: shipped}
+drives:
+  - name: constant
+    selectors: [{density_gate: true, monitors: {enabled: true}}]
+    seeds: [0, 1, 2]
+    scenarios:
+      - stretch:gps=jump@1
+      - stretch:gps=freeze@1
+      - stretch:gps=dropout@1
+      - stretch:gps=drift@1
+      - stretch:gps=noise@1
+      - stretch:left=bars@1
+      - stretch:left=blackout@1
+      - stretch:left=frozen@1
+      - stretch:left=blur@1
+      - stretch:left=overexposure@1
+      - stretch:left=noise@1
+      - stretch:right=bars@1
+      - stretch:right=blackout@1
+      - stretch:right=frozen@1
+      - stretch:right=blur@1
+      - stretch:right=overexposure@1
+      - stretch:right=noise@1
+      - stretch:gps=jump,left=bars@1
+      - stretch:gps=jump,right=bars@1
+      - stretch:left=bars,right=bars@1
+      - stretch:gps=jump,left=bars,right=bars@1
+      - stretch:gps=freeze,left=blackout@1
+      - stretch:gps=freeze,right=blackout@1
+      - stretch:left=blackout,right=blackout@1
+      - stretch:gps=freeze,left=blackout,right=blackout@1
+  - name: intermittent
+    selectors: [{density_gate: true, monitors: {enabled: true}}]
+    seeds: [0, 1, 2]
+    scenarios:
+      - stretch:gps=jump@0.7
+      - stretch:gps=freeze@0.7
+      - stretch:gps=dropout@0.7
+      - stretch:gps=drift@0.7
+      - stretch:gps=noise@0.7
+      - stretch:left=bars@0.7
+      - stretch:left=blackout@0.7
+      - stretch:left=frozen@0.7
+      - stretch:left=blur@0.7
+      - stretch:left=overexposure@0.7
+      - stretch:left=noise@0.7
+      - stretch:right=bars@0.7
+      - stretch:right=blackout@0.7
+      - stretch:right=frozen@0.7
+      - stretch:right=blur@0.7
+      - stretch:right=overexposure@0.7
+      - stretch:right=noise@0.7
+      - stretch:gps=jump,left=bars@0.7
+      - stretch:gps=jump,right=bars@0.7
+      - stretch:left=bars,right=bars@0.7
+      - stretch:gps=jump,left=bars,right=bars@0.7
+      - stretch:gps=freeze,left=blackout@0.7
+      - stretch:gps=freeze,right=blackout@0.7
+      - stretch:left=blackout,right=blackout@0.7
+      - stretch:gps=freeze,left=blackout,right=blackout@0.7
+  - name: clean
+    selectors: [{density_gate: true, monitors: {enabled: true}}]
+    seeds: [0, 1, 2]
+    laps: 3
+    scenarios: [clean]
+  - name: mild
+    selectors: [{density_gate: true, monitors: {enabled: true}}]
+    seeds: [0, 1, 2]
+    config:
+      gps: {jump_min_offset_m: 0.25, jump_max_offset_m: 1.0, drift_rate_mps: 0.05,
+            noise_position_std_m: 0.2, noise_yaw_std_rad: 0.05}
+      cameras: {bar_thickness_px: 1, blur_kernel_px: 3, overexposure_gain: 1.5, noise_std: 10.0}
+    scenarios:
+      - stretch:gps=jump@1
+      - stretch:gps=freeze@1
+      - stretch:gps=dropout@1
+      - stretch:gps=drift@1
+      - stretch:gps=noise@1
+      - stretch:left=bars@1
+      - stretch:left=blackout@1
+      - stretch:left=frozen@1
+      - stretch:left=blur@1
+      - stretch:left=overexposure@1
+      - stretch:left=noise@1
+      - stretch:right=bars@1
+      - stretch:right=blackout@1
+      - stretch:right=frozen@1
+      - stretch:right=blur@1
+      - stretch:right=overexposure@1
+      - stretch:right=noise@1
