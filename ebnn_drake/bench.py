@@ -200,7 +200,7 @@ def run_ensemble_benchmark(config, models_dir, quick=False, n_mc=10):
     from ebnn_drake.learning.inference import INFERENCE_THREADS, set_threads, threads
     from ebnn_drake.learning.models import conv_linear_flops
     from ebnn_drake.systems.bnn_policy import BnnPolicy
-    from ebnn_drake.systems.min_variance_selector import INITIAL_MEMORY, SelectorConfig, select
+    from ebnn_drake.systems.min_variance_selector import SelectorConfig, initial_memory, select
 
     set_threads(INFERENCE_THREADS)
     models = load_models(models_dir, LEARNERS)
@@ -214,7 +214,7 @@ def run_ensemble_benchmark(config, models_dir, quick=False, n_mc=10):
         state = track.start_state(config.target_speed_mps, s)
         observations.append({"gps": gps_observation(models["gps"], state, config.track), **{
             k: v.copy() for k, v in render(diagram, context, state).items()}})
-    selector, memory, tick = SelectorConfig(fail_safe="off"), INITIAL_MEMORY, [0]
+    selector, memory, tick = SelectorConfig(fail_safe="off"), initial_memory(3), [0]
     thresholds = selector.thresholds(LEARNERS)
 
     def one_tick(runtime):

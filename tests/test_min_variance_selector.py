@@ -81,16 +81,22 @@ def test_calibrated_fail_safe_holds_the_last_steering_and_drives_on():
     set_inputs(selector, context, unsure)
     assert outputs(selector, context) == ([U["gps"][0], -0.5], FAIL_SAFE)  # GPS steered last.
     assert tick(selector, context, unsure) == FAIL_SAFE
-    # Left is back below its threshold: the stop holds until a learner has been trusted for
-    # fail_safe_release_s (0.5 s: 10 ticks), a tick without one restarting the count; then
-    # driving on, by the least variance (GPS's).
+    # Left is back below its threshold after two ticks above it: its share of trusted ticks
+    # (0.5 s's average: 0.81) climbs back to TRUST_TO_DRIVE in 7 ticks, then it drives on, by
+    # the least variance (GPS's). After a single tick above (0.9) at once.
     back = {"gps": [0.05, 0], "left": [0.15, 0], "right": [0.4, 0]}
-    assert [tick(selector, context, back) for _ in range(5)] == [FAIL_SAFE] * 5
-    assert tick(selector, context, unsure) == FAIL_SAFE
-    assert [tick(selector, context, back) for _ in range(10)] == [FAIL_SAFE] * 9 + [0]
-    selector, context = make(unsure, calibrated=calibrated, fail_safe_release_s=0.0)
-    assert tick(selector, context, unsure) == FAIL_SAFE
-    assert tick(selector, context, back) == 0  # The rule before: at the first trusted tick.
+    assert [tick(selector, context, back) for _ in range(7)] == [FAIL_SAFE] * 6 + [0]
+    fresh, fresh_context = make(back, calibrated=calibrated)
+    assert [tick(fresh, fresh_context, v) for v in (back, unsure, back)] == [0, FAIL_SAFE, 0]
+    # Trusted on every other tick (an intermittent fault): its share stays below
+    # TRUST_TO_DRIVE and the stop holds; trusted for long enough, it drives on.
+    flicker = [tick(selector, context, unsure if k % 2 else back) for k in range(40)]
+    assert flicker[-20:] == [FAIL_SAFE] * 20
+    steady = [tick(selector, context, back) for _ in range(40)]
+    assert steady[-1] == 0 and FAIL_SAFE in steady and steady.index(0) > 10
+    selector, context = make(unsure, calibrated=calibrated, fail_safe_trust_s=0.0)
+    flicker = [tick(selector, context, unsure if k % 2 else back) for k in range(40)]
+    assert flicker[-2:] == [0, FAIL_SAFE]  # The rule before: at the first trusted tick.
     with pytest.raises(ValueError, match="calibrated thresholds of \\['right'\\]"):
         MinVarianceSelector(NAMES, plain(), {"gps": 1.0, "left": 1.0})
     with pytest.raises(ValueError, match="fail_safe must be"):

@@ -40,12 +40,14 @@ class SelectorConfig:
     fail_safe: str = "calibrated"
     fail_safe_variance: float = float("inf")
     stop_throttle: float = -0.5
-    # The fail-safe stop holds until some learner has been trusted this long in a row: under
-    # intermittent faults each learner is trusted for a tick or two at a time, and each took
-    # the braking car and gave it full throttle (all three at p = 0.5 left the track,
-    # docs/results/fault_matrix_unseen). 0: it drives on at the first trusted tick (the rule
-    # before).
-    fail_safe_release_s: float = 0.5
+    # The fail-safe stop holds until a learner trusted on this tick has been trusted on most
+    # recent ticks: its share of them, an exponential average over fail_safe_trust_s, at
+    # least TRUST_TO_DRIVE. Under intermittent faults each learner was trusted for a tick or
+    # two at a time, and each took the braking car and gave it full throttle (all three at
+    # p = 0.5 left the track, docs/results/fault_matrix_unseen); a clean learner above its
+    # threshold for one tick keeps its share and drives on at once. 0: it drives on at the
+    # first trusted tick (the rule before).
+    fail_safe_trust_s: float = 0.5
     # How the fail-safe stop steers: "track", along the track from the state dead-reckoned
     # from the last trusted GPS fix (FailSafeSteering, after the selector); "hold", the last
     # steering command (the selector alone).
@@ -125,8 +127,8 @@ class MinVarianceSelector(LeafSystem):
     above its threshold (``SelectorConfig.thresholds``; ``calibrated`` is {learner: its
     calibrated threshold}) or non-finite. Then the throttle brakes and the steering holds the
     last command a learner gave, so that a car stopping in a turn stays on its arc; the
-    ensemble drives on once a learner has been back below its threshold for
-    ``fail_safe_release_s`` in a row. A learner whose mean
+    ensemble drives on once a learner is back below its threshold and has been below it on
+    most recent ticks (``fail_safe_trust_s``). A learner whose mean
     or variance is NaN/inf is never selected; ties go to the lower index. With
     ``monitors.enabled`` or ``density_gate`` each learner also has a ``<name>_suspect`` input
     (the sum of its sensor monitor's flag and its out_of_distribution flag; above 0.5 =
@@ -151,7 +153,7 @@ class MinVarianceSelector(LeafSystem):
                         for n in self.names]
         self._suspects = [self.DeclareVectorInputPort(f"{n}_suspect", 1) for n in self.names
                           ] if self.config.flags else []
-        self._memory = self.DeclareDiscreteState(INITIAL_MEMORY)
+        self._memory = self.DeclareDiscreteState(initial_memory(len(self.names)))
         self.DeclarePeriodicDiscreteUpdateEvent(TICK_S, 0.0, self._remember)
         # (control, selected, new memory, trusted), once per change of the inputs or memory.
         self._decision = self.DeclareCacheEntry(
@@ -184,9 +186,14 @@ class MinVarianceSelector(LeafSystem):
         discrete_state.set_value(self._memory, self._decision.Eval(context)[2])
 
 
-# The selector's memory: [previous selection, challenger index, seconds the challenger has been
-# better, last steering command]; at the start, learner 0, no challenger, straight ahead.
-INITIAL_MEMORY = np.array([0.0, -1.0, 0.0, 0.0])
+TRUST_TO_DRIVE = 0.9  # See SelectorConfig.fail_safe_trust_s.
+
+
+def initial_memory(learners):
+    """The selector's memory: [previous selection, challenger index, seconds the challenger
+    has been better, last steering command, each learner's trust (fail_safe_trust_s)]; at the
+    start, learner 0, no challenger, straight ahead, every learner trusted."""
+    return np.r_[0.0, -1.0, 0.0, 0.0, np.ones(learners)]
 
 
 def ranking(variance, rank_by):
@@ -216,18 +223,19 @@ def select(u, variance, memory, config, thresholds):
     ``thresholds``; returns (control, selected, new memory). See MinVarianceSelector."""
     c = config
     rank, valid = _valid_ranking(u, variance, c.rank_by)
-    previous, steer = int(memory[0]), memory[3]
-    if not np.any(_within(rank, thresholds)):  # None valid and trusted.
-        return np.array([steer, c.stop_throttle]), FAIL_SAFE, np.array([FAIL_SAFE, -1, 0, steer])
-    if previous == FAIL_SAFE and memory[2] + TICK_S < c.fail_safe_release_s - 1e-9:
-        # Stopping: count the ticks with a learner trusted (in the challenger's clock).
+    previous, steer, within = int(memory[0]), memory[3], _within(rank, thresholds)
+    trust = memory[4:]
+    if c.fail_safe_trust_s > 0:
+        trust = trust + min(1.0, TICK_S / c.fail_safe_trust_s) * (within - trust)
+    if not np.any(within) or (previous == FAIL_SAFE
+                              and not np.any(within & (trust >= TRUST_TO_DRIVE - 1e-9))):
         return (np.array([steer, c.stop_throttle]), FAIL_SAFE,
-                np.array([FAIL_SAFE, -1, memory[2] + TICK_S, steer]))
+                np.r_[FAIL_SAFE, -1.0, 0.0, steer, trust])
     best = int(np.argmin(rank))  # argmin takes the first of equal values: ties -> lower index.
     if c.strategy == "inverse_variance":
         weights = np.where(valid[:, None], 1.0 / np.maximum(variance, 1e-12), 0.0)
         control = (weights * np.where(valid[:, None], u, 0.0)).sum(0) / weights.sum(0)
-        return control, best, np.array([best, -1.0, 0.0, control[0]])
+        return control, best, np.r_[best, -1.0, 0.0, control[0], trust]
     chosen, challenger, better_for = best, -1, 0.0
     if (c.strategy == "hysteresis" and best != previous and 0 <= previous < len(rank)
             and np.isfinite(rank[previous])):
@@ -236,4 +244,4 @@ def select(u, variance, memory, config, thresholds):
             chosen, challenger = previous, best
         else:
             better_for = 0.0
-    return u[chosen].copy(), chosen, np.array([chosen, challenger, better_for, u[chosen][0]])
+    return u[chosen].copy(), chosen, np.r_[chosen, challenger, better_for, u[chosen][0], trust]

@@ -1,7 +1,7 @@
 # The fault matrix's default grids (ebnn_drake/campaigns/fault_matrix.yaml: constant,
 # intermittent, clean, mild; drive seeds 0-2; its development and held-out faults as named
 # there) with the two rules docs/results/fault_matrix_unseen led to (MonitorConfig.
-# frame_stale_until_change, SelectorConfig.fail_safe_release_s = 0.5 s). Against
+# frame_stale_until_change, SelectorConfig.fail_safe_trust_s = 0.5 s). Against
 # docs/results/fault_matrix_reacquire (the defaults before them; another VM's day, so
 # drives differ by the machine too). Rule for keeping them, fixed before any drive ran:
 # every drive criterion holds and no detection criterion that held there fails.

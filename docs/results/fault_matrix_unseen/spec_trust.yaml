@@ -1,7 +1,9 @@
 # docs/results/fault_matrix_unseen's grids again, with the two rules its first run led to
-# (MonitorConfig.frame_stale_until_change, SelectorConfig.fail_safe_release_s = 0.5 s, both
+# (MonitorConfig.frame_stale_until_change, SelectorConfig.fail_safe_trust_s = 0.5 s, both
 # default since): these grids are no longer held out for them. Fixed before any drive ran.
-#   ebnn-drake campaign --spec docs/results/fault_matrix_unseen/spec_fixed.yaml --out runs/campaigns/fault_matrix_unseen_fixed
+# (A first try of the stop rule, 0.5 s of trust in a row, ran these grids as
+# fault_matrix_unseen_fixed: its report is release_dwell/.)
+#   ebnn-drake campaign --spec docs/results/fault_matrix_unseen/spec_trust.yaml --out runs/campaigns/fault_matrix_unseen_trust
 # Issue #9's criteria on what no method was chosen on: drive seeds 7 and 8 (the matrix uses
 # 0-2), an oval none of the matrix drives (12 m straights, 5.5 m radius, 2.8 m wide: inside
 # the default learners' training range, cpu_ovals), the faults from 8 s to 20 s (the matrix:
@@ -10,7 +12,7 @@
 # selector (density gate, monitors, fail-safe, departure monitor). Fixed before any drive ran;
 # nothing is tuned on it.
 #   ebnn-drake campaign --spec docs/results/fault_matrix_unseen/spec.yaml --out runs/campaigns/fault_matrix_unseen
-name: fault_matrix_unseen_fixed
+name: fault_matrix_unseen_trust
 learner_sets:
   - {name: shipped, models: shipped}
 drives:
