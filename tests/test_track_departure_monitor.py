@@ -32,11 +32,22 @@ def car(lateral, heading=0.0, speed=5.0, side_slip_mps=0.0):
     (car(0.7, heading=-0.3), 0.0),            # Beyond the limit but turning back.
     (car(-0.5, heading=-0.1), 1.0),           # Either side.
     (car(0.3, side_slip_mps=1.0), 1.0),       # Sliding out sideways: 0.8 m in 0.5 s.
-    (car(0.7, speed=0.0), 1.0),               # Standing beyond the limit.
+    (car(0.7, speed=0.0), 0.0),               # Standing beyond the limit: whoever drives
+    (car(0.7), 0.0),                          # it on is judged by where it heads: along,
+    (car(0.7, heading=0.02), 1.0),            # or further out.
     (np.full(7, np.nan), 0.0),                # No estimate yet: no judgement.
 ])
 def test_it_flags_a_car_whose_predicted_pose_leaves_the_inner_band(state, expected):
     assert departing(state) == expected
+
+
+def test_the_rule_before_held_a_car_standing_beyond_the_band():
+    monitor = TrackDepartureMonitor(OvalTrack(TrackConfig()),
+                                    MonitorConfig(departure_needs_outward=False))
+    context = monitor.CreateDefaultContext()
+    for state, expected in ((car(0.7, speed=0.0), 1.0), (car(0.7), 1.0), (car(0.5), 0.0)):
+        monitor.GetInputPort("estimate").FixValue(context, np.asarray(state, dtype=float))
+        assert monitor.GetOutputPort("departing").Eval(context)[0] == expected
 
 
 def test_the_band_scales_with_the_track_and_the_horizon():
@@ -70,7 +81,7 @@ def drive_into_the_turn(grip_fraction, speed=8.0):
         track, MonitorConfig(departure_grip_fraction=grip_fraction), vehicle)
     state, worst = track.start_state(speed, TURN_ENTRY - 12.0), 0.0
     for _ in range(200):
-        stop = monitor and (abs(monitor.predicted_lateral(state)) > 0.48
+        stop = monitor and (abs(monitor.predicted_lateral(state)[0]) > 0.48
                             or monitor.too_fast(state))
         throttle = -0.5 if stop else np.clip(speed - state[4] + 0.3, -1.0, 1.0)
         control = np.array([[np.clip(steering.steering(state), -1.0, 1.0), throttle]])

@@ -28,7 +28,10 @@ class TrackDepartureMonitor(LeafSystem):
 
     - that state, carried ``departure_horizon_s`` ahead at its lateral velocity across the
       track (body velocity turned by the heading error), lies more than
-      ``departure_fraction`` of the track's half width off the centre line; or
+      ``departure_fraction`` of the track's half width off the centre line and (with
+      ``departure_needs_outward``) further off than the car is now: a car standing beyond
+      the band, or moving along the line or back to it, is not departing, or a fail-safe
+      stop beyond the band would hold it there for good; or
     - with ``departure_grip_fraction`` > 0, the car is too fast for a turn ahead: braking
       from here with the stop's throttle (``stop_throttle``, the vehicle's brake force) it
       would reach some point of the track within its stopping distance, after a tick's
@@ -50,6 +53,7 @@ class TrackDepartureMonitor(LeafSystem):
         self._track = track
         self._limit = config.departure_fraction * track.half_width
         self._horizon = config.departure_horizon_s
+        self._needs_outward = config.departure_needs_outward
         self._lateral_grip = config.departure_grip_fraction * vehicle.pacejka_d * GRAVITY
         self._deceleration = vehicle.brake_force_n_per_unit * abs(stop_throttle) / vehicle.mass_kg
         self._estimate = self.DeclareVectorInputPort("estimate", NUM_STATES)
@@ -58,10 +62,17 @@ class TrackDepartureMonitor(LeafSystem):
             {self.input_port_ticket(self._estimate.get_index())})
 
     def predicted_lateral(self, state):
-        """The lateral error (m, + = left) of ``state`` carried the horizon ahead."""
+        """The lateral error (m, + = left) of ``state`` carried the horizon ahead, and now."""
         _, lateral, heading = (float(v) for v in self._track.frenet(state))
         across = state[4] * np.sin(heading) + state[5] * np.cos(heading)
-        return lateral + self._horizon * across
+        return lateral + self._horizon * across, lateral
+
+    def leaving_band(self, state):
+        """Whether the car is predicted beyond the band (and, with departure_needs_outward,
+        further off than now)."""
+        predicted, lateral = self.predicted_lateral(state)
+        return abs(predicted) > self._limit and not (self._needs_outward
+                                                     and abs(predicted) <= abs(lateral))
 
     def too_fast(self, state):
         """Whether braking now, the car would reach a turn within its stopping distance
@@ -79,5 +90,5 @@ class TrackDepartureMonitor(LeafSystem):
     def _calc_departing(self, context, output):
         state = np.asarray(self._estimate.Eval(context), dtype=float)
         departing = bool(np.all(np.isfinite(state)) and (
-            abs(self.predicted_lateral(state)) > self._limit or self.too_fast(state)))
+            self.leaving_band(state) or self.too_fast(state)))
         output.SetAtIndex(0, float(departing))

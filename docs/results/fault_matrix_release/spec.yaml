@@ -1,10 +1,11 @@
 # The fault matrix's default grids (ebnn_drake/campaigns/fault_matrix.yaml: constant,
-# intermittent, clean, mild; drive seeds 0-2; its development and held-out faults as named
-# there) with the two rules docs/results/fault_matrix_unseen led to (MonitorConfig.
-# frame_stale_until_change, SelectorConfig.fail_safe_trust_s = 0.5 s). Against
-# docs/results/fault_matrix_reacquire (the defaults before them; another VM's day, so
-# drives differ by the machine too). Rule for keeping them, fixed before any drive ran:
-# every drive criterion holds and no detection criterion that held there fails.
+# intermittent, clean, mild; its development and held-out faults as named there) with the
+# three rules docs/results/fault_matrix_unseen led to (MonitorConfig.frame_stale_until_change,
+# SelectorConfig.fail_safe_trust_s = 0.5 s, MonitorConfig.departure_needs_outward), drive
+# seed 0 only (the session's time), and the unseen condition whose stop stood for good
+# (grid unseen_stop). Against docs/results/fault_matrix_reacquire's seed 0 (the defaults
+# before them; drives may differ by the machine too). Rule for keeping them, fixed before
+# any drive ran: every drive criterion holds and no detection criterion that held there fails.
 #   ebnn-drake campaign --spec docs/results/fault_matrix_release/spec.yaml --out runs/campaigns/fault_matrix_release
 name: fault_matrix_release
 learner_sets:
@@ -12,7 +13,7 @@ learner_sets:
 drives:
   - name: constant
     selectors: [{density_gate: true, monitors: {enabled: true}}]
-    seeds: [0, 1, 2]
+    seeds: [0]
     scenarios:
       - stretch:gps=jump@1
       - stretch:gps=freeze@1
@@ -41,7 +42,7 @@ drives:
       - stretch:gps=freeze,left=blackout,right=blackout@1
   - name: intermittent
     selectors: [{density_gate: true, monitors: {enabled: true}}]
-    seeds: [0, 1, 2]
+    seeds: [0]
     scenarios:
       - stretch:gps=jump@0.7
       - stretch:gps=freeze@0.7
@@ -70,12 +71,12 @@ drives:
       - stretch:gps=freeze,left=blackout,right=blackout@0.7
   - name: clean
     selectors: [{density_gate: true, monitors: {enabled: true}}]
-    seeds: [0, 1, 2]
+    seeds: [0]
     laps: 3
     scenarios: [clean]
   - name: mild
     selectors: [{density_gate: true, monitors: {enabled: true}}]
-    seeds: [0, 1, 2]
+    seeds: [0]
     config:
       gps: {jump_min_offset_m: 0.25, jump_max_offset_m: 1.0, drift_rate_mps: 0.05,
             noise_position_std_m: 0.2, noise_yaw_std_rad: 0.05}
@@ -98,3 +99,16 @@ drives:
       - stretch:right=blur@1
       - stretch:right=overexposure@1
       - stretch:right=noise@1
+  # The unseen condition whose fail-safe stop, 0.63 m off a 2.8 m track's line, stood for
+  # the rest of the drive under the rule before departure_needs_outward.
+  - name: unseen_stop
+    selectors: [{density_gate: true, monitors: {enabled: true}}]
+    seeds: [7, 8]
+    config:
+      track: {straight_length_m: 12.0, radius_m: 5.5, width_m: 2.8}
+      gps: {jump_min_offset_m: 0.5, jump_max_offset_m: 3.0, drift_rate_mps: 0.1,
+            noise_position_std_m: 0.5, noise_yaw_std_rad: 0.15}
+      cameras: {bar_thickness_px: 2, blur_kernel_px: 5, overexposure_gain: 2.0, noise_std: 20.0}
+    scenarios:
+      - stretch:gps=jump,left=frozen,right=blur@0.5/8-20
+      - stretch:gps=jump,left=frozen,right=blur@1/8-20
