@@ -152,9 +152,9 @@ class MonitorConfig:
     # docs/results/other_tracks measured it (docs/design.md §6). 0: no departure monitor.
     departure_fraction: float = 0.4
     departure_horizon_s: float = 0.5
-    # Beyond that band only a car moving further out is departing: one standing there, or
-    # moving along the line or back to it, is not, so that a fail-safe stop beyond the band
-    # does not hold the car there for good (a stop 0.63 m off a 2.8 m track's line stood for
+    # Beyond that band only a car moving further out (at 0.1 m/s or more) is departing: one
+    # standing there, or moving along the line or back to it, is not, so that a fail-safe
+    # stop beyond the band does not hold the car there for good (a stop 0.63 m off a 2.8 m track's line stood for
     # the rest of its drive, docs/results/fault_matrix_unseen). False: the rule before.
     departure_needs_outward: bool = True
     # ... and while the car is too fast for a turn ahead: braking from here with the stop's

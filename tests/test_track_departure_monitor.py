@@ -34,7 +34,8 @@ def car(lateral, heading=0.0, speed=5.0, side_slip_mps=0.0):
     (car(0.3, side_slip_mps=1.0), 1.0),       # Sliding out sideways: 0.8 m in 0.5 s.
     (car(0.7, speed=0.0), 0.0),               # Standing beyond the limit: whoever drives
     (car(0.7), 0.0),                          # it on is judged by where it heads: along,
-    (car(0.7, heading=0.02), 1.0),            # or further out.
+    (car(0.7, heading=0.05), 1.0),            # or further out (0.25 m/s);
+    (car(0.7, speed=0.0, side_slip_mps=0.05), 0.0),  # a standing car's velocity noise.
     (np.full(7, np.nan), 0.0),                # No estimate yet: no judgement.
 ])
 def test_it_flags_a_car_whose_predicted_pose_leaves_the_inner_band(state, expected):

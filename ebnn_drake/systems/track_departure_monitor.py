@@ -8,6 +8,9 @@ from ebnn_drake.dynamics import GRAVITY, NUM_STATES
 from ebnn_drake.systems.min_variance_selector import SelectorConfig
 
 LOOKAHEAD_STEP_M = 0.25  # Spacing of the curvature samples along the stopping distance.
+# Moving out slower than this (m/s) is standing (the summaries' "stood still"): the fixes'
+# velocity noise must not make a standing car beyond the band flicker in and out of it.
+STANDING_MPS = 0.1
 
 
 class TrackDepartureMonitor(LeafSystem):
@@ -29,9 +32,9 @@ class TrackDepartureMonitor(LeafSystem):
     - that state, carried ``departure_horizon_s`` ahead at its lateral velocity across the
       track (body velocity turned by the heading error), lies more than
       ``departure_fraction`` of the track's half width off the centre line and (with
-      ``departure_needs_outward``) further off than the car is now: a car standing beyond
-      the band, or moving along the line or back to it, is not departing, or a fail-safe
-      stop beyond the band would hold it there for good; or
+      ``departure_needs_outward``) the car moves further out at STANDING_MPS or more: a car
+      standing beyond the band, or moving along the line or back to it, is not departing,
+      or a fail-safe stop beyond the band would hold it there for good; or
     - with ``departure_grip_fraction`` > 0, the car is too fast for a turn ahead: braking
       from here with the stop's throttle (``stop_throttle``, the vehicle's brake force) it
       would reach some point of the track within its stopping distance, after a tick's
@@ -71,8 +74,9 @@ class TrackDepartureMonitor(LeafSystem):
         """Whether the car is predicted beyond the band (and, with departure_needs_outward,
         further off than now)."""
         predicted, lateral = self.predicted_lateral(state)
+        outward = (abs(predicted) - abs(lateral)) / self._horizon if self._horizon else 0.0
         return abs(predicted) > self._limit and not (self._needs_outward
-                                                     and abs(predicted) <= abs(lateral))
+                                                     and outward < STANDING_MPS)
 
     def too_fast(self, state):
         """Whether braking now, the car would reach a turn within its stopping distance
