@@ -169,19 +169,23 @@ def evaluate(out, runs, models_dir, study):
     return results
 
 
+def block_name(block):
+    """A lap block's name in Table I, by the sensors faulted in it (all clean blocks alike)."""
+    key = tuple(sorted(block["faulted"]))
+    return BLOCK_NAMES.get(key, "+".join(key))
+
+
 def usage_table(summaries):
     """{block name: {learner: percent}} over all trials, weighted by ticks, with the lap blocks
     grouped by the sensors faulted in them (all clean blocks together)."""
     ticks = {}
     for s in summaries:
         for block in s["usage"]["blocks"]:
-            key = tuple(sorted(block["faulted"]))
-            counts = ticks.setdefault(key, np.zeros(len(LEARNERS) + 1))
+            counts = ticks.setdefault(block_name(block), np.zeros(len(LEARNERS) + 1))
             shares = [block["usage"][n] or 0.0 for n in (*LEARNERS, "fail_safe")]
             counts += np.array(shares) / 100.0 * block["ticks"]
-    return {BLOCK_NAMES.get(k, "+".join(k)): {
-        n: round(100 * float(c[i] / max(c.sum(), 1)), 1)
-        for i, n in enumerate((*LEARNERS, "fail_safe"))} for k, c in ticks.items()}
+    return {name: {n: round(100 * float(c[i] / max(c.sum(), 1)), 1)
+                   for i, n in enumerate((*LEARNERS, "fail_safe"))} for name, c in ticks.items()}
 
 
 DROPS = [("GPS noise", "gps"), ("left-camera noise", "left"), ("both cameras", "left"),
@@ -200,8 +204,7 @@ def usage_drops(summaries, confidence=DROP_CONFIDENCE):
     shares = {}
     for s in summaries:
         for block in s["usage"]["blocks"]:
-            name = BLOCK_NAMES.get(tuple(sorted(block["faulted"])))
-            shares.setdefault(name, []).append(block["usage"])
+            shares.setdefault(block_name(block), []).append(block["usage"])
     clean, out = shares.get("clean", []), {}
     for name, learner in DROPS:
         if name not in shares:

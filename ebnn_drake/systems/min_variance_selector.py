@@ -179,8 +179,7 @@ class MinVarianceSelector(LeafSystem):
             var = np.where(suspect[:, None], np.inf, var)
         memory = context.get_discrete_state(self._memory).get_value()
         thresholds = self.fail_safe_thresholds
-        return (*select(u, var, memory, self.config, thresholds),
-                trusted(u, var, self.config, thresholds))
+        return select(u, var, memory, self.config, thresholds)
 
     def _remember(self, context, discrete_state):
         discrete_state.set_value(self._memory, self._decision.Eval(context)[2])
@@ -220,7 +219,8 @@ def trusted(u, variance, config, thresholds):
 
 def select(u, variance, memory, config, thresholds):
     """The selection rule on arrays u, variance (learners, 2) and the learners' fail-safe
-    ``thresholds``; returns (control, selected, new memory). See MinVarianceSelector."""
+    ``thresholds``; returns (control, selected, new memory, which learners are trusted: the
+    ``trusted`` of these arrays). See MinVarianceSelector."""
     c = config
     rank, valid = _valid_ranking(u, variance, c.rank_by)
     previous, steer, within = int(memory[0]), memory[3], _within(rank, thresholds)
@@ -230,12 +230,12 @@ def select(u, variance, memory, config, thresholds):
     if not np.any(within) or (previous == FAIL_SAFE
                               and not np.any(within & (trust >= TRUST_TO_DRIVE - 1e-9))):
         return (np.array([steer, c.stop_throttle]), FAIL_SAFE,
-                np.r_[FAIL_SAFE, -1.0, 0.0, steer, trust])
+                np.r_[FAIL_SAFE, -1.0, 0.0, steer, trust], within)
     best = int(np.argmin(rank))  # argmin takes the first of equal values: ties -> lower index.
     if c.strategy == "inverse_variance":
         weights = np.where(valid[:, None], 1.0 / np.maximum(variance, 1e-12), 0.0)
         control = (weights * np.where(valid[:, None], u, 0.0)).sum(0) / weights.sum(0)
-        return control, best, np.r_[best, -1.0, 0.0, control[0], trust]
+        return control, best, np.r_[best, -1.0, 0.0, control[0], trust], within
     chosen, challenger, better_for = best, -1, 0.0
     if (c.strategy == "hysteresis" and best != previous and 0 <= previous < len(rank)
             and np.isfinite(rank[previous])):
@@ -244,4 +244,5 @@ def select(u, variance, memory, config, thresholds):
             chosen, challenger = previous, best
         else:
             better_for = 0.0
-    return u[chosen].copy(), chosen, np.r_[chosen, challenger, better_for, u[chosen][0], trust]
+    return (u[chosen].copy(), chosen, np.r_[chosen, challenger, better_for, u[chosen][0], trust],
+            within)
