@@ -117,6 +117,13 @@ class MonitorConfig:
     # Its yaw and the fix's (the same starts): at most 5 mrad apart after a tick, 11 mrad
     # within 10 s.
     gps_max_yaw_innovation_rad: float = 0.03
+    # Every fix's yaw against the carried state's by that limit (within gps_velocity_max_s of
+    # the last passed fix), not only a returning one's: a noisy fix whose position passed by
+    # chance carried its yaw error into the carried state, and the estimate that the
+    # departure monitor and the stop steer by ran off the car at speed x yaw error
+    # (docs/results/fault_matrix_unseen2). False: the return's yaw alone is checked (the
+    # rule before).
+    gps_check_fix_yaw: bool = True
     # A fix whose (V_x, V_y) is this far (m/s) from the carried state's, within
     # gps_velocity_max_s of the last passed fix. Clean fixes (109 069 ticks of 123
     # fault-matrix drives without a GPS fault, the model from each fix through the logged

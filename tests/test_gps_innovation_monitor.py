@@ -241,6 +241,25 @@ def test_the_speed_and_estimate_are_the_last_passed_fix_carried_through_the_cont
     assert np.hypot(*estimate[4:6]) < 0.5 and 1.0 < estimate[0] < 5.0  # It stopped ahead.
 
 
+def test_a_fix_whose_yaw_parts_from_the_carried_state_is_suspect_and_does_not_anchor_it():
+    """A fix in place but turned 0.1 rad (a noisy fix whose position passed by chance) would
+    become the carried state, and its dead reckoning would run off the car at 0.5 m/s."""
+    clean = fixes(40)
+    readings = clean[:20] + [clean[20] + np.r_[0.0, 0.0, 0.1, np.zeros(4)]] + clean[21:]
+    control = np.tile(CONTROL, (40, 1))
+    flags, estimate = replay(np.array(readings), control, estimates=True)
+    assert flags[20] == 1.0 and not flags[:20].any()
+    assert np.abs(estimate[20:, 2] - np.array(clean[20:])[:, 2]).max() < 1e-9
+    before, estimate = replay(np.array(readings), control, estimates=True,
+                              gps_check_fix_yaw=False)
+    assert before[20] == 0.0 and abs(estimate[20, 2] - clean[20][2] - 0.1) < 1e-9
+    # A turned first fix passes unjudged and sets the carried state: the fixes after it are
+    # suspect by their yaw for gps_velocity_max_s only, then the window passes them.
+    first = [clean[0] + np.r_[0.0, 0.0, 0.1, np.zeros(4)]] + clean[1:]
+    flags = replay(np.array(first), control, gps_velocity_max_s=0.5)
+    assert flags[1] == 1.0 and not flags[12:].any()
+
+
 def test_a_stream_faulty_from_its_first_fix_places_the_car_only_once_it_is_clean():
     """A jumped first fix passes (nothing to judge it by) but is not an estimate; the
     estimate is the first fix checked against an earlier one, once the stream is clean."""

@@ -100,7 +100,8 @@ class GpsInnovationMonitor(LeafSystem):
     ``gps_max_innovation_m``, the newest fixes shift from the older ones of the window by
     more than ``gps_max_shift_m`` or the newest alone by more than ``gps_max_newest_shift_m``
     (window_shifts_m), the velocities differ by more than
-    ``gps_max_velocity_innovation_mps`` (within ``gps_velocity_max_s`` of the last passed
+    ``gps_max_velocity_innovation_mps`` or (``gps_check_fix_yaw``) the yaws by more than
+    ``gps_max_yaw_innovation_rad`` (each within ``gps_velocity_max_s`` of the last passed
     fix), the fix repeats the one before in every number (``gps_flag_repeated_fix``, where
     ``gps_config`` gives the GPS noise: a noisy sensor never repeats a fix, so a repeat is a
     stale one however slowly the car moves), or the fix is not finite, else 0.0. A stale fix
@@ -156,6 +157,7 @@ class GpsInnovationMonitor(LeafSystem):
         self._newest_shift_limit = config.gps_max_newest_shift_m * position
         self._growth = config.gps_reckoning_growth_mps
         self._yaw_limit = config.gps_max_yaw_innovation_rad * yaw
+        self._check_fix_yaw = config.gps_check_fix_yaw
         self._speed_limit = config.gps_max_velocity_innovation_mps * velocity
         self._speed_max_s = config.gps_velocity_max_s
         self._reacquire = config.gps_reacquire_ticks
@@ -182,13 +184,26 @@ class GpsInnovationMonitor(LeafSystem):
         and with the carried state and began where the stream broke off (0: no such run)."""
         if not (np.all(np.isfinite(carried)) and len(distances)
                 and np.hypot(*(fix[:2] - carried[:2])) <= self._limit + self._growth * elapsed
-                and abs(np.angle(np.exp(1j * (fix[2] - carried[2])))) <= self._yaw_limit
+                and not self._yaw_off(fix, carried)
                 and not self._velocity_off(fix, carried, elapsed)):
             return 0.0
         if distances[-1] > self._limit:  # It broke off from the last fix placing the car.
             return 1.0
         previous = history[-1, _RUN]
         return previous + 1.0 if previous > 0.0 else 0.0
+
+    def _yaw_off(self, fix, carried):
+        """Whether the fix's yaw parts from the carried state's by more than the limit."""
+        return bool(np.all(np.isfinite(carried))
+                    and abs(np.angle(np.exp(1j * (fix[2] - carried[2])))) > self._yaw_limit)
+
+    def _turned(self, fix, carried, elapsed):
+        """Whether, with gps_check_fix_yaw, the fix's yaw parts from the carried state's
+        within gps_velocity_max_s of the last passed fix (as the velocity: a carried state
+        that the first fix of a stream, passed unjudged, may have set wrong must not hold
+        every later fix suspect)."""
+        return (self._check_fix_yaw and elapsed <= self._speed_max_s + 1e-9
+                and self._yaw_off(fix, carried))
 
     def _velocity_off(self, fix, carried, elapsed):
         """Whether the fix's velocity parts from the carried state's by more than the limit
@@ -253,7 +268,8 @@ class GpsInnovationMonitor(LeafSystem):
             distances, own = innovations_m(fix, history, placing)
             suspect = (bool(np.any(distances > self._limit))
                        or self._shifted(history, placing, fix, own)
-                       or self._velocity_off(fix, carried, elapsed))
+                       or self._velocity_off(fix, carried, elapsed)
+                       or self._turned(fix, carried, elapsed))
             run = (self._run(fix, distances, history, carried, elapsed)
                    if suspect and self._reacquire else 0.0)
             if run >= self._reacquire > 0 and self._agrees_with_passed(fix, history, placing):
