@@ -31,6 +31,13 @@ through each drive's fixes and controls on the drive's own track, with the defau
 the settings given: where its flags do not change, the drive is the same with the setting up
 to the first tick they do.
 
+    python -m ebnn_drake.monitor_replay --estimate-error 'runs/campaigns/X/drives/**/log.npz' \
+        [key=value]
+
+replays it with the settings given and measures how far its ``estimate`` (which the
+TrackDepartureMonitor reads) is from the car's logged state, by the time since the last
+passed fix: how long a dead-reckoned estimate can be trusted.
+
     python -m ebnn_drake.monitor_replay --cross-check 'runs/campaigns/X/drives/**/log.npz' 3.0
 
 replays the LearnerCrossCheck at that many sigmas on each drive's logged learner outputs,
@@ -45,6 +52,7 @@ first such tick on, so the counts after it are what it sees, not a drive.
 """
 
 import glob
+import itertools
 import json
 import sys
 from pathlib import Path
@@ -159,6 +167,38 @@ def clean_flags(dataset_dir, **settings):
     return out
 
 
+ESTIMATE_AGES_S = (0.0, 0.5, 1.0, 2.0, 5.0, np.inf)
+
+
+def estimate_errors(paths, **settings):
+    """How far the GPS monitor's estimate (replayed with ``settings`` on each drive's fixes
+    and controls) is from the car's logged state, by the time since the last passed fix:
+    per age bucket (s) the ticks, the median and largest position error (m) and the largest
+    yaw error (rad), and the drive of the largest position error."""
+    rows = []
+    for path in paths:
+        log = dict(np.load(path))
+        flags, estimate = replay(log["gps"], log["control"], estimates=True, **settings)
+        passed = np.flatnonzero(flags < 0.5)
+        last = passed[np.maximum(np.searchsorted(passed, np.arange(len(flags)), "right") - 1, 0)]
+        finite = np.isfinite(estimate[:, 0]) & (np.arange(len(flags)) >= passed.min(initial=0))
+        error = np.hypot(*(estimate[:, :2] - log["state"][:, :2]).T)
+        yaw = np.abs(np.angle(np.exp(1j * (estimate[:, 2] - log["state"][:, 2]))))
+        age = (np.arange(len(flags)) - last) * TICK_S
+        rows += [(a, e, y, path) for a, e, y in zip(age[finite], error[finite], yaw[finite])]
+    ages, errors, yaws = (np.array([r[i] for r in rows]) for i in range(3))
+    out = {}
+    for low, high in itertools.pairwise(ESTIMATE_AGES_S):
+        cell = (ages >= low) & (ages < high)
+        if cell.any():
+            worst = np.flatnonzero(cell)[np.argmax(errors[cell])]
+            out[f"{low:g}-{high:g} s"] = {
+                "ticks": int(cell.sum()), "median_m": round(float(np.median(errors[cell])), 4),
+                "max_m": round(float(errors[worst]), 4),
+                "max_yaw_rad": round(float(yaws[cell].max()), 4), "worst": rows[worst][3]}
+    return {"settings": settings, "drives": len(paths), "by_age": out}
+
+
 def cross_check_scores(arrays, sigmas):
     """(ticks, learners): the LearnerCrossCheck's disagreement on each logged tick, the
     learners the selector did not trust counting as flagged."""
@@ -216,6 +256,10 @@ def main(argv):
     if argv[:1] == ["--cross-check"]:
         paths = sorted(glob.glob(argv[1], recursive=True))
         print(json.dumps(cross_check_replay(paths, float(argv[2])), indent=1))
+        return
+    if argv[:1] == ["--estimate-error"]:
+        paths = sorted(glob.glob(argv[1], recursive=True))
+        print(json.dumps(estimate_errors(paths, **_settings(argv[2:])), indent=1))
         return
     if argv[:1] == ["--noise-sweep"]:
         settings = _settings(argv[1:])

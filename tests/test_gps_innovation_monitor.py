@@ -288,6 +288,23 @@ def test_monitor_replay_reports_the_flags_a_setting_changes(tmp_path, capsys):
         main([str(tmp_path / "*.npz"), "gps_flag_repeated_fix=no"])
 
 
+def test_the_estimate_error_is_measured_by_the_time_since_the_last_passed_fix(tmp_path):
+    """A turned fix anchors the carried state without the yaw check: its dead reckoning
+    parts from the car more the longer no fix passes (here a lost stream)."""
+    from ebnn_drake.monitor_replay import estimate_errors
+    truth = np.array(fixes(60))
+    gps = truth.copy()
+    gps[20, 2] += 0.1
+    gps[21:] = np.nan
+    np.savez(tmp_path / "log.npz", gps=gps, state=truth, control=np.tile(CONTROL, (60, 1)))
+    path = [str(tmp_path / "log.npz")]
+    with_check = estimate_errors(path)["by_age"]
+    without = estimate_errors(path, gps_check_fix_yaw=False)["by_age"]
+    assert list(without) == ["0-0.5 s", "0.5-1 s", "1-2 s"]
+    assert without["1-2 s"]["max_m"] > 0.5 and with_check["1-2 s"]["max_m"] < 0.01
+    assert without["0-0.5 s"]["max_yaw_rad"] > 0.09 and with_check["1-2 s"]["max_yaw_rad"] < 1e-3
+
+
 def test_the_monitor_on_a_datasets_episodes_counts_its_flags(tmp_path):
     """Each episode is replayed from its start with its executed controls: a noisy clean
     stream is never flagged, a stale stretch in the second episode is."""

@@ -6,6 +6,9 @@
 # (grid unseen_stop). Against docs/results/fault_matrix_reacquire's seed 0 (the defaults
 # before them; drives may differ by the machine too). Rule for keeping them, fixed before
 # any drive ran: every drive criterion holds and no detection criterion that held there fails.
+# Drive seeds 1 and 2 added on 2026-12-22's second session, with MonitorConfig.gps_check_fix_yaw
+# (default since): replayed on the seed-0 drives' logged fixes the rule changes no GPS flag,
+# so they are the drives today's defaults drive (docs/results/fault_matrix_unseen2/yaw_check).
 #   ebnn-drake campaign --spec docs/results/fault_matrix_release/spec.yaml --out runs/campaigns/fault_matrix_release
 name: fault_matrix_release
 learner_sets:
@@ -13,7 +16,7 @@ learner_sets:
 drives:
   - name: constant
     selectors: [{density_gate: true, monitors: {enabled: true}}]
-    seeds: [0]
+    seeds: [0, 1, 2]
     scenarios:
       - stretch:gps=jump@1
       - stretch:gps=freeze@1
@@ -42,7 +45,7 @@ drives:
       - stretch:gps=freeze,left=blackout,right=blackout@1
   - name: intermittent
     selectors: [{density_gate: true, monitors: {enabled: true}}]
-    seeds: [0]
+    seeds: [0, 1, 2]
     scenarios:
       - stretch:gps=jump@0.7
       - stretch:gps=freeze@0.7
@@ -71,12 +74,12 @@ drives:
       - stretch:gps=freeze,left=blackout,right=blackout@0.7
   - name: clean
     selectors: [{density_gate: true, monitors: {enabled: true}}]
-    seeds: [0]
+    seeds: [0, 1, 2]
     laps: 3
     scenarios: [clean]
   - name: mild
     selectors: [{density_gate: true, monitors: {enabled: true}}]
-    seeds: [0]
+    seeds: [0, 1, 2]
     config:
       gps: {jump_min_offset_m: 0.25, jump_max_offset_m: 1.0, drift_rate_mps: 0.05,
             noise_position_std_m: 0.2, noise_yaw_std_rad: 0.05}
