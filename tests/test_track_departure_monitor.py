@@ -54,6 +54,10 @@ def test_the_rule_before_held_a_car_standing_beyond_the_band():
 def test_the_band_scales_with_the_track_and_the_horizon():
     assert departing(car(0.5, heading=0.1), fraction=0.6) == 0.0  # Limit 0.9 m.
     assert departing(car(0.5, heading=0.1), horizon_s=0.1) == 0.0  # 0.55 m.
+    # Without a horizon the pose now is judged, and moving out is moving away from the line.
+    assert departing(car(0.7, heading=0.05), horizon_s=0.0) == 1.0
+    assert departing(car(0.7, heading=-0.05), horizon_s=0.0) == 0.0
+    assert departing(car(0.5, heading=0.1), horizon_s=0.0) == 0.0
 
 
 def on_line(speed, s):

@@ -65,16 +65,18 @@ class TrackDepartureMonitor(LeafSystem):
             {self.input_port_ticket(self._estimate.get_index())})
 
     def predicted_lateral(self, state):
-        """The lateral error (m, + = left) of ``state`` carried the horizon ahead, and now."""
+        """The lateral error (m, + = left) of ``state`` carried the horizon ahead, now, and
+        the lateral velocity (m/s) across the track."""
         _, lateral, heading = (float(v) for v in self._track.frenet(state))
         across = state[4] * np.sin(heading) + state[5] * np.cos(heading)
-        return lateral + self._horizon * across, lateral
+        return lateral + self._horizon * across, lateral, across
 
     def leaving_band(self, state):
         """Whether the car is predicted beyond the band (and, with departure_needs_outward,
-        further off than now)."""
-        predicted, lateral = self.predicted_lateral(state)
-        outward = (abs(predicted) - abs(lateral)) / self._horizon if self._horizon else 0.0
+        further off than now; without a horizon, moving away from the line)."""
+        predicted, lateral, across = self.predicted_lateral(state)
+        outward = ((abs(predicted) - abs(lateral)) / self._horizon if self._horizon
+                   else across * np.sign(lateral))
         return abs(predicted) > self._limit and not (self._needs_outward
                                                      and outward < STANDING_MPS)
 
