@@ -234,7 +234,8 @@ def add_ensemble(builder, world, models, selector_config=None, n_mc=DEFAULT_N_MC
     from `densities` where given) feeding a MinVarianceSelector (with the learners'
     `calibrated` fail-safe thresholds, dict learner -> variance), if the selector config
     enables them a monitor per sensor (and with ``departure_fraction`` a TrackDepartureMonitor
-    on the GPS monitor's estimate, flagging every learner), with ``cross_check_sigmas`` a
+    on the GPS monitor's estimate, stopping the car: the selector's ``departing`` input, or
+    with ``departure_counts_as_distrust`` every learner's flags), with ``cross_check_sigmas`` a
     LearnerCrossCheck between those flags and the selector, and with ``stop_steering`` "track"
     (and a GPS learner) a FailSafeSteering after the selector; returns the Ensemble. With the config's density
     gate every learner needs a density (the GPS learner's gates it only with
@@ -269,7 +270,8 @@ def add_ensemble(builder, world, models, selector_config=None, n_mc=DEFAULT_N_MC
             learner != "gps" or config.density_gate_gps or learner not in monitors)
         flags = ([monitors[learner].GetOutputPort("suspect")] if monitors else []) + (
             [policy.GetOutputPort("out_of_distribution")] if gated else []) + (
-            [departure.GetOutputPort("departing")] if departure else [])
+            [departure.GetOutputPort("departing")]
+            if departure and config.departure_counts_as_distrust else [])
         if len(flags) > 1:  # Either flag makes the learner suspect: their sum is above 0.5.
             adder = builder.AddNamedSystem(f"{learner}_flags", Adder(len(flags), 1))
             for i, flag in enumerate(flags):
@@ -283,6 +285,8 @@ def add_ensemble(builder, world, models, selector_config=None, n_mc=DEFAULT_N_MC
                                 cross_check.GetInputPort(f"{learner}_{name}"))
             builder.Connect(cross_check.GetOutputPort(f"{learner}_suspect"),
                             selector.GetInputPort(f"{learner}_suspect"))
+    if departure and not config.departure_counts_as_distrust:
+        builder.Connect(departure.GetOutputPort("departing"), selector.GetInputPort("departing"))
     control = selector.GetOutputPort("control")
     if config.stop_steering == "track" and "gps" in policies:
         steering = builder.AddNamedSystem("fail_safe_steering", FailSafeSteering(

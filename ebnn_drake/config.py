@@ -148,8 +148,9 @@ class MonitorConfig:
     # crept below the speed drove it on its stale frame, docs/results/fault_matrix_unseen).
     # False: a slow car's frames are never flagged (the rule before).
     frame_stale_until_change: bool = True
-    # TrackDepartureMonitor (a monitor of the car, not of a sensor): every learner is passed
-    # over, and the fail-safe stop steers the car along the track, while the GPS monitor's
+    # TrackDepartureMonitor (a monitor of the car, not of a sensor): the fail-safe stop is
+    # engaged and steers the car along the track (SelectorConfig.departure_counts_as_distrust:
+    # whether it also counts against the learners' trust), while the GPS monitor's
     # estimate of the car, carried departure_horizon_s ahead at its lateral velocity, lies
     # more than departure_fraction of the half width off the centre line. Measured on the logs
     # before it was wired: in 720 ensemble drives on the default oval, the prediction from

@@ -137,22 +137,30 @@ def test_add_controller_errors(world_builder):
         b.add_controller(builder, world, "gps")
 
 
-def test_the_departure_monitor_reads_the_gps_estimate_and_flags_every_learner(
-        world_builder, tiny_models):
+@pytest.mark.parametrize("counts_as_distrust", [False, True])
+def test_the_departure_monitor_reads_the_gps_estimate_and_stops_the_car(
+        world_builder, tiny_models, counts_as_distrust):
+    """By the selector's departing input; the rule before: in every learner's flags."""
     builder, world = world_builder
-    config = SelectorConfig(density_gate=False,
+    config = SelectorConfig(density_gate=False, departure_counts_as_distrust=counts_as_distrust,
                             monitors=MonitorConfig(enabled=True, departure_fraction=0.4))
     ensemble = b.add_ensemble(builder, world, load_models(tiny_models, LEARNERS), config,
                               calibrated=b.calibrated_thresholds(tiny_models, config))
     diagram = builder.Build()
     assert producer_of(diagram, ensemble.departure, "estimate") == source("gps_monitor",
                                                                           "estimate")
+    departing = source("departure_monitor", "departing")
+    assert producer_of(diagram, ensemble.selector, "departing") == (
+        "an unconnected port" if counts_as_distrust else departing)
     for learner in LEARNERS:
-        assert producer_of(diagram, ensemble.selector, f"{learner}_suspect") == source(
-            f"{learner}_flags", "sum")
+        flags = producer_of(diagram, ensemble.selector, f"{learner}_suspect")
+        if not counts_as_distrust:
+            assert flags == source(f"{learner}_monitor", "suspect")
+            continue
+        assert flags == source(f"{learner}_flags", "sum")
         adder = diagram.GetSubsystemByName(f"{learner}_flags")
         assert {producer_of(diagram, adder, f"u{i}") for i in range(2)} == {
-            source(f"{learner}_monitor", "suspect"), source("departure_monitor", "departing")}
+            source(f"{learner}_monitor", "suspect"), departing}
 
 
 @pytest.mark.parametrize("monitors", [True, False])

@@ -103,6 +103,28 @@ def test_calibrated_fail_safe_holds_the_last_steering_and_drives_on():
         SelectorConfig(fail_safe="sometimes").validate()
 
 
+def test_a_departure_stops_the_car_without_costing_the_learners_their_trust():
+    """While departing the stop is engaged whoever could drive; once the flag clears the
+    learners drive on at once (their own shares never fell), where the rule before (the flag
+    in every learner's flags) held the stop until their shares had rebuilt: 0.9 s after 0.5 s
+    of the flag."""
+    calibrated = {"gps": 0.01, "left": 0.2, "right": 0.3}
+    sure = {"gps": [0.005, 0], "left": [0.1, 0], "right": [0.2, 0]}
+    for counts, after in ((False, [0] * 18), (True, [FAIL_SAFE] * 17 + [0])):
+        selector, context = make(sure, calibrated=calibrated, monitors=MonitorConfig(),
+                                 departure_counts_as_distrust=counts)
+        for name in NAMES:
+            selector.GetInputPort(f"{name}_suspect").FixValue(context, [0.0])
+        ports = [f"{n}_suspect" for n in NAMES] if counts else ["departing"]
+        assert tick(selector, context, sure) == 0
+        for port in ports:
+            selector.GetInputPort(port).FixValue(context, [1.0])
+        assert [tick(selector, context, sure) for _ in range(10)] == [FAIL_SAFE] * 10
+        for port in ports:
+            selector.GetInputPort(port).FixValue(context, [0.0])
+        assert [tick(selector, context, sure) for _ in range(18)] == after, counts
+
+
 def tick(selector, context, variances):
     set_inputs(selector, context, variances)
     selected = outputs(selector, context)[1]

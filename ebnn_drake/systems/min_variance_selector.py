@@ -48,6 +48,13 @@ class SelectorConfig:
     # threshold for one tick keeps its share and drives on at once. 0: it drives on at the
     # first trusted tick (the rule before).
     fail_safe_trust_s: float = 0.5
+    # The TrackDepartureMonitor's flag (the ``departing`` input) stops the car but is no
+    # learner's distrust: the shares above count the learners' own flags, so a stop for a
+    # turn taken too fast ends as soon as the flag does. True: it is added to every learner's
+    # flags, and after each such stop the learners' shares had to rebuild (0.9 s): on
+    # fault_matrix_unseen3's tight turns the camera nets, alone, braked to a standstill
+    # before each turn they took too fast (the rule before).
+    departure_counts_as_distrust: bool = False
     # How the fail-safe stop steers: "track", along the track from the state dead-reckoned
     # from the last trusted GPS fix (FailSafeSteering, after the selector); "hold", the last
     # steering command (the selector alone).
@@ -115,6 +122,7 @@ class MinVarianceSelector(LeafSystem):
         - <name>_variance
         - <name>_suspect (with monitors or the density gate)
         - ...
+        - departing (optional)
         output_ports:
         - control
         - selected
@@ -132,10 +140,14 @@ class MinVarianceSelector(LeafSystem):
     or variance is NaN/inf is never selected; ties go to the lower index. With
     ``monitors.enabled`` or ``density_gate`` each learner also has a ``<name>_suspect`` input
     (the sum of its sensor monitor's flag and its out_of_distribution flag; above 0.5 =
-    suspect): a suspect learner is passed over as if its variance were inf.
+    suspect): a suspect learner is passed over as if its variance were inf. While
+    ``departing`` (the TrackDepartureMonitor's flag, where connected) is above 0.5 the
+    fail-safe stop is engaged whatever the learners show; it is not a learner's flag
+    (``departure_counts_as_distrust``).
 
-    ``<name>_trusted`` is 1.0 on the ticks where that learner could drive (finite, below its
-    threshold, not suspect), else 0.0 (FailSafeSteering trusts the GPS fix by it).
+    ``<name>_trusted`` is 1.0 on the ticks where that learner could drive by its own
+    flags (finite, below its threshold, not suspect), else 0.0 (FailSafeSteering trusts the
+    GPS fix by it).
 
     ``control``, ``selected`` and the flags are direct feedthrough of the learners' held
     outputs (no extra tick of latency). The discrete state, updated at 20 Hz, remembers the previous
@@ -153,6 +165,7 @@ class MinVarianceSelector(LeafSystem):
                         for n in self.names]
         self._suspects = [self.DeclareVectorInputPort(f"{n}_suspect", 1) for n in self.names
                           ] if self.config.flags else []
+        self._departing = self.DeclareVectorInputPort("departing", 1)
         self._memory = self.DeclareDiscreteState(initial_memory(len(self.names)))
         self.DeclarePeriodicDiscreteUpdateEvent(TICK_S, 0.0, self._remember)
         # (control, selected, new memory, trusted), once per change of the inputs or memory.
@@ -178,8 +191,9 @@ class MinVarianceSelector(LeafSystem):
         if suspect.size:
             var = np.where(suspect[:, None], np.inf, var)
         memory = context.get_discrete_state(self._memory).get_value()
-        thresholds = self.fail_safe_thresholds
-        return select(u, var, memory, self.config, thresholds)
+        departing = (self._departing.HasValue(context)
+                     and self._departing.Eval(context)[0] > 0.5)
+        return select(u, var, memory, self.config, self.fail_safe_thresholds, departing)
 
     def _remember(self, context, discrete_state):
         discrete_state.set_value(self._memory, self._decision.Eval(context)[2])
@@ -217,17 +231,17 @@ def trusted(u, variance, config, thresholds):
     return _within(_valid_ranking(u, variance, config.rank_by)[0], thresholds)
 
 
-def select(u, variance, memory, config, thresholds):
+def select(u, variance, memory, config, thresholds, departing=False):
     """The selection rule on arrays u, variance (learners, 2) and the learners' fail-safe
-    ``thresholds``; returns (control, selected, new memory, which learners are trusted: the
-    ``trusted`` of these arrays). See MinVarianceSelector."""
+    ``thresholds``, with the car ``departing`` or not; returns (control, selected, new memory,
+    which learners are trusted: the ``trusted`` of these arrays). See MinVarianceSelector."""
     c = config
     rank, valid = _valid_ranking(u, variance, c.rank_by)
     previous, steer, within = int(memory[0]), memory[3], _within(rank, thresholds)
     trust = memory[4:]
     if c.fail_safe_trust_s > 0:
         trust = trust + min(1.0, TICK_S / c.fail_safe_trust_s) * (within - trust)
-    if not np.any(within) or (previous == FAIL_SAFE
+    if departing or not np.any(within) or (previous == FAIL_SAFE
                               and not np.any(within & (trust >= TRUST_TO_DRIVE - 1e-9))):
         return (np.array([steer, c.stop_throttle]), FAIL_SAFE,
                 np.r_[FAIL_SAFE, -1.0, 0.0, steer, trust], within)

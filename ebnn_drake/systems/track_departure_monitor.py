@@ -43,9 +43,10 @@ class TrackDepartureMonitor(LeafSystem):
       be stopped on the track once the lateral prediction sees it leave (tried on a narrower
       oval: camera nets at 8 m/s, 0.5 s before the turn).
 
-    The ensemble adds it to every learner's suspect flag, so the fail-safe stop takes over;
-    it drives on once both checks pass again (a car turned back towards the line, slow
-    enough for the turn). It knows nothing of any learner or fault.
+    The ensemble's selector engages the fail-safe stop while it is 1.0 (its ``departing``
+    input: no learner's distrust) and drives on once both checks pass again (a car turned
+    back towards the line, slow enough for the turn). It knows nothing of any learner or
+    fault.
     """
 
     def __init__(self, track, config=None, vehicle_config=None, stop_throttle=None):
