@@ -241,8 +241,8 @@ def select(u, variance, memory, config, thresholds, departing=False):
     trust = memory[4:]
     if c.fail_safe_trust_s > 0:
         trust = trust + min(1.0, TICK_S / c.fail_safe_trust_s) * (within - trust)
-    if departing or not np.any(within) or (previous == FAIL_SAFE
-                              and not np.any(within & (trust >= TRUST_TO_DRIVE - 1e-9))):
+    if departing or not np.any(within) or (
+            previous == FAIL_SAFE and not np.any(within & (trust >= TRUST_TO_DRIVE - 1e-9))):
         return (np.array([steer, c.stop_throttle]), FAIL_SAFE,
                 np.r_[FAIL_SAFE, -1.0, 0.0, steer, trust], within)
     best = int(np.argmin(rank))  # argmin takes the first of equal values: ties -> lower index.
