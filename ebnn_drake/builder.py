@@ -376,6 +376,8 @@ def add_controller(builder, world, controller, models_dir=None, selector_config=
                          for n, m in ensemble.monitors.items()},
                       **({"departing": ensemble.departure.GetOutputPort("departing")}
                          if ensemble.departure else {}),
+                      **({"gps_estimate": ensemble.monitors["gps"].GetOutputPort("estimate")}
+                         if "gps" in ensemble.monitors else {}),
                       **({f"{n}_disagreement": ensemble.cross_check.GetOutputPort(
                           f"{n}_disagreement") for n in models} if ensemble.cross_check else {}),
                       **{f"{n}_trusted": system.GetOutputPort(f"{n}_trusted") for n in models}}

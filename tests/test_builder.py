@@ -108,7 +108,7 @@ def test_the_density_gate_without_densities_is_a_config_error(world_builder, tin
      {"control", "left_control", "left_variance", "left_epistemic", "left_aleatoric",
       "left_density"}),
     ("ensemble", source("fail_safe_steering", "control"),
-     {"control", "selected", "departing"} | {f"{n}_{o}" for n in LEARNERS for o in
+     {"control", "selected", "departing", "gps_estimate"} | {f"{n}_{o}" for n in LEARNERS for o in
                                 ("control", "variance", "epistemic", "aleatoric", "density",
                                  "trusted", "suspect")}),
 ])

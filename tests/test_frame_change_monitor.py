@@ -1,6 +1,8 @@
 import numpy as np
+import pytest
 from pydrake.common.value import AbstractValue
 from pydrake.systems.analysis import Simulator
+from pydrake.systems.framework import DiagramBuilder, LeafSystem
 
 from ebnn_drake.config import TICK_S, CameraConfig, MonitorConfig
 from ebnn_drake.systems.frame_change_monitor import FrameChangeMonitor
@@ -53,3 +55,41 @@ def test_a_stale_stream_stays_suspect_until_it_changes():
     assert suspects(frames, speeds) == [0.0, 0.0, 1.0, 1.0, 1.0, 0.0, 0.0, 0.0]
     assert suspects(frames, speeds, frame_stale_until_change=False) == [
         0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 0.0, 0.0]
+
+
+class FlagReader(LeafSystem):
+    """Records, at each 20 Hz discrete update, the flag it reads (as the selector's memory and
+    the GPS monitor's dead reckoning do)."""
+
+    def __init__(self):
+        super().__init__()
+        self.flag = self.DeclareVectorInputPort("flag", 1)
+        self.read = []
+        self.DeclarePeriodicDiscreteUpdateEvent(
+            TICK_S, 0.0, lambda context, _: self.read.append(self.flag.Eval(context)[0]))
+
+
+def test_a_discrete_update_reads_the_flag_of_the_tick_before():
+    """Like every held output, the flag a tick's updates read is the one computed at the tick
+    before: not this tick's, which the learners' outputs have not caught up with yet."""
+    builder = DiagramBuilder()
+    monitor = builder.AddSystem(FrameChangeMonitor(MonitorConfig(enabled=True)))
+    reader = builder.AddSystem(FlagReader())
+    builder.Connect(monitor.GetOutputPort("suspect"), reader.get_input_port())
+    builder.ExportInput(monitor.GetInputPort("image"), "image")
+    diagram = builder.Build()
+    simulator = Simulator(diagram)
+    context = simulator.get_mutable_context()
+    flags = []
+    for k, value in enumerate([0, 2, 2, 2, 8, 10]):
+        diagram.get_input_port().FixValue(context, AbstractValue.Make(frame(value)))
+        simulator.AdvanceTo(k * TICK_S + 1e-9)
+        flags.append(monitor.GetOutputPort("suspect").Eval(
+            monitor.GetMyContextFromRoot(context))[0])
+    assert flags == [0.0, 0.0, 1.0, 1.0, 0.0, 0.0]
+    assert reader.read == [0.0] + flags[:-1]
+
+
+def test_a_frame_of_the_wrong_shape_is_a_clear_error():
+    with pytest.raises(ValueError, match="a frame of shape"):
+        suspects([np.zeros((32, 32, 3), np.uint8)])

@@ -33,6 +33,12 @@ class FrameChangeMonitor(LeafSystem):
     a car that slows down below it, as in the fail-safe stop, does not make a stale camera
     live, and it must show a changed frame to be trusted again (a frozen frame taken at speed
     differs from the live one when the fault ends).
+
+    The previous frame and the flag are discrete state, updated with the other systems'
+    discrete updates: at a tick every system reads the flag of the tick before, as it reads
+    the learners' held outputs. (Held in an unrestricted update, the flag reached the
+    selector's memory and the GPS monitor's dead reckoning a tick before the learners' outputs
+    did: they integrated a control never applied on each tick the flag changed.)
     """
 
     def __init__(self, config=None, camera_config=None):
@@ -42,23 +48,28 @@ class FrameChangeMonitor(LeafSystem):
         self._min_speed = config.frame_min_speed_mps
         self._latch = config.frame_stale_until_change
         c = camera_config or CameraConfig()
+        self._shape = (c.height_px, c.width_px, 3)
         self._image = self.DeclareAbstractInputPort(
-            "image", AbstractValue.Make(np.zeros((c.height_px, c.width_px, 3), np.uint8)))
+            "image", AbstractValue.Make(np.zeros(self._shape, np.uint8)))
         self._speed = self.DeclareVectorInputPort("speed", 1)
-        self._previous = self.DeclareAbstractState(AbstractValue.Make(None))
+        self._previous = self.DeclareDiscreteState(np.full(np.prod(self._shape), np.nan))
         self._suspect = self.DeclareDiscreteState(1)
-        self.DeclarePeriodicUnrestrictedUpdateEvent(TICK_S, 0.0, self._update)
+        self.DeclarePeriodicDiscreteUpdateEvent(TICK_S, 0.0, self._update)
         self.DeclareStateOutputPort("suspect", self._suspect)
 
-    def _update(self, context, state):
-        frame = np.array(self._image.Eval(context), dtype=np.int16)
-        previous = context.get_abstract_state(self._previous).get_value()
+    def _update(self, context, discrete_state):
+        image = np.asarray(self._image.Eval(context))
+        previous = context.get_discrete_state(self._previous).get_value()
+        if image.size != previous.size:
+            raise ValueError(f"FrameChangeMonitor: a frame of shape {image.shape}, expected "
+                             f"{self._shape} (the CameraConfig it was built with)")
+        frame = image.astype(float).ravel()
         connected = self._speed.HasValue(context)
         speed = self._speed.Eval(context)[0] if connected else np.nan
         unknown = connected and self._min_speed > 0 and np.isnan(speed)
         judged = not speed < self._min_speed and not unknown
         stale = self._latch and context.get_discrete_state(self._suspect).get_value()[0] > 0.5
-        suspect = (previous is not None and (judged or stale)
+        suspect = (not np.isnan(previous[0]) and (judged or stale)
                    and np.abs(frame - previous).mean() < self._limit)
-        state.get_mutable_abstract_state(self._previous).set_value(frame)
-        state.get_mutable_discrete_state(self._suspect).set_value([float(suspect)])
+        discrete_state.set_value(self._previous, frame)
+        discrete_state.set_value(self._suspect, [float(suspect)])
