@@ -6,7 +6,10 @@ settings given, JSON on stdout:
         gps_max_velocity_innovation_mps=0.1
 
 The monitor is deterministic, so where no flag changes, a drive with the new setting is the
-drive logged, tick for tick (its other output, the speed, follows from the same flags).
+drive logged, tick for tick (its other output, the speed, follows from the same flags), as
+long as the default replay is the loop: each drive's ``replays_log`` says whether its
+replayed flags are the logged ones (not, before 2b9d727, on drives where a camera's frame
+flag changed while the GPS monitor dead-reckoned: docs/design.md §6).
 
     python -m ebnn_drake.monitor_replay --clean runs/datasets/expert100_launches [key=value]
 
@@ -283,10 +286,14 @@ def main(argv):
             before = replay(log["gps"], log["control"])
             after = replay(log["gps"], log["control"], **settings)
         changed = np.flatnonzero(before != after)
+        logged = log.get("departing" if departure else "gps_suspect")
         rows.append({"log": path, "flagged_default": int(before.sum()),
                      "flagged_with_settings": int(after.sum()),
                      "changed_ticks": len(changed),
-                     "first_changed_tick": int(changed[0]) if changed.size else None})
+                     "first_changed_tick": int(changed[0]) if changed.size else None,
+                     # Whether the default replay is the loop (the last row logs no flag).
+                     "replays_log": None if logged is None else bool(np.array_equal(
+                         before[:-1] > 0.5, logged[:-1, 0] > 0.5))})
     print(json.dumps({"settings": settings, "drives": len(rows),
                       "drives_changed": sum(r["changed_ticks"] > 0 for r in rows),
                       "per_drive": rows}, indent=1))

@@ -17,7 +17,7 @@ from ebnn_drake.learning.calibration import CALIBRATION
 from ebnn_drake.learning.density import DENSITY
 from ebnn_drake.monitor_replay import cross_check_scores, replay
 from ebnn_drake.run import drive
-from ebnn_drake.systems.min_variance_selector import SelectorConfig
+from ebnn_drake.systems.min_variance_selector import FAIL_SAFE, SelectorConfig
 from ebnn_drake.weights import shipped_models
 
 
@@ -181,6 +181,27 @@ def test_sensor_monitors_pass_over_a_stale_gps_fix(tmp_path):
     assert {"left_suspect", "right_suspect"} <= set(log)
     # The monitor replayed on the logged fixes and controls is the monitor in the loop.
     np.testing.assert_array_equal(replay(log["gps"], log["control"])[:-1], suspect)
+
+
+def test_the_gps_monitor_dead_reckons_with_the_control_applied(tmp_path):
+    """The GPS fix frozen and then both cameras frozen: the fail-safe stop engages while the GPS
+    monitor carries its last passed fix through the controls. Replayed on the logged fixes and
+    controls, its flags and its estimate are the loop's, tick for tick: every monitor's flag
+    reaches the other systems a tick late, as the learners' outputs do (a frame flag held in
+    an unrestricted update reached them a tick early, with a control never applied)."""
+    config = load_config()
+    config.initial_speed_mps = config.target_speed_mps
+    selector = SelectorConfig(monitors=MonitorConfig(enabled=True))
+    scenario = Scenario("blind", 1, [FaultWindow("gps", "freeze", 1.0, 3.0, "seconds"),
+                                     FaultWindow("left", "frozen", 1.5, 3.0, "seconds"),
+                                     FaultWindow("right", "frozen", 1.5, 3.0, "seconds")])
+    drive(config, "ensemble", 1, scenario, tmp_path, selector_config=selector, progress=False,
+          replay=False, max_time_s=3.0, models_dir=shipped_models())
+    log = np.load(tmp_path / "log.npz")
+    assert np.any(log["selected"][:-1, 0] == FAIL_SAFE)
+    flags, estimate = replay(log["gps"], log["control"], estimates=True)
+    np.testing.assert_array_equal(flags[:-1], log["gps_suspect"][:-1, 0])
+    np.testing.assert_allclose(estimate[:-1], log["gps_estimate"][:-1], atol=1e-9)
 
 
 def test_the_cross_check_alone_passes_over_a_drifting_gps_learner(tmp_path):

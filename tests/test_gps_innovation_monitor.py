@@ -284,6 +284,13 @@ def test_monitor_replay_reports_the_flags_a_setting_changes(tmp_path, capsys):
     report = json.loads(capsys.readouterr().out)
     assert report["settings"] == {"gps_flag_repeated_fix": False}
     assert report["per_drive"][0]["changed_ticks"] == 2
+    assert report["per_drive"][0]["replays_log"] is None  # No flags logged.
+    log = dict(np.load(tmp_path / "log.npz"))
+    flags = np.r_[replay(log["gps"], log["control"])[:-1], np.nan][:, None]
+    for name, logged, replays in [("same", flags, True), ("other", 1.0 - flags, False)]:
+        np.savez(tmp_path / f"{name}.npz", **log, gps_suspect=logged)
+        main([str(tmp_path / f"{name}.npz")])
+        assert json.loads(capsys.readouterr().out)["per_drive"][0]["replays_log"] is replays
     with pytest.raises(SystemExit, match="true or false"):
         main([str(tmp_path / "*.npz"), "gps_flag_repeated_fix=no"])
 
