@@ -148,6 +148,12 @@ class MonitorConfig:
     # crept below the speed drove it on its stale frame, docs/results/fault_matrix_unseen).
     # False: a slow car's frames are never flagged (the rule before).
     frame_stale_until_change: bool = True
+    # Below frame_min_speed_mps, a frame is judged once the car has moved this far (m, at the
+    # estimated speed) since the last frame that changed, against that frame: a stale frame
+    # of a car creeping away from a stop is flagged too (docs/results/frame_travel). 0.025 m
+    # is one tick at frame_min_speed_mps, where a live camera's frame changes by about 1.8
+    # gray levels. 0: below that speed a frame is not judged (the rule before).
+    frame_min_travel_m: float = 0.0
     # TrackDepartureMonitor (a monitor of the car, not of a sensor): the fail-safe stop is
     # engaged and steers the car along the track (SelectorConfig.departure_counts_as_distrust:
     # whether it also counts against the learners' trust), while the GPS monitor's

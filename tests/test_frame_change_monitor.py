@@ -93,3 +93,30 @@ def test_a_discrete_update_reads_the_flag_of_the_tick_before():
 def test_a_frame_of_the_wrong_shape_is_a_clear_error():
     with pytest.raises(ValueError, match="a frame of shape"):
         suspects([np.zeros((32, 32, 3), np.uint8)])
+
+
+def creeping(ticks, step):
+    """Frames of a camera whose picture changes by ``step`` gray levels (mean) a tick: each
+    tick the next share ``step`` of the pixels (cyclically) is a level brighter."""
+    flat = np.zeros(int(np.prod(SHAPE)), np.uint8)
+    chunk = round(step * flat.size)
+    out = [flat.reshape(SHAPE).copy()]
+    for k in range(1, ticks):
+        flat[(np.arange(chunk) + (k - 1) * chunk) % flat.size] += 1
+        out.append(flat.reshape(SHAPE).copy())
+    return out
+
+
+def test_with_a_travel_a_creeping_car_s_stale_frame_is_flagged():
+    """frame_min_travel_m: below the judging speed a frame is judged once the car has moved
+    that far since the last frame that changed: a frozen frame at 0.2 m/s is flagged on the
+    first tick the car has moved 2.5 cm since (1 cm a tick: the third), a live camera whose picture changes by less
+    than the limit a tick but more over the distance is not, and a standing car's are never."""
+    frozen, slow = [frame(5)] * 6, [0.2] * 6
+    assert suspects(frozen, slow, frame_min_travel_m=0.025) == [0.0, 0.0, 0.0, 1.0, 1.0, 1.0]
+    assert suspects(frozen, slow) == [0.0] * 6  # The rule before: not judged below 0.5 m/s.
+    live = creeping(8, 0.3)  # 0.3 levels a tick; 0.6 over two.
+    assert suspects(live, [0.2] * 8, frame_min_travel_m=0.025) == [0.0] * 8
+    assert suspects(live, [5.0] * 8) == [0.0] + [1.0] * 7  # Judged tick by tick it would be.
+    assert suspects(frozen, [0.0] * 6, frame_min_travel_m=0.025) == [0.0] * 6
+    assert suspects(frozen, [np.nan] * 6, frame_min_travel_m=0.025) == [0.0] * 6

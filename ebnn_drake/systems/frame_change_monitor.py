@@ -32,9 +32,13 @@ class FrameChangeMonitor(LeafSystem):
     flagged while its frames do not change, whatever the speed (``frame_stale_until_change``):
     a car that slows down below it, as in the fail-safe stop, does not make a stale camera
     live, and it must show a changed frame to be trusted again (a frozen frame taken at speed
-    differs from the live one when the fault ends).
+    differs from the live one when the fault ends). With ``frame_min_travel_m`` > 0 a slow
+    car's frame is judged too, against the last frame that changed, once the car has moved
+    that far (by its estimated speed) since: a creeping car's camera shows its motion over
+    a few ticks, where one tick's change is too small to tell (a standing car moves no
+    distance, and its frames stay unjudged).
 
-    The previous frame and the flag are discrete state, updated with the other systems'
+    The reference frame, the distance and the flag are discrete state, updated with the other systems'
     discrete updates: at a tick every system reads the flag of the tick before, as it reads
     the learners' held outputs. (Held in an unrestricted update, the flag reached the
     selector's memory and the GPS monitor's dead reckoning a tick before the learners' outputs
@@ -47,12 +51,16 @@ class FrameChangeMonitor(LeafSystem):
         self._limit = config.frame_min_change_levels
         self._min_speed = config.frame_min_speed_mps
         self._latch = config.frame_stale_until_change
+        self._travel = config.frame_min_travel_m
         c = camera_config or CameraConfig()
         self._shape = (c.height_px, c.width_px, 3)
         self._image = self.DeclareAbstractInputPort(
             "image", AbstractValue.Make(np.zeros(self._shape, np.uint8)))
         self._speed = self.DeclareVectorInputPort("speed", 1)
+        # The frame compared with (the previous one, or below the speed the last that
+        # changed: NaN before the first) and the distance moved since it.
         self._previous = self.DeclareDiscreteState(np.full(np.prod(self._shape), np.nan))
+        self._moved = self.DeclareDiscreteState(1)
         self._suspect = self.DeclareDiscreteState(1)
         self.DeclarePeriodicDiscreteUpdateEvent(TICK_S, 0.0, self._update)
         self.DeclareStateOutputPort("suspect", self._suspect)
@@ -67,9 +75,13 @@ class FrameChangeMonitor(LeafSystem):
         connected = self._speed.HasValue(context)
         speed = self._speed.Eval(context)[0] if connected else np.nan
         unknown = connected and self._min_speed > 0 and np.isnan(speed)
-        judged = not speed < self._min_speed and not unknown
+        fast = not speed < self._min_speed and not unknown
+        moved = context.get_discrete_state(self._moved).get_value()[0] + (
+            0.0 if unknown or not connected else speed * TICK_S)
+        judged = fast or (self._travel > 0 and not unknown and moved >= self._travel - 1e-12)
         stale = self._latch and context.get_discrete_state(self._suspect).get_value()[0] > 0.5
-        suspect = (not np.isnan(previous[0]) and (judged or stale)
-                   and np.abs(frame - previous).mean() < self._limit)
-        discrete_state.set_value(self._previous, frame)
-        discrete_state.set_value(self._suspect, [float(suspect)])
+        unchanged = not np.isnan(previous[0]) and np.abs(frame - previous).mean() < self._limit
+        keep = self._travel > 0 and not fast and unchanged  # Below the speed: the last change.
+        discrete_state.set_value(self._previous, previous if keep else frame)
+        discrete_state.set_value(self._moved, [moved if keep else 0.0])
+        discrete_state.set_value(self._suspect, [float((judged or stale) and unchanged)])
