@@ -1,9 +1,10 @@
 # MonitorConfig.frame_min_travel_m = 0.025 (off by default): below the frame monitor's judging
 # speed a frame is judged once the car has moved 2.5 cm since the last frame that changed.
 # Every grid of fault_matrix_unseen4 and the frozen / blackout / clean conditions of
-# fault_matrix_unseen3, against the same drives without it (fault_matrix_unseen4_timing,
-# fault_matrix_unseen3_timing: the same code, 2b9d727 and later). Chosen on the frozen-camera
-# misses of those two sets, so neither is held out for it; fixed before any drive of it. Rule
+# fault_matrix_unseen3, and fault_matrix_release's unseen_stop grid, against the same drives
+# without it (fault_matrix_unseen4_timing, fault_matrix_unseen3_timing, fault_matrix_release:
+# the same code, 2b9d727 and later). Chosen on the frozen-camera misses of the two unseen
+# sets and that grid, so none is held out for it; fixed before any drive of it. Rule
 # for recommending it as a default (a later session, after the full matrix and the paper
 # schedule with it): no drive criterion that holds without it fails, no detection pair that
 # holds without it fails, and the frozen cameras' driven share falls.
@@ -235,3 +236,31 @@ drives:
   laps: 3
   scenarios:
   - clean
+- name: unseen_stop
+  selectors:
+  - density_gate: true
+    monitors:
+      enabled: true
+      frame_min_travel_m: 0.025
+  seeds:
+  - 7
+  - 8
+  config:
+    track:
+      straight_length_m: 12.0
+      radius_m: 5.5
+      width_m: 2.8
+    gps:
+      jump_min_offset_m: 0.5
+      jump_max_offset_m: 3.0
+      drift_rate_mps: 0.1
+      noise_position_std_m: 0.5
+      noise_yaw_std_rad: 0.15
+    cameras:
+      bar_thickness_px: 2
+      blur_kernel_px: 5
+      overexposure_gain: 2.0
+      noise_std: 20.0
+  scenarios:
+  - stretch:gps=jump,left=frozen,right=blur@0.5/8-20
+  - stretch:gps=jump,left=frozen,right=blur@1/8-20
