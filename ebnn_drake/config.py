@@ -151,8 +151,9 @@ class MonitorConfig:
     # Below frame_min_speed_mps, a frame is judged once the car has moved this far (m, at the
     # estimated speed) since the last frame that changed, against that frame: a stale frame
     # of a car creeping away from a stop is flagged too (docs/results/frame_travel). 0.025 m
-    # is one tick at frame_min_speed_mps, where a live camera's frame changes by about 1.8
-    # gray levels. 0: below that speed a frame is not judged (the rule before).
+    # is one tick at frame_min_speed_mps, over which a live camera's frame changes by at least
+    # about 1.8 gray levels (3.7 over 5 cm, above). 0: below that speed a frame is not judged
+    # (the rule before).
     frame_min_travel_m: float = 0.0
     # TrackDepartureMonitor (a monitor of the car, not of a sensor): the fail-safe stop is
     # engaged and steers the car along the track (SelectorConfig.departure_counts_as_distrust:
