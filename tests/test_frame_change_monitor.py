@@ -110,8 +110,9 @@ def creeping(ticks, step):
 def test_with_a_travel_a_creeping_car_s_stale_frame_is_flagged():
     """frame_min_travel_m: below the judging speed a frame is judged once the car has moved
     that far since the last frame that changed: a frozen frame at 0.2 m/s is flagged on the
-    first tick the car has moved 2.5 cm since (1 cm a tick: the third), a live camera whose picture changes by less
-    than the limit a tick but more over the distance is not, and a standing car's are never."""
+    first tick the car has moved 2.5 cm since (1 cm a tick: the third), a live camera whose
+    picture changes by less than the limit a tick but more over the distance is not, and a
+    standing car's are never."""
     frozen, slow = [frame(5)] * 6, [0.2] * 6
     assert suspects(frozen, slow, frame_min_travel_m=0.025) == [0.0, 0.0, 0.0, 1.0, 1.0, 1.0]
     assert suspects(frozen, slow) == [0.0] * 6  # The rule before: not judged below 0.5 m/s.

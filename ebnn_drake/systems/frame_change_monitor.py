@@ -38,11 +38,11 @@ class FrameChangeMonitor(LeafSystem):
     a few ticks, where one tick's change is too small to tell (a standing car moves no
     distance, and its frames stay unjudged).
 
-    The reference frame, the distance and the flag are discrete state, updated with the other systems'
-    discrete updates: at a tick every system reads the flag of the tick before, as it reads
-    the learners' held outputs. (Held in an unrestricted update, the flag reached the
-    selector's memory and the GPS monitor's dead reckoning a tick before the learners' outputs
-    did: they integrated a control never applied on each tick the flag changed.)
+    The reference frame, the distance and the flag are discrete state, updated with the
+    other systems' discrete updates: at a tick every system reads the flag of the tick
+    before, as it reads the learners' held outputs. (Held in an unrestricted update, the flag
+    reached the selector's memory and the GPS monitor's dead reckoning a tick before the
+    learners' outputs did: they integrated a control never applied on each tick it changed.)
     """
 
     def __init__(self, config=None, camera_config=None):
@@ -59,7 +59,7 @@ class FrameChangeMonitor(LeafSystem):
         self._speed = self.DeclareVectorInputPort("speed", 1)
         # The frame compared with (the previous one, or below the speed the last that
         # changed: NaN before the first) and the distance moved since it.
-        self._previous = self.DeclareDiscreteState(np.full(np.prod(self._shape), np.nan))
+        self._reference = self.DeclareDiscreteState(np.full(np.prod(self._shape), np.nan))
         self._moved = self.DeclareDiscreteState(1)
         self._suspect = self.DeclareDiscreteState(1)
         self.DeclarePeriodicDiscreteUpdateEvent(TICK_S, 0.0, self._update)
@@ -67,8 +67,8 @@ class FrameChangeMonitor(LeafSystem):
 
     def _update(self, context, discrete_state):
         image = np.asarray(self._image.Eval(context))
-        previous = context.get_discrete_state(self._previous).get_value()
-        if image.size != previous.size:
+        reference = context.get_discrete_state(self._reference).get_value()
+        if image.size != reference.size:
             raise ValueError(f"FrameChangeMonitor: a frame of shape {image.shape}, expected "
                              f"{self._shape} (the CameraConfig it was built with)")
         frame = image.astype(float).ravel()
@@ -80,8 +80,8 @@ class FrameChangeMonitor(LeafSystem):
             0.0 if unknown or not connected else speed * TICK_S)
         judged = fast or (self._travel > 0 and not unknown and moved >= self._travel - 1e-12)
         stale = self._latch and context.get_discrete_state(self._suspect).get_value()[0] > 0.5
-        unchanged = not np.isnan(previous[0]) and np.abs(frame - previous).mean() < self._limit
+        unchanged = not np.isnan(reference[0]) and np.abs(frame - reference).mean() < self._limit
         keep = self._travel > 0 and not fast and unchanged  # Below the speed: the last change.
-        discrete_state.set_value(self._previous, previous if keep else frame)
+        discrete_state.set_value(self._reference, reference if keep else frame)
         discrete_state.set_value(self._moved, [moved if keep else 0.0])
         discrete_state.set_value(self._suspect, [float((judged or stale) and unchanged)])

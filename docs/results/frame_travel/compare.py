@@ -13,6 +13,8 @@ from pathlib import Path
 
 import numpy as np
 
+from ebnn_drake.campaign_metrics import fault_codes
+
 RUNS = Path("runs/campaigns")
 BASELINES = {"unseen3": "fault_matrix_unseen3_timing", "unseen4": "fault_matrix_unseen4_timing",
              "unseen_stop": "fault_matrix_release"}
@@ -28,16 +30,17 @@ def baseline_grid(grid):
 
 
 def drive_metrics(directory):
-    log, result = np.load(directory / "log.npz"), json.loads((directory / "result.json").read_text())
+    log = dict(np.load(directory / "log.npz"))
+    result = json.loads((directory / "result.json").read_text())
     selected = log["selected"][:-1, 0]
     out = {"crashed": result["crashed"], "laps": result["laps_completed"],
            "fail_safe_pct": round(100 * float(np.mean(selected < 0)), 2)}
     for camera, index in CAMERAS.items():
-        present = log[f"{camera}_fault_present"][:-1, 0] > 0.5
-        material = present & (log[f"{camera}_fault_deviation"][:-1, 0] > 2.0)
-        clean = ~present & (log[f"{camera}_fault"][:-1, 0] == 0)
+        codes = fault_codes(log, camera, len(selected))
+        material, clean = codes > 0, codes == 0
+        flagged = log[f"{camera}_suspect"][:-1, 0] > 0.5
         out[f"{camera}_material_driven"] = int(np.sum(material & (selected == index)))
-        out[f"{camera}_flags_on_clean"] = int(np.sum(clean & (log[f"{camera}_suspect"][:-1, 0] > 0.5)))
+        out[f"{camera}_flags_on_clean"] = int(np.sum(clean & flagged))
         out[f"{camera}_clean_ticks"] = int(clean.sum())
     return out
 
@@ -60,7 +63,8 @@ def main():
     for path in sorted(glob.glob(str(RUNS / "frame_travel/drives/*/shipped/*/log.npz"))):
         rule = Path(path).parent
         grid = rule.parts[-3]
-        base = RUNS / BASELINES[the_set(grid)] / "drives" / baseline_grid(grid) / "shipped" / rule.name
+        base = (RUNS / BASELINES[the_set(grid)] / "drives" / baseline_grid(grid) / "shipped"
+                / rule.name)
         pairs.append({"grid": grid, "drive": rule.name, "with": drive_metrics(rule),
                       "without": drive_metrics(base)})
     rule = frozen_driven("frame_travel")
@@ -74,8 +78,9 @@ def main():
             name = f"{key[0]} {key[3]}"
             was, now = worst.get(name, (0.0, 0.0))
             worst[name] = (max(was, base[key]), max(now, value))
-    totals = {side: {k: sum(p[side][k] for p in pairs) for k in pairs[0][side]
-                     if k not in ("crashed", "laps", "fail_safe_pct")} for side in ("with", "without")}
+    counts = [k for k in pairs[0]["with"] if k not in ("crashed", "laps", "fail_safe_pct")]
+    totals = {side: {k: sum(p[side][k] for p in pairs) for k in counts}
+              for side in ("with", "without")}
     print(json.dumps({
         "drive_pairs": len(pairs),
         "pairs_that_differ": [p for p in pairs if p["with"] != p["without"]],
