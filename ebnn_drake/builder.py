@@ -235,7 +235,8 @@ def add_ensemble(builder, world, models, selector_config=None, n_mc=DEFAULT_N_MC
     `calibrated` fail-safe thresholds, dict learner -> variance), if the selector config
     enables them a monitor per sensor (and with ``departure_fraction`` a TrackDepartureMonitor
     on the GPS monitor's estimate, stopping the car: the selector's ``departing`` input, or
-    with ``departure_counts_as_distrust`` every learner's flags), with ``cross_check_sigmas`` a
+    with ``departure_counts_as_distrust`` every learner's flags; its ``too_fast`` the
+    selector's with ``departure_grip_action`` "brake"), with ``cross_check_sigmas`` a
     LearnerCrossCheck between those flags and the selector, and with ``stop_steering`` "track"
     (and a GPS learner) a FailSafeSteering after the selector; returns the Ensemble. With the config's density
     gate every learner needs a density (the GPS learner's gates it only with
@@ -287,6 +288,8 @@ def add_ensemble(builder, world, models, selector_config=None, n_mc=DEFAULT_N_MC
                             selector.GetInputPort(f"{learner}_suspect"))
     if departure and not config.departure_counts_as_distrust:
         builder.Connect(departure.GetOutputPort("departing"), selector.GetInputPort("departing"))
+    if departure and config.monitors.departure_grip_action == "brake":
+        builder.Connect(departure.GetOutputPort("too_fast"), selector.GetInputPort("too_fast"))
     control = selector.GetOutputPort("control")
     if config.stop_steering == "track" and "gps" in policies:
         steering = builder.AddNamedSystem("fail_safe_steering", FailSafeSteering(
@@ -374,8 +377,8 @@ def add_controller(builder, world, controller, models_dir=None, selector_config=
             logged = {"control": ensemble.control, "selected": system.GetOutputPort("selected"),
                       **{f"{n}_suspect": m.GetOutputPort("suspect")
                          for n, m in ensemble.monitors.items()},
-                      **({"departing": ensemble.departure.GetOutputPort("departing")}
-                         if ensemble.departure else {}),
+                      **({name: ensemble.departure.GetOutputPort(name)
+                          for name in ("departing", "too_fast")} if ensemble.departure else {}),
                       **({"gps_estimate": ensemble.monitors["gps"].GetOutputPort("estimate")}
                          if "gps" in ensemble.monitors else {}),
                       **({f"{n}_disagreement": ensemble.cross_check.GetOutputPort(

@@ -147,6 +147,9 @@ def drive_metrics(arrays, summary, selector):
         # How far off the line the car got while the fail-safe stopped it (None: never).
         fail_safe_max_abs_lateral_m=float(np.abs(arrays["frenet"][:n, 1][engaged]).max())
         if engaged.any() else None,
+        # Ticks the grip check braked while a learner steered (departure_grip_action "brake").
+        grip_braked_ticks=int(np.count_nonzero((arrays["too_fast"][:n, 0] > 0.5) & ~engaged))
+        if "too_fast" in arrays else 0,
         stopped_safely=bool(summary.get("stopped_safely", False)),
         # From the first tick with a fault scheduled to the car standing in the fail-safe.
         stop_after_onset_s=None if stopped_at is None or not faulted.size

@@ -132,6 +132,8 @@ def _condition(out, condition, spec, tasks):
         row["false_switches_per_min"] = ci(pooled_ratio(
             column("clean_switches"), column("clean_ticks"), SWITCHES_PER_MINUTE))
         row["fail_safe_pct"] = ci(pooled_ratio(column("fail_safe_ticks"), column("ticks"), 100))
+        row["grip_braked_pct"] = ci(pooled_ratio(
+            [d.get("grip_braked_ticks", 0) for d in drives], column("ticks"), 100))
         stops = [d["stop_after_onset_s"] for d in drives if d.get("stopped_safely")]
         row["stopped_safely"] = len(stops)
         # A stop in a drive without a fault (the departure monitor's) has no onset.

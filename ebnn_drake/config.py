@@ -68,6 +68,9 @@ class VehicleConfig:
     low_speed_mps: float = 0.7
 
 
+GRIP_ACTIONS = ("stop", "brake")  # MonitorConfig.departure_grip_action.
+
+
 @dataclass
 class MonitorConfig:
     """The sensor-stream monitors beside the ensemble (GpsInnovationMonitor,
@@ -180,6 +183,11 @@ class MonitorConfig:
     # on unseen ovals only the drive the lateral check missed, 0.35 s before that check did
     # (docs/results/departure_grip). 0: not checked.
     departure_grip_fraction: float = 0.8
+    # What a car too fast for a turn ahead gets: "stop", the fail-safe stop (FailSafeSteering
+    # steers it), until it is slow enough; "brake", the stop's throttle while the selected
+    # learner steers on (the selector's ``too_fast`` input): a speed limit, not a distrust of
+    # the learners (docs/results/grip_brake).
+    departure_grip_action: str = "stop"
 
 
 @dataclass

@@ -86,9 +86,18 @@ def survival_criteria(conditions):
              [f"{label(key, r)}, fail-safe {fail_safe_pct(r):.1f}%" for key, r in one_clean
               if fail_safe_pct(r) > CLEAN_SENSOR_FAIL_SAFE_PCT or not completed(r)],
              f"fail-safe at most {max((fail_safe_pct(r) for _, r in one_clean), default=0):.1f}%"
-             f", {sum(completed(r) for _, r in one_clean)} of {len(one_clean)} completed"),
+             f", {sum(completed(r) for _, r in one_clean)} of {len(one_clean)} completed"
+             + _grip_braked(one_clean)),
     ]
     return {"drives": rows, "detection": _detection(ensemble)}
+
+
+def _grip_braked(drives):
+    """What the grip check's brake (departure_grip_action "brake") took, where it acted: a
+    speed limit, not the fail-safe, so said beside it."""
+    pct = [100.0 * r.get("grip_braked_ticks", 0) / max(r["ticks"], 1) for _, r in drives]
+    return (f"; the grip check braked {sum(p > 0 for p in pct)} of them, at most "
+            f"{max(pct):.1f}% of the ticks" if any(pct) else "")
 
 
 def _stop(result):

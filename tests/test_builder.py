@@ -108,7 +108,8 @@ def test_the_density_gate_without_densities_is_a_config_error(world_builder, tin
      {"control", "left_control", "left_variance", "left_epistemic", "left_aleatoric",
       "left_density"}),
     ("ensemble", source("fail_safe_steering", "control"),
-     {"control", "selected", "departing", "gps_estimate"} | {f"{n}_{o}" for n in LEARNERS for o in
+     {"control", "selected", "departing", "too_fast", "gps_estimate"} | {
+         f"{n}_{o}" for n in LEARNERS for o in
                                 ("control", "variance", "epistemic", "aleatoric", "density",
                                  "trusted", "suspect")}),
 ])
@@ -137,13 +138,16 @@ def test_add_controller_errors(world_builder):
         b.add_controller(builder, world, "gps")
 
 
-@pytest.mark.parametrize("counts_as_distrust", [False, True])
+@pytest.mark.parametrize("counts_as_distrust, grip_action", [
+    (False, "stop"), (True, "stop"), (False, "brake")])
 def test_the_departure_monitor_reads_the_gps_estimate_and_stops_the_car(
-        world_builder, tiny_models, counts_as_distrust):
-    """By the selector's departing input; the rule before: in every learner's flags."""
+        world_builder, tiny_models, counts_as_distrust, grip_action):
+    """By the selector's departing input; the rule before: in every learner's flags. With
+    the grip action "brake" its too_fast flag is the selector's too_fast input."""
     builder, world = world_builder
     config = SelectorConfig(density_gate=False, departure_counts_as_distrust=counts_as_distrust,
-                            monitors=MonitorConfig(enabled=True, departure_fraction=0.4))
+                            monitors=MonitorConfig(enabled=True, departure_fraction=0.4,
+                                                   departure_grip_action=grip_action))
     ensemble = b.add_ensemble(builder, world, load_models(tiny_models, LEARNERS), config,
                               calibrated=b.calibrated_thresholds(tiny_models, config))
     diagram = builder.Build()
@@ -152,6 +156,9 @@ def test_the_departure_monitor_reads_the_gps_estimate_and_stops_the_car(
     departing = source("departure_monitor", "departing")
     assert producer_of(diagram, ensemble.selector, "departing") == (
         "an unconnected port" if counts_as_distrust else departing)
+    assert producer_of(diagram, ensemble.selector, "too_fast") == (
+        source("departure_monitor", "too_fast") if grip_action == "brake"
+        else "an unconnected port")
     for learner in LEARNERS:
         flags = producer_of(diagram, ensemble.selector, f"{learner}_suspect")
         if not counts_as_distrust:

@@ -337,6 +337,10 @@ def test_drive_metrics_say_how_far_off_the_line_the_fail_safe_stop_went():
     arrays["frenet"][:, 1] = [0.9, 0.1, -0.2, -0.6, -0.4, 0.0, -2.0]  # The last row: never.
     m = drive_metrics(arrays, fake_summary(), SelectorConfig())
     assert m["fail_safe_ticks"] == 3 and m["fail_safe_max_abs_lateral_m"] == pytest.approx(0.6)
+    assert m["grip_braked_ticks"] == 0  # Nothing logged the grip check.
+    # The grip check's brake counts where a learner drove (under the stop it is the stop).
+    arrays["too_fast"] = np.array([1, 1, 1, 0, 0, 1, 1], float)[:, None]
+    assert drive_metrics(arrays, fake_summary(), SelectorConfig())["grip_braked_ticks"] == 3
 
 
 def test_a_stop_without_a_fault_has_no_onset_to_count_from():

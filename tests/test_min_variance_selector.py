@@ -125,6 +125,27 @@ def test_a_departure_stops_the_car_without_costing_the_learners_their_trust():
         assert [tick(selector, context, sure) for _ in range(18)] == after, counts
 
 
+def test_too_fast_brakes_while_the_learner_chosen_steers():
+    """The too_fast input caps the throttle at the stop's and is no distrust: the selection,
+    the steering and the trust shares are those without it; under the stop it changes nothing."""
+    calibrated = {"gps": 0.01, "left": 0.2, "right": 0.3}
+    sure = {"gps": [0.005, 0], "left": [0.1, 0], "right": [0.2, 0]}
+    unsure = {name: [1.0, 0] for name in NAMES}
+    selector, context = make(sure, calibrated=calibrated)
+    selector.GetInputPort("too_fast").FixValue(context, [1.0])
+    assert outputs(selector, context) == ([U["gps"][0], -0.5], 0)
+    braking = dict(U, gps=[0.1, -0.8])  # A learner braking harder keeps its throttle.
+    set_inputs(selector, context, sure, braking)
+    assert outputs(selector, context) == (braking["gps"], 0)
+    set_inputs(selector, context, sure)
+    assert [tick(selector, context, sure) for _ in range(5)] == [0] * 5
+    np.testing.assert_array_equal(context.get_discrete_state_vector().value()[4:], 1.0)
+    assert tick(selector, context, unsure) == FAIL_SAFE
+    assert outputs(selector, context)[0][1] == -0.5
+    with pytest.raises(ValueError, match="departure_grip_action must be one of"):
+        plain(monitors=MonitorConfig(departure_grip_action="slow")).validate()
+
+
 def tick(selector, context, variances):
     set_inputs(selector, context, variances)
     selected = outputs(selector, context)[1]

@@ -77,3 +77,14 @@ def test_the_slowest_stop_is_the_longest_time_and_a_missing_stop_is_slower():
         result(three, stopped=s) for s in stops])])["drives"][1]["value"]
     assert stop(9.0, 12.0).endswith("slowest 12.00 s")
     assert stop(9.0, None).endswith("slowest no stop")
+
+
+def test_the_grip_checks_brake_is_said_beside_the_fail_safe_not_counted_in_it():
+    one = lambda braked: dict(result("stretch:gps=jump@1", fail_safe_ticks=10),
+                              grip_braked_ticks=braked)
+    row = lambda *braked: survival_criteria([condition("one", [one(b) for b in braked])])[
+        "drives"][-1]
+    assert row(0, 0)["value"] == "fail-safe at most 1.0%, 2 of 2 completed"
+    braked = row(0, 35)
+    assert braked["pass"] and braked["value"].endswith(
+        "; the grip check braked 1 of them, at most 3.5% of the ticks")

@@ -10,14 +10,15 @@ from ebnn_drake.track import OvalTrack
 TURN_ENTRY = 7.5  # Arc length (m) where the default oval's first turn (radius 6 m) begins.
 
 
-def departing(state, fraction=0.4, horizon_s=0.5, grip_fraction=0.8):
+def departing(state, fraction=0.4, horizon_s=0.5, grip_fraction=0.8, port="departing",
+              **config):
     """The monitor's flag for a car in ``state`` on the default oval (half width 1.5 m)."""
     monitor = TrackDepartureMonitor(OvalTrack(TrackConfig()), MonitorConfig(
         departure_fraction=fraction, departure_horizon_s=horizon_s,
-        departure_grip_fraction=grip_fraction))
+        departure_grip_fraction=grip_fraction, **config))
     context = monitor.CreateDefaultContext()
     monitor.GetInputPort("estimate").FixValue(context, np.asarray(state, dtype=float))
-    return monitor.GetOutputPort("departing").Eval(context)[0]
+    return monitor.GetOutputPort(port).Eval(context)[0]
 
 
 def car(lateral, heading=0.0, speed=5.0, side_slip_mps=0.0):
@@ -74,6 +75,19 @@ def on_line(speed, s):
 def test_it_flags_a_car_too_fast_for_the_turn_ahead(state, expected):
     assert departing(state) == expected
     assert departing(state, grip_fraction=0.0) == 0.0  # The lateral check alone: on the line.
+    assert departing(state, port="too_fast") == expected
+    brake = {"departure_grip_action": "brake"}
+    assert departing(state, **brake) == 0.0  # The grip check is then too_fast alone.
+    assert departing(state, port="too_fast", **brake) == expected
+
+
+def test_with_the_grip_action_brake_the_band_still_departs():
+    outward, fast_and_outward = car(0.5, heading=0.1), on_line(8.0, TURN_ENTRY - 2.5)
+    fast_and_outward[1:3] = [-6.5, -0.1]  # Half a metre outside the line, heading out.
+    for state, flags in ((outward, (1.0, 0.0)), (fast_and_outward, (1.0, 1.0)),
+                         (np.full(7, np.nan), (0.0, 0.0))):
+        assert tuple(departing(state, port=p, departure_grip_action="brake")
+                     for p in ("departing", "too_fast")) == flags
 
 
 def drive_into_the_turn(grip_fraction, speed=8.0):

@@ -6,7 +6,7 @@ import numpy as np
 from pydrake.common.value import AbstractValue
 from pydrake.systems.framework import LeafSystem, ValueProducer
 
-from ebnn_drake.config import TICK_S, MonitorConfig
+from ebnn_drake.config import GRIP_ACTIONS, TICK_S, MonitorConfig
 from ebnn_drake.dynamics import NUM_CONTROLS
 
 STRATEGIES = ("min_variance", "inverse_variance", "hysteresis")
@@ -92,6 +92,9 @@ class SelectorConfig:
         if not self.cross_check_sigmas >= 0:
             raise ValueError(f"cross_check_sigmas must be >= 0 (0: no cross-check), got "
                              f"{self.cross_check_sigmas!r}")
+        if self.monitors.departure_grip_action not in GRIP_ACTIONS:
+            raise ValueError(f"monitors.departure_grip_action must be one of {GRIP_ACTIONS}, "
+                             f"got {self.monitors.departure_grip_action!r}")
         if self.fail_safe not in FAIL_SAFE_MODES:
             raise ValueError(f"fail_safe must be one of {FAIL_SAFE_MODES}, got "
                              f"{self.fail_safe!r}")
@@ -123,6 +126,7 @@ class MinVarianceSelector(LeafSystem):
         - <name>_suspect (with monitors or the density gate)
         - ...
         - departing (optional)
+        - too_fast (optional)
         output_ports:
         - control
         - selected
@@ -143,7 +147,9 @@ class MinVarianceSelector(LeafSystem):
     suspect): a suspect learner is passed over as if its variance were inf. While
     ``departing`` (the TrackDepartureMonitor's flag, where connected) is above 0.5 the
     fail-safe stop is engaged whatever the learners show; it is not a learner's flag
-    (``departure_counts_as_distrust``).
+    (``departure_counts_as_distrust``). While ``too_fast`` (its other flag, where connected:
+    ``departure_grip_action`` "brake") is above 0.5 the learner chosen steers and the throttle
+    is at most ``stop_throttle``.
 
     ``<name>_trusted`` is 1.0 on the ticks where that learner could drive by its own
     flags (finite, below its threshold, not suspect), else 0.0 (FailSafeSteering trusts the
@@ -166,6 +172,7 @@ class MinVarianceSelector(LeafSystem):
         self._suspects = [self.DeclareVectorInputPort(f"{n}_suspect", 1) for n in self.names
                           ] if self.config.flags else []
         self._departing = self.DeclareVectorInputPort("departing", 1)
+        self._too_fast = self.DeclareVectorInputPort("too_fast", 1)
         self._memory = self.DeclareDiscreteState(initial_memory(len(self.names)))
         self.DeclarePeriodicDiscreteUpdateEvent(TICK_S, 0.0, self._remember)
         # (control, selected, new memory, trusted), once per change of the inputs or memory.
@@ -191,9 +198,10 @@ class MinVarianceSelector(LeafSystem):
         if suspect.size:
             var = np.where(suspect[:, None], np.inf, var)
         memory = context.get_discrete_state(self._memory).get_value()
-        departing = (self._departing.HasValue(context)
-                     and self._departing.Eval(context)[0] > 0.5)
-        return select(u, var, memory, self.config, self.fail_safe_thresholds, departing)
+        departing, too_fast = (port.HasValue(context) and port.Eval(context)[0] > 0.5
+                               for port in (self._departing, self._too_fast))
+        return select(u, var, memory, self.config, self.fail_safe_thresholds, departing,
+                      too_fast)
 
     def _remember(self, context, discrete_state):
         discrete_state.set_value(self._memory, self._decision.Eval(context)[2])
@@ -231,10 +239,19 @@ def trusted(u, variance, config, thresholds):
     return _within(_valid_ranking(u, variance, config.rank_by)[0], thresholds)
 
 
-def select(u, variance, memory, config, thresholds, departing=False):
+def select(u, variance, memory, config, thresholds, departing=False, too_fast=False):
     """The selection rule on arrays u, variance (learners, 2) and the learners' fail-safe
-    ``thresholds``, with the car ``departing`` or not; returns (control, selected, new memory,
-    which learners are trusted: the ``trusted`` of these arrays). See MinVarianceSelector."""
+    ``thresholds``, with the car ``departing`` or not and ``too_fast`` for a turn or not;
+    returns (control, selected, new memory, which learners are trusted: the ``trusted`` of
+    these arrays). See MinVarianceSelector."""
+    control, selected, memory, within = _select(u, variance, memory, config, thresholds,
+                                                departing)
+    if too_fast and selected != FAIL_SAFE:
+        control[1] = min(control[1], config.stop_throttle)
+    return control, selected, memory, within
+
+
+def _select(u, variance, memory, config, thresholds, departing):
     c = config
     rank, valid = _valid_ranking(u, variance, c.rank_by)
     previous, steer, within = int(memory[0]), memory[3], _within(rank, thresholds)

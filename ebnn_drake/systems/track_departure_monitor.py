@@ -24,6 +24,7 @@ class TrackDepartureMonitor(LeafSystem):
         - estimate
         output_ports:
         - departing
+        - too_fast
 
     ``estimate`` is a 7-vector state of the car (the GpsInnovationMonitor's: the last fix it
     passed, dead-reckoned to this tick; NaN before the first). ``departing`` is 1.0 (else
@@ -43,10 +44,13 @@ class TrackDepartureMonitor(LeafSystem):
       be stopped on the track once the lateral prediction sees it leave (tried on a narrower
       oval: camera nets at 8 m/s, 0.5 s before the turn).
 
-    The ensemble's selector engages the fail-safe stop while it is 1.0 (its ``departing``
-    input: no learner's distrust) and drives on once both checks pass again (a car turned
-    back towards the line, slow enough for the turn). It knows nothing of any learner or
-    fault.
+    ``too_fast`` is 1.0 where the second check alone holds; with ``departure_grip_action``
+    "brake" that check is not part of ``departing`` (the selector brakes while the learner it
+    chose steers, its ``too_fast`` input).
+
+    The ensemble's selector engages the fail-safe stop while ``departing`` is 1.0 (no
+    learner's distrust) and drives on once it is 0.0 again (a car turned back towards the
+    line, slow enough for the turn). It knows nothing of any learner or fault.
     """
 
     def __init__(self, track, config=None, vehicle_config=None, stop_throttle=None):
@@ -60,10 +64,12 @@ class TrackDepartureMonitor(LeafSystem):
         self._needs_outward = config.departure_needs_outward
         self._lateral_grip = config.departure_grip_fraction * vehicle.pacejka_d * GRAVITY
         self._deceleration = vehicle.brake_force_n_per_unit * abs(stop_throttle) / vehicle.mass_kg
+        self._grip_stops = config.departure_grip_action == "stop"
         self._estimate = self.DeclareVectorInputPort("estimate", NUM_STATES)
-        self.DeclareVectorOutputPort(  # Cached until the estimate changes (once a tick).
-            "departing", BasicVector(1), self._calc_departing,
-            {self.input_port_ticket(self._estimate.get_index())})
+        estimate = {self.input_port_ticket(self._estimate.get_index())}
+        # Cached until the estimate changes (once a tick).
+        self.DeclareVectorOutputPort("departing", BasicVector(1), self._calc_departing, estimate)
+        self.DeclareVectorOutputPort("too_fast", BasicVector(1), self._calc_too_fast, estimate)
 
     def predicted_lateral(self, state):
         """The lateral error (m, + = left) of ``state`` carried the horizon ahead, now, and
@@ -94,8 +100,15 @@ class TrackDepartureMonitor(LeafSystem):
         braked = speed ** 2 - 2.0 * self._deceleration * np.maximum(ahead - speed * TICK_S, 0.0)
         return bool(np.any(braked * curvature > self._lateral_grip))
 
-    def _calc_departing(self, context, output):
+    def _finite_estimate(self, context):
         state = np.asarray(self._estimate.Eval(context), dtype=float)
-        departing = bool(np.all(np.isfinite(state)) and (
-            self.leaving_band(state) or self.too_fast(state)))
-        output.SetAtIndex(0, float(departing))
+        return state if np.all(np.isfinite(state)) else None
+
+    def _calc_departing(self, context, output):
+        state = self._finite_estimate(context)
+        output.SetAtIndex(0, float(state is not None and (
+            self.leaving_band(state) or (self._grip_stops and self.too_fast(state)))))
+
+    def _calc_too_fast(self, context, output):
+        state = self._finite_estimate(context)
+        output.SetAtIndex(0, float(state is not None and self.too_fast(state)))
