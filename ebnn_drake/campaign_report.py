@@ -43,7 +43,7 @@ def write_campaign(out, spec, plan, errors, wall_s):
     """Writes campaign.json and campaign.md (and the figures) into ``out``; returns the dict."""
     out = Path(out)
     history = read_json(out / "invocations.json") or []  # campaign.run_campaign writes it.
-    conditions = [_condition(out, c, spec, plan.tasks) for c in plan.conditions]
+    conditions = condition_metrics(out, spec, plan)
     done = sum(1 for c in conditions for _ in c["done"])
     campaign = {
         "spec": dataclasses.asdict(spec), "machine": machine(),
@@ -63,6 +63,13 @@ def write_campaign(out, spec, plan, errors, wall_s):
 # What a seeded drive's float rounding depends on, besides the machine (pyproject.toml).
 NUMERIC_PACKAGES = ("drake", "torch", "onnxruntime", "numpy", "numba", "llvmlite", "scipy",
                     "scikit-learn", "opencv-python-headless")
+
+
+def condition_metrics(out, spec, plan, grids=None):
+    """The metrics of each of ``plan``'s conditions (of ``grids`` only, where given) from the
+    drives finished under ``out``, each with its drives' results in ``done``."""
+    return [_condition(Path(out), c, spec, plan.tasks) for c in plan.conditions
+            if grids is None or c["grid"] in grids]
 
 
 def package_versions():
