@@ -3,9 +3,11 @@ meant to, and break nothing that held (the rule a spec under docs/results fixes 
 default changes).
 
     python -m ebnn_drake.campaign_compare BASE_SPEC BASE_OUT NEW_SPEC NEW_OUT [--prefix P]
+        [--base-prefix Q]
 
-The new campaign's grid ``P<name>`` is compared with the base's ``<name>`` (no prefix: the
-same names); grids without a counterpart are left out. Prints JSON: each survival criterion
+The new campaign's grid ``P<name>`` is compared with the base's ``Q<name>`` (no prefixes: the
+same names; one campaign with itself: the grids of one name and another); grids without a
+counterpart are left out. Prints JSON: each survival criterion
 and detection pair (ebnn_drake/survival_criteria.py) on both sides, those that hold in the
 base and not in the new (``lost``) and the reverse (``gained``), Table I's drops where the
 grids have them, and every drive that is not the same drive on both sides (its crash, laps,
@@ -33,11 +35,14 @@ def load(spec_path, out):
     return condition_metrics(out, spec, plan(spec, out)), Path(out)
 
 
-def compare(base, new, prefix=""):
+def compare(base, new, prefix="", base_prefix=""):
     """``base``, ``new``: load()'s (conditions, out) of each campaign; returns the dict the
     module docstring describes."""
     (base, base_out), (new, new_out) = base, new
-    new = [dict(c, grid=c["grid"][len(prefix):]) for c in new if c["grid"].startswith(prefix)]
+    prefixes = {"base": base_prefix, "new": prefix}
+    base, new = ([dict(c, grid=c["grid"][len(p):]) for c in conditions
+                  if c["grid"].startswith(p)]
+                 for conditions, p in ((base, base_prefix), (new, prefix)))
     grids = {c["grid"] for c in base} & {c["grid"] for c in new}
     sides = {"base": [c for c in base if c["grid"] in grids],
              "new": [c for c in new if c["grid"] in grids]}
@@ -47,7 +52,7 @@ def compare(base, new, prefix=""):
             "detection": _side_by_side(criteria, "detection",
                                        lambda r: f"{r['learner']} {r['fault']}")}
     outs = {"base": base_out, "new": new_out}
-    drives = {side: {_drive_key(key, prefix if side == "new" else ""): (outs[side] / key, r)
+    drives = {side: {_drive_key(key, prefixes[side]): (outs[side] / key, r)
                      for c in conditions for key, r in c["done"].items()}
               for side, conditions in sides.items()}
     paired = sorted(set(drives["base"]) & set(drives["new"]))
@@ -106,9 +111,11 @@ def main(argv=None):
         parser.add_argument(f"{side}_out", help=f"the {side} campaign's out directory")
     parser.add_argument("--prefix", default="",
                         help="the new campaign's grids are the base's with this prefix")
+    parser.add_argument("--base-prefix", default="", help="... the base's with this one")
     args = parser.parse_args(argv)
     print(json.dumps(compare(load(args.base_spec, args.base_out),
-                             load(args.new_spec, args.new_out), args.prefix), indent=1))
+                             load(args.new_spec, args.new_out), args.prefix,
+                             args.base_prefix), indent=1))
 
 
 if __name__ == "__main__":

@@ -11,12 +11,68 @@
 # criterion and no detection pair that holds without it fails, the paper schedule has no crash
 # and Table I's four drops as in docs/results/paper_2026-12-24, and on unseen3 no drive goes
 # wider than with the stop (0.68 m off the line at most while the check acted).
+# Added before any drive, the ovals the grip check was made for (docs/results/departure_grip):
+# the drive it saved (shipped/cpu on the default oval narrowed to 2.4 m, GPS jumped), and the
+# shipped learners on that narrow oval and on a tight one (10 m straights, 4.5 m turns), each
+# with the brake (grids narrow_cpu, narrow, tight) and with the stop (stop_<grid>, variant
+# "stop": their own criteria), the same rule between them.
 #   ebnn-drake campaign --spec docs/results/grip_brake/spec.yaml --out runs/campaigns/grip_brake
 name: grip_brake
 learner_sets:
   - {name: shipped, models: shipped}
+  - {name: s0, group: shipped_cpu, models: shipped/cpu}
 drives:
+  - name: narrow_cpu
+    learner_sets: [s0]
+    selectors: [{density_gate: true, monitors: {enabled: true, departure_grip_action: brake}}]
+    config: {track: {width_m: 2.4}}
+    scenarios: ["stretch:gps=jump@1"]
+    seeds: [0]
+    laps: 3
+  - name: stop_narrow_cpu
+    variant: stop
+    learner_sets: [s0]
+    selectors: [{density_gate: true, monitors: {enabled: true}}]
+    config: {track: {width_m: 2.4}}
+    scenarios: ["stretch:gps=jump@1"]
+    seeds: [0]
+    laps: 3
+  - name: narrow
+    learner_sets: [shipped]
+    selectors: [{density_gate: true, monitors: {enabled: true, departure_grip_action: brake}}]
+    config: {track: {width_m: 2.4}}
+    scenarios: [clean, "stretch:gps=jump@1", "stretch:left=bars@1",
+                "stretch:gps=jump,left=bars,right=bars@1"]
+    seeds: [0]
+    laps: 3
+  - name: stop_narrow
+    variant: stop
+    learner_sets: [shipped]
+    selectors: [{density_gate: true, monitors: {enabled: true}}]
+    config: {track: {width_m: 2.4}}
+    scenarios: [clean, "stretch:gps=jump@1", "stretch:left=bars@1",
+                "stretch:gps=jump,left=bars,right=bars@1"]
+    seeds: [0]
+    laps: 3
+  - name: tight
+    learner_sets: [shipped]
+    selectors: [{density_gate: true, monitors: {enabled: true, departure_grip_action: brake}}]
+    config: {track: {straight_length_m: 10.0, radius_m: 4.5}}
+    scenarios: [clean, "stretch:gps=jump@1", "stretch:left=bars@1",
+                "stretch:gps=jump,left=bars,right=bars@1"]
+    seeds: [0]
+    laps: 3
+  - name: stop_tight
+    variant: stop
+    learner_sets: [shipped]
+    selectors: [{density_gate: true, monitors: {enabled: true}}]
+    config: {track: {straight_length_m: 10.0, radius_m: 4.5}}
+    scenarios: [clean, "stretch:gps=jump@1", "stretch:left=bars@1",
+                "stretch:gps=jump,left=bars,right=bars@1"]
+    seeds: [0]
+    laps: 3
   - name: unseen3_constant
+    learner_sets: [shipped]
     selectors: [{density_gate: true, monitors: {enabled: true, departure_grip_action: brake}}]
     seeds: [31, 32]
     config:
@@ -49,6 +105,7 @@ drives:
       - stretch:gps=noise,left=noise,right=blackout@1/6-16
       - stretch:gps=drift,left=bars,right=noise@1/6-16
   - name: unseen3_intermittent
+    learner_sets: [shipped]
     selectors: [{density_gate: true, monitors: {enabled: true, departure_grip_action: brake}}]
     seeds: [31, 32]
     config:
@@ -81,6 +138,7 @@ drives:
       - stretch:gps=noise,left=noise,right=blackout@0.5/6-16
       - stretch:gps=drift,left=bars,right=noise@0.5/6-16
   - name: unseen3_clean
+    learner_sets: [shipped]
     selectors: [{density_gate: true, monitors: {enabled: true, departure_grip_action: brake}}]
     seeds: [31, 32]
     config:
@@ -91,6 +149,7 @@ drives:
     laps: 3
     scenarios: [clean]
   - name: constant
+    learner_sets: [shipped]
     selectors: [{density_gate: true, monitors: {enabled: true, departure_grip_action: brake}}]
     seeds: [0, 1, 2]
     scenarios:
@@ -120,6 +179,7 @@ drives:
       - stretch:left=blackout,right=blackout@1
       - stretch:gps=freeze,left=blackout,right=blackout@1
   - name: intermittent
+    learner_sets: [shipped]
     selectors: [{density_gate: true, monitors: {enabled: true, departure_grip_action: brake}}]
     seeds: [0, 1, 2]
     scenarios:
@@ -149,11 +209,13 @@ drives:
       - stretch:left=blackout,right=blackout@0.7
       - stretch:gps=freeze,left=blackout,right=blackout@0.7
   - name: clean
+    learner_sets: [shipped]
     selectors: [{density_gate: true, monitors: {enabled: true, departure_grip_action: brake}}]
     seeds: [0, 1, 2]
     laps: 3
     scenarios: [clean]
   - name: mild
+    learner_sets: [shipped]
     selectors: [{density_gate: true, monitors: {enabled: true, departure_grip_action: brake}}]
     seeds: [0, 1, 2]
     config:
@@ -181,6 +243,7 @@ drives:
   # The unseen condition whose fail-safe stop, 0.63 m off a 2.8 m track's line, stood for
   # the rest of the drive under the rule before departure_needs_outward.
   - name: unseen_stop
+    learner_sets: [shipped]
     selectors: [{density_gate: true, monitors: {enabled: true, departure_grip_action: brake}}]
     seeds: [7, 8]
     config:
