@@ -155,9 +155,10 @@ class MonitorConfig:
     # estimated speed) since the last frame that changed, against that frame: a stale frame
     # of a car creeping away from a stop is flagged too (docs/results/frame_travel). 0.025 m
     # is one tick at frame_min_speed_mps, over which a live camera's frame changes by at least
-    # about 1.8 gray levels (3.7 over 5 cm, above). 0: below that speed a frame is not judged
-    # (the rule before).
-    frame_min_travel_m: float = 0.0
+    # about 1.8 gray levels (3.7 over 5 cm, above). Default since the full fault matrix and
+    # the paper schedule with it (206 of 208 and 15 of 15 the same drive, nothing lost). 0:
+    # below that speed a frame is not judged (the rule before).
+    frame_min_travel_m: float = 0.025
     # TrackDepartureMonitor (a monitor of the car, not of a sensor): the fail-safe stop is
     # engaged and steers the car along the track (SelectorConfig.departure_counts_as_distrust:
     # whether it also counts against the learners' trust), while the GPS monitor's

@@ -115,7 +115,9 @@ def test_with_a_travel_a_creeping_car_s_stale_frame_is_flagged():
     standing car's are never."""
     frozen, slow = [frame(5)] * 6, [0.2] * 6
     assert suspects(frozen, slow, frame_min_travel_m=0.025) == [0.0, 0.0, 0.0, 1.0, 1.0, 1.0]
-    assert suspects(frozen, slow) == [0.0] * 6  # The rule before: not judged below 0.5 m/s.
+    assert suspects(frozen, slow) == [0.0, 0.0, 0.0, 1.0, 1.0, 1.0]  # The default.
+    # The rule before: not judged below 0.5 m/s.
+    assert suspects(frozen, slow, frame_min_travel_m=0.0) == [0.0] * 6
     live = creeping(8, 0.3)  # 0.3 levels a tick; 0.6 over two.
     assert suspects(live, [0.2] * 8, frame_min_travel_m=0.025) == [0.0] * 8
     assert suspects(live, [5.0] * 8) == [0.0] + [1.0] * 7  # Judged tick by tick it would be.
