@@ -15,7 +15,7 @@ LAYERS = [
     {"simulation", "results", "plots"},
     {"run"},
     {"collect", "study", "study_report", "reproduce", "bench", "campaign", "campaign_metrics",
-     "campaign_report", "survival_criteria", "monitor_replay"},
+     "campaign_report", "campaign_compare", "survival_criteria", "monitor_replay"},
     {"cli"},
 ]
 PACKAGE = Path(ebnn_drake.__file__).parent
