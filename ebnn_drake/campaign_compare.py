@@ -26,6 +26,8 @@ from ebnn_drake.survival_criteria import survival_criteria
 # A drive is the same drive on both sides where these of its result.json are equal.
 SAME = ("crashed", "laps_completed", "fail_safe_ticks", "grip_braked_ticks", "corrupted",
         "windows", "rms_lateral_error_m")
+# What a drive recorded before a SAME key existed had it as this.
+BEFORE = {"grip_braked_ticks": 0}
 PAIR_VALUES = ("auroc_selector", "auroc_variance", "latency_ticks", "time_on_corrupted_pct")
 
 
@@ -58,8 +60,8 @@ def compare(base, new, prefix="", base_prefix=""):
     paired = sorted(set(drives["base"]) & set(drives["new"]))
     differ = [{"drive": key, **{side: _drive(*drives[side][key]) for side in drives}}
               for key in paired
-              if any(drives["base"][key][1].get(k) != drives["new"][key][1].get(k)
-                     for k in SAME)]
+              if any(drives["base"][key][1].get(k, BEFORE.get(k))
+                     != drives["new"][key][1].get(k, BEFORE.get(k)) for k in SAME)]
     return {"grids": sorted(grids), **rows,
             "lost": [name for part in rows.values() for name, r in part.items()
                      if r["base"]["pass"] and not r["new"]["pass"]],

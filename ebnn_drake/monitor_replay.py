@@ -141,15 +141,17 @@ def noise_sweep(seeds=20, stds_m=NOISE_SWEEP_STDS_M, **settings):
 
 
 def departure_flags(estimate, track_config, **settings):
-    """The TrackDepartureMonitor's ``departing`` (N,) on each of the GPS monitor's estimates
-    (N, 7; replay(..., estimates=True) of a drive's fixes and controls), on
-    ``track_config``'s track."""
+    """Whether the TrackDepartureMonitor acts on the car (N,): ``departing`` (the stop) or
+    ``too_fast`` (with departure_grip_action "brake", the brake; under "stop" a part of
+    ``departing``), on each of the GPS monitor's estimates (N, 7; replay(...,
+    estimates=True) of a drive's fixes and controls), on ``track_config``'s track."""
     monitor = TrackDepartureMonitor(OvalTrack(track_config), MonitorConfig(**settings))
     context = monitor.CreateDefaultContext()
     flags = np.zeros(len(estimate))
     for k, state in enumerate(estimate):
         monitor.GetInputPort("estimate").FixValue(context, state)
-        flags[k] = monitor.GetOutputPort("departing").Eval(context)[0]
+        flags[k] = max(monitor.GetOutputPort(name).Eval(context)[0]
+                       for name in ("departing", "too_fast"))
     return flags
 
 
@@ -287,6 +289,8 @@ def main(argv):
             after = replay(log["gps"], log["control"], **settings)
         changed = np.flatnonzero(before != after)
         logged = log.get("departing" if departure else "gps_suspect")
+        if departure and logged is not None and "too_fast" in log:
+            logged = np.maximum(logged, log["too_fast"])
         rows.append({"log": path, "flagged_default": int(before.sum()),
                      "flagged_with_settings": int(after.sum()),
                      "changed_ticks": len(changed),

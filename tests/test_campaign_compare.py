@@ -38,6 +38,9 @@ def test_a_criterion_that_held_and_breaks_is_lost_and_the_drive_is_named(tmp_pat
     assert better["gained"] == [criterion] and better["lost"] == []
     same = compare(base, base)
     assert (same["lost"], same["gained"], same["drives_that_differ"]) == ([], [], [])
+    recorded = campaign(tmp_path, "new", "constant", 10)  # Since grip_braked_ticks exists.
+    next(iter(recorded[0][0]["done"].values()))["grip_braked_ticks"] = 0
+    assert compare(base, recorded)["drives_that_differ"] == []
     assert compare(base, campaign(tmp_path, "new", "other", 30))["drive_pairs"] == 0
     one = campaign(tmp_path, "one", "stop_constant", 10)
     one = (one[0] + campaign(tmp_path, "one", "constant", 30)[0], one[1])  # Two grids.

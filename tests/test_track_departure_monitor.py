@@ -73,12 +73,13 @@ def on_line(speed, s):
     (on_line(7.0, TURN_ENTRY + 3.0), 1.0),   # In the turn above 6.7 m/s.
 ])
 def test_it_flags_a_car_too_fast_for_the_turn_ahead(state, expected):
-    assert departing(state) == expected
-    assert departing(state, grip_fraction=0.0) == 0.0  # The lateral check alone: on the line.
     assert departing(state, port="too_fast") == expected
-    brake = {"departure_grip_action": "brake"}
-    assert departing(state, **brake) == 0.0  # The grip check is then too_fast alone.
-    assert departing(state, port="too_fast", **brake) == expected
+    assert departing(state, grip_fraction=0.0, port="too_fast") == 0.0
+    assert departing(state) == 0.0  # With the brake (the default) it is too_fast alone;
+    stop = {"departure_grip_action": "stop"}
+    assert departing(state, **stop) == expected  # with the stop, departing too.
+    assert departing(state, port="too_fast", **stop) == expected
+    assert departing(state, grip_fraction=0.0, **stop) == 0.0  # The lateral check: on the line.
 
 
 def test_with_the_grip_action_brake_the_band_still_departs():
