@@ -189,7 +189,7 @@ class MonitorConfig:
     # learner steers on (the selector's ``too_fast`` input): a speed limit, not a distrust of
     # the learners. "brake" by default since docs/results/grip_brake: on the 4.5 m turns of
     # fault_matrix_unseen3 the six drives it changes spend 0.5-1.2 % of their ticks in the
-    # fail-safe instead of 1.4-3.9 %, 0.34-0.61 m off the line instead of 0.57-0.68; every
+    # fail-safe instead of 1.4-3.9 %, 0.34-0.61 m off the line instead of 0.63-0.68; every
     # other drive of that set, of the fault matrix and of the paper schedule is the same.
     departure_grip_action: str = "brake"
 
