@@ -11,7 +11,7 @@ from conftest import save_tiny_learner
 
 from ebnn_drake.cli import main
 from ebnn_drake.config import LEARNERS, MonitorConfig, load_config
-from ebnn_drake.faults import FaultWindow, Scenario
+from ebnn_drake.faults import FaultWindow, Scenario, load_scenario
 from ebnn_drake.files import write_json
 from ebnn_drake.learning.calibration import CALIBRATION
 from ebnn_drake.learning.density import DENSITY
@@ -248,6 +248,35 @@ def test_on_an_oval_the_learners_never_saw_the_departure_monitor_takes_the_car(t
     log = np.load(tmp_path / "0.4" / "log.npz")
     assert log["departing"][:, 0].any()
     assert np.abs(log["frenet"][:, 1]).max() < config.track.width_m / 2
+
+
+def test_a_car_too_fast_for_a_tight_turn_brakes_steered_by_the_learner_driving(tmp_path):
+    """fault_matrix_unseen3's oval (4.5 m turns), the GPS jumped from 6 s: the camera nets
+    drive and take the first turn above the grip check's limit (at 0.7 of the grip here, 5.5
+    m/s, so that they do with any float rounding). With the brake (the default) the learner
+    driving steers on those ticks at the stop's throttle; with the stop it is the fail-safe
+    (docs/results/grip_brake)."""
+    config = load_config()
+    config.track.straight_length_m, config.track.radius_m, config.track.width_m = 22.0, 4.5, 3.2
+    config.gps.jump_min_offset_m, config.gps.jump_max_offset_m = 1.0, 2.5
+    config.seed += 31
+    for action in ("brake", "stop"):
+        drive(config, "ensemble", 1, load_scenario("stretch:gps=jump@1/6-16"), tmp_path / action,
+              models_dir=shipped_models(), progress=False, replay=False, max_time_s=14.0,
+              selector_config=SelectorConfig(monitors=MonitorConfig(
+                  departure_grip_fraction=0.7, departure_grip_action=action)))
+        log = np.load(tmp_path / action / "log.npz")
+        too_fast, selected = log["too_fast"][:-1, 0] > 0.5, log["selected"][:-1, 0]
+        assert too_fast.any(), action
+        if action == "brake":
+            assert np.all(selected[too_fast] >= 0)  # A learner drives, with its steering,
+            steering = np.choose(selected.astype(int).clip(0), [
+                log[f"{learner}_control"][:-1, 0] for learner in LEARNERS])
+            np.testing.assert_array_equal(log["control"][:-1][too_fast, 0], steering[too_fast])
+            np.testing.assert_array_less(log["control"][:-1][too_fast, 1], -0.5 + 1e-9)  # braking.
+        else:
+            assert np.all(selected[too_fast] == FAIL_SAFE)
+        assert np.abs(log["frenet"][:, 1]).max() < config.track.width_m / 2
 
 
 @pytest.mark.parametrize("flag, expected", [([], True), (["--density-variance", "off"], False),
