@@ -243,6 +243,9 @@ def add_ensemble(builder, world, models, selector_config=None, n_mc=DEFAULT_N_MC
     ``density_gate_gps`` or without the GPS monitor; its density is still output)."""
     config = selector_config or SelectorConfig()
     densities = densities or {}
+    if config.stop_steering == "estimate" and not (config.monitors.enabled and "gps" in models):
+        raise ConfigError("stop_steering 'estimate' steers by the GPS monitor's estimate: "
+                          "it needs the monitors and a GPS learner")
     if config.density_gate and set(models) - set(densities):
         raise ConfigError(f"the density gate needs the feature density of "
                           f"{sorted(set(models) - set(densities))}: run `ebnn-drake calibrate`")
@@ -291,13 +294,19 @@ def add_ensemble(builder, world, models, selector_config=None, n_mc=DEFAULT_N_MC
     if departure and config.monitors.departure_grip_action == "brake":
         builder.Connect(departure.GetOutputPort("too_fast"), selector.GetInputPort("too_fast"))
     control = selector.GetOutputPort("control")
-    if config.stop_steering == "track" and "gps" in policies:
+    from_estimate = config.stop_steering == "estimate"
+    if config.stop_steering in ("track", "estimate") and "gps" in policies:
         steering = builder.AddNamedSystem("fail_safe_steering", FailSafeSteering(
-            world.track, world.config.vehicle))
+            world.track, world.config.vehicle, from_estimate))
         for name in ("control", "selected"):
             builder.Connect(selector.GetOutputPort(name), steering.GetInputPort(name))
-        builder.Connect(selector.GetOutputPort("gps_trusted"), steering.GetInputPort("gps_trusted"))
-        builder.Connect(observation_port(world, "gps"), steering.GetInputPort("gps"))
+        if from_estimate:
+            builder.Connect(monitors["gps"].GetOutputPort("estimate"),
+                            steering.GetInputPort("estimate"))
+        else:
+            builder.Connect(selector.GetOutputPort("gps_trusted"),
+                            steering.GetInputPort("gps_trusted"))
+            builder.Connect(observation_port(world, "gps"), steering.GetInputPort("gps"))
         control = steering.GetOutputPort("control")
     if "gps" in monitors:  # It carries the last fix it passed through the applied control.
         builder.Connect(control, monitors["gps"].GetInputPort("control"))

@@ -170,6 +170,23 @@ def test_the_departure_monitor_reads_the_gps_estimate_and_stops_the_car(
             source(f"{learner}_monitor", "suspect"), departing}
 
 
+def test_the_stop_steers_by_the_gps_monitors_estimate_where_asked(world_builder, tiny_models):
+    builder, world = world_builder
+    models = load_models(tiny_models, LEARNERS)
+    config = SelectorConfig(density_gate=False, stop_steering="estimate",
+                            monitors=MonitorConfig(enabled=True))
+    with pytest.raises(ConfigError, match="needs the monitors"):
+        b.add_ensemble(builder, world, models, SelectorConfig(
+            density_gate=False, stop_steering="estimate", monitors=MonitorConfig(enabled=False)),
+            calibrated=b.calibrated_thresholds(tiny_models, config))
+    ensemble = b.add_ensemble(builder, world, models, config,
+                              calibrated=b.calibrated_thresholds(tiny_models, config))
+    diagram = builder.Build()
+    steering = diagram.GetSubsystemByName("fail_safe_steering")
+    assert producer_of(diagram, steering, "estimate") == source("gps_monitor", "estimate")
+    assert ensemble.control.get_system() is steering
+
+
 @pytest.mark.parametrize("monitors", [True, False])
 def test_the_cross_check_sits_between_the_flags_and_the_selector(world_builder, tiny_models,
                                                                  monitors):

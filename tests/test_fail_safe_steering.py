@@ -60,6 +60,24 @@ def test_it_dead_reckons_from_the_last_trusted_fix_through_the_applied_controls(
     assert out.tolist() == [pytest.approx(system.steering(estimate)), -0.5]
 
 
+def test_from_the_estimate_it_steers_where_the_gps_monitor_knows_the_car():
+    """stop_steering "estimate": no state of its own, no trusted fix needed; a NaN estimate
+    (none yet) passes the selector's held steering through."""
+    system = FailSafeSteering(TRACK, CONFIG.vehicle, from_estimate=True)
+    context = system.CreateDefaultContext()
+    assert context.num_discrete_state_groups() == 0
+    assert not any(system.get_input_port(i).get_name() in ("gps", "gps_trusted")
+                   for i in range(system.num_input_ports()))
+    out = lambda selected, estimate: (
+        system.GetInputPort("control").FixValue(context, [0.3, -0.5]),
+        system.GetInputPort("selected").FixValue(context, [selected]),
+        system.GetInputPort("estimate").FixValue(context, np.asarray(estimate, dtype=float)),
+        system.GetOutputPort("control").Eval(context).tolist())[-1]
+    assert out(0, IN_THE_TURN) == [0.3, -0.5]
+    assert out(FAIL_SAFE, IN_THE_TURN) == [pytest.approx(system.steering(IN_THE_TURN)), -0.5]
+    assert out(FAIL_SAFE, np.full(7, np.nan)) == [0.3, -0.5]
+
+
 def test_stanley_steers_with_the_turn_and_back_toward_the_line():
     system, _ = make()
     on_line = system.steering(IN_THE_TURN)

@@ -23,8 +23,9 @@ class FailSafeSteering(LeafSystem):
         input_ports:
         - control
         - selected
-        - gps
-        - gps_trusted
+        - gps (without from_estimate)
+        - gps_trusted (without from_estimate)
+        - estimate (with from_estimate)
         output_ports:
         - control
 
@@ -42,11 +43,16 @@ class FailSafeSteering(LeafSystem):
     trusted fix yet the estimate is NaN and the selector's held steering passes through (a
     component that cannot know where the car is does not pretend to).
 
+    With ``from_estimate`` the state is instead the ``estimate`` input, the GpsInnovationMonitor's
+    (the last fix it passed, dead-reckoned to this tick), and the system keeps no state of its
+    own: the stop steers wherever the monitor knows the car, also when the GPS learner was
+    never trusted (SelectorConfig.stop_steering "estimate").
+
     Braking from 5 m/s holding the steering of the moment takes the car 0.35-0.8 m outward in
     a turn, and off the track where the stop begins at a turn's entry (docs/design.md §6).
     """
 
-    def __init__(self, track, vehicle_config=None):
+    def __init__(self, track, vehicle_config=None, from_estimate=False):
         super().__init__()
         self._track = track
         self._params = vehicle_params(vehicle_config)
@@ -54,11 +60,15 @@ class FailSafeSteering(LeafSystem):
         self._steer_gain = self._params.steer_gain
         self._control = self.DeclareVectorInputPort("control", NUM_CONTROLS)
         self._selected = self.DeclareVectorInputPort("selected", 1)
-        self._gps = self.DeclareVectorInputPort("gps", NUM_STATES)
-        self._trusted = self.DeclareVectorInputPort("gps_trusted", 1)
-        # [the estimate of the state at the last tick (7), the fix read then (7)].
-        self._state = self.DeclareDiscreteState(np.full(2 * NUM_STATES, np.nan))
-        self.DeclarePeriodicDiscreteUpdateEvent(TICK_S, 0.0, self._dead_reckon)
+        if from_estimate:
+            self._estimate = self.DeclareVectorInputPort("estimate", NUM_STATES)
+        else:
+            self._estimate = None
+            self._gps = self.DeclareVectorInputPort("gps", NUM_STATES)
+            self._trusted = self.DeclareVectorInputPort("gps_trusted", 1)
+            # [the estimate of the state at the last tick (7), the fix read then (7)].
+            self._state = self.DeclareDiscreteState(np.full(2 * NUM_STATES, np.nan))
+            self.DeclarePeriodicDiscreteUpdateEvent(TICK_S, 0.0, self._dead_reckon)
         self.DeclareVectorOutputPort("control", NUM_CONTROLS,
                                      lambda c, out: out.SetFromVector(self._output(c)))
 
@@ -66,7 +76,8 @@ class FailSafeSteering(LeafSystem):
         control = np.array(self._control.Eval(context), dtype=float)
         if self._selected.Eval(context)[0] != FAIL_SAFE:
             return control
-        estimate = context.get_discrete_state(self._state).get_value()[:NUM_STATES]
+        estimate = (self._estimate.Eval(context) if self._estimate
+                    else context.get_discrete_state(self._state).get_value()[:NUM_STATES])
         if np.all(np.isfinite(estimate)):
             control[0] = np.clip(self.steering(estimate), -1.0, 1.0)
         return control

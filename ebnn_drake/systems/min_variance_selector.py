@@ -11,7 +11,7 @@ from ebnn_drake.dynamics import NUM_CONTROLS
 
 STRATEGIES = ("min_variance", "inverse_variance", "hysteresis")
 FAIL_SAFE_MODES = ("calibrated", "fixed", "off")
-STOP_STEERING = ("track", "hold")
+STOP_STEERING = ("track", "estimate", "hold")
 FAIL_SAFE = -1  # The `selected` value while the fail-safe stop is engaged.
 
 
@@ -56,8 +56,10 @@ class SelectorConfig:
     # before each turn they took too fast (the rule before).
     departure_counts_as_distrust: bool = False
     # How the fail-safe stop steers: "track", along the track from the state dead-reckoned
-    # from the last trusted GPS fix (FailSafeSteering, after the selector); "hold", the last
-    # steering command (the selector alone).
+    # from the last trusted GPS fix (FailSafeSteering, after the selector); "estimate", along
+    # the track from the GPS monitor's estimate (needs the monitors; a first screen in
+    # docs/results/grip_brake, not a default); "hold", the last steering command (the
+    # selector alone).
     stop_steering: str = "track"
     # The sensor-stream monitors: a learner whose sensor they flag is passed over.
     monitors: MonitorConfig = field(default_factory=MonitorConfig)
