@@ -76,7 +76,7 @@ class FailSafeSteering(LeafSystem):
         control = np.array(self._control.Eval(context), dtype=float)
         if self._selected.Eval(context)[0] != FAIL_SAFE:
             return control
-        estimate = (self._estimate.Eval(context) if self._estimate
+        estimate = (self._estimate.Eval(context) if self._estimate is not None
                     else context.get_discrete_state(self._state).get_value()[:NUM_STATES])
         if np.all(np.isfinite(estimate)):
             control[0] = np.clip(self.steering(estimate), -1.0, 1.0)

@@ -58,7 +58,7 @@ class SelectorConfig:
     # How the fail-safe stop steers: "track", along the track from the state dead-reckoned
     # from the last trusted GPS fix (FailSafeSteering, after the selector); "estimate", along
     # the track from the GPS monitor's estimate (needs the monitors; a first screen in
-    # docs/results/grip_brake, not a default); "hold", the last steering command (the
+    # docs/results/stop_estimate, not a default); "hold", the last steering command (the
     # selector alone).
     stop_steering: str = "track"
     # The sensor-stream monitors: a learner whose sensor they flag is passed over.
