@@ -65,11 +65,10 @@ NUMERIC_PACKAGES = ("drake", "torch", "onnxruntime", "numpy", "numba", "llvmlite
                     "scikit-learn", "opencv-python-headless")
 
 
-def condition_metrics(out, spec, plan, grids=None):
-    """The metrics of each of ``plan``'s conditions (of ``grids`` only, where given) from the
-    drives finished under ``out``, each with its drives' results in ``done``."""
-    return [_condition(Path(out), c, spec, plan.tasks) for c in plan.conditions
-            if grids is None or c["grid"] in grids]
+def condition_metrics(out, spec, plan):
+    """The metrics of each of ``plan``'s conditions from the drives finished under ``out``,
+    each with its drives' results in ``done``."""
+    return [_condition(Path(out), c, spec, plan.tasks) for c in plan.conditions]
 
 
 def package_versions():

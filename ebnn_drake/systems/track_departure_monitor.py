@@ -67,9 +67,10 @@ class TrackDepartureMonitor(LeafSystem):
         self._grip_stops = config.departure_grip_action == "stop"
         self._estimate = self.DeclareVectorInputPort("estimate", NUM_STATES)
         estimate = {self.input_port_ticket(self._estimate.get_index())}
-        # Cached until the estimate changes (once a tick).
+        # Cached until the estimate changes (once a tick); departing reads too_fast's.
         self.DeclareVectorOutputPort("departing", BasicVector(1), self._calc_departing, estimate)
-        self.DeclareVectorOutputPort("too_fast", BasicVector(1), self._calc_too_fast, estimate)
+        self._too_fast = self.DeclareVectorOutputPort("too_fast", BasicVector(1),
+                                                      self._calc_too_fast, estimate)
 
     def predicted_lateral(self, state):
         """The lateral error (m, + = left) of ``state`` carried the horizon ahead, now, and
@@ -106,8 +107,8 @@ class TrackDepartureMonitor(LeafSystem):
 
     def _calc_departing(self, context, output):
         state = self._finite_estimate(context)
-        output.SetAtIndex(0, float(state is not None and (
-            self.leaving_band(state) or (self._grip_stops and self.too_fast(state)))))
+        output.SetAtIndex(0, float(state is not None and (self.leaving_band(state) or (
+            self._grip_stops and self._too_fast.Eval(context)[0] > 0.5))))
 
     def _calc_too_fast(self, context, output):
         state = self._finite_estimate(context)
