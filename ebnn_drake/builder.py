@@ -320,7 +320,8 @@ def add_monitors(builder, world, learners, monitor_config):
     monitors = {}
     for learner in learners:
         system = (GpsInnovationMonitor(monitor_config, world.config.vehicle, world.config.gps)
-                  if learner == "gps" else FrameChangeMonitor(monitor_config, world.config.cameras))
+                  if learner == "gps" else FrameChangeMonitor(monitor_config, world.config.cameras,
+                                                              world.config.gps))
         monitors[learner] = builder.AddNamedSystem(f"{learner}_monitor", system)
         builder.Connect(observation_port(world, learner), system.get_input_port(0))
     if "gps" in monitors:  # The car's speed as the GPS monitor estimates it.

@@ -159,6 +159,14 @@ class MonitorConfig:
     # the paper schedule with it (206 of 208 and 15 of 15 the same drive, nothing lost). 0:
     # below that speed a frame is not judged (the rule before).
     frame_min_travel_m: float = 0.025
+    # The distance above counts only estimated speeds of at least this (m/s; times the
+    # GpsConfig's velocity noise over the default's, like the GPS monitor's limits). A standing
+    # car's estimated speed is its fixes' velocity noise (0.01 m/s an axis: median 0.012, at
+    # most 0.041 over 29 708 standing ticks of logged drives with a GPS fault-free), which
+    # added 2.5 cm in about 2 s and flagged the live frames of a car standing longer as stale
+    # until it moved (docs/results/frame_standing). 5 x that noise; 0: every speed counts (the
+    # rule before).
+    frame_travel_min_speed_mps: float = 0.05
     # TrackDepartureMonitor (a monitor of the car, not of a sensor): the fail-safe stop is
     # engaged and steers the car along the track (SelectorConfig.departure_counts_as_distrust:
     # whether it also counts against the learners' trust), while the GPS monitor's

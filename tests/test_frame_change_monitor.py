@@ -4,14 +4,14 @@ from pydrake.common.value import AbstractValue
 from pydrake.systems.analysis import Simulator
 from pydrake.systems.framework import DiagramBuilder, LeafSystem
 
-from ebnn_drake.config import TICK_S, CameraConfig, MonitorConfig
+from ebnn_drake.config import TICK_S, CameraConfig, GpsConfig, MonitorConfig
 from ebnn_drake.systems.frame_change_monitor import FrameChangeMonitor
 
 SHAPE = (CameraConfig().height_px, CameraConfig().width_px, 3)
 
 
-def suspects(frames, speeds=None, **config):
-    monitor = FrameChangeMonitor(MonitorConfig(enabled=True, **config))
+def suspects(frames, speeds=None, gps_config=None, **config):
+    monitor = FrameChangeMonitor(MonitorConfig(enabled=True, **config), gps_config=gps_config)
     context = monitor.CreateDefaultContext()
     simulator = Simulator(monitor, context)
     out = []
@@ -123,3 +123,19 @@ def test_with_a_travel_a_creeping_car_s_stale_frame_is_flagged():
     assert suspects(live, [5.0] * 8) == [0.0] + [1.0] * 7  # Judged tick by tick it would be.
     assert suspects(frozen, [0.0] * 6, frame_min_travel_m=0.025) == [0.0] * 6
     assert suspects(frozen, [np.nan] * 6, frame_min_travel_m=0.025) == [0.0] * 6
+
+
+def test_a_standing_car_s_speed_noise_adds_no_travel():
+    """A standing car's estimated speed is its fixes' velocity noise (about 0.012 m/s): below
+    frame_travel_min_speed_mps it adds no distance, so the live frames of a car standing for
+    a minute are never judged. Counting every speed (0, the rule before) they were flagged
+    after about two seconds; a GPS 10x noisier raises the floor with it."""
+    standing, noise = [frame(5)] * 1200, np.abs(np.random.default_rng(0).normal(0.012, 0.005, 1200))
+    assert max(suspects(standing, noise)) == 0.0
+    before = suspects(standing, noise, frame_travel_min_speed_mps=0.0)
+    assert before.index(1.0) in range(30, 60)
+    creep = [frame(5)] * 6
+    assert suspects(creep, [0.2] * 6) == [0.0, 0.0, 0.0, 1.0, 1.0, 1.0]  # Above the floor.
+    noisy = GpsConfig(velocity_noise_mps=0.05)  # 5x: the floor is 0.25 m/s.
+    assert suspects(creep, [0.2] * 6, noisy) == [0.0] * 6
+    assert suspects(creep, [0.3] * 6, noisy) == [0.0, 0.0, 1.0, 1.0, 1.0, 1.0]  # 1.5 cm a tick.

@@ -4,7 +4,8 @@ import numpy as np
 from pydrake.common.value import AbstractValue
 from pydrake.systems.framework import LeafSystem
 
-from ebnn_drake.config import TICK_S, CameraConfig, MonitorConfig
+from ebnn_drake.config import TICK_S, CameraConfig, GpsConfig, MonitorConfig
+from ebnn_drake.systems.gps_innovation_monitor import noise_scales
 
 
 class FrameChangeMonitor(LeafSystem):
@@ -36,7 +37,10 @@ class FrameChangeMonitor(LeafSystem):
     car's frame is judged too, against the last frame that changed, once the car has moved
     that far (by its estimated speed) since: a creeping car's camera shows its motion over
     a few ticks, where one tick's change is too small to tell (a standing car moves no
-    distance, and its frames stay unjudged).
+    distance, and its frames stay unjudged). The distance counts only speeds of at least
+    ``frame_travel_min_speed_mps`` (scaled by the GpsConfig's velocity noise like the GPS
+    monitor's limits): a standing car's estimated speed is its fixes' noise, which would
+    otherwise add up to the distance in about two seconds.
 
     The reference frame, the distance and the flag are discrete state, updated with the
     other systems' discrete updates: at a tick every system reads the flag of the tick
@@ -45,13 +49,15 @@ class FrameChangeMonitor(LeafSystem):
     learners' outputs did: they integrated a control never applied on each tick it changed.)
     """
 
-    def __init__(self, config=None, camera_config=None):
+    def __init__(self, config=None, camera_config=None, gps_config=None):
         super().__init__()
         config = config or MonitorConfig()
         self._limit = config.frame_min_change_levels
         self._min_speed = config.frame_min_speed_mps
         self._latch = config.frame_stale_until_change
         self._travel = config.frame_min_travel_m
+        self._travel_min_speed = config.frame_travel_min_speed_mps * noise_scales(
+            gps_config or GpsConfig())[2]
         c = camera_config or CameraConfig()
         self._shape = (c.height_px, c.width_px, 3)
         self._image = self.DeclareAbstractInputPort(
@@ -77,7 +83,7 @@ class FrameChangeMonitor(LeafSystem):
         unknown = connected and self._min_speed > 0 and np.isnan(speed)
         fast = not speed < self._min_speed and not unknown
         moved = context.get_discrete_state(self._moved).get_value()[0] + (
-            0.0 if unknown or not connected else speed * TICK_S)
+            speed * TICK_S if connected and speed >= self._travel_min_speed else 0.0)
         judged = fast or (self._travel > 0 and not unknown and moved >= self._travel - 1e-12)
         stale = self._latch and context.get_discrete_state(self._suspect).get_value()[0] > 0.5
         unchanged = not np.isnan(reference[0]) and np.abs(frame - reference).mean() < self._limit
