@@ -238,14 +238,12 @@ def add_ensemble(builder, world, models, selector_config=None, n_mc=DEFAULT_N_MC
     with ``departure_counts_as_distrust`` every learner's flags; its ``too_fast`` the
     selector's with ``departure_grip_action`` "brake"), with ``cross_check_sigmas`` a
     LearnerCrossCheck between those flags and the selector, and with ``stop_steering`` "track"
-    (and a GPS learner) a FailSafeSteering after the selector; returns the Ensemble. With the config's density
+    (and a GPS learner) a FailSafeSteering after the selector, on the GPS monitor's estimate
+    where there is one; returns the Ensemble. With the config's density
     gate every learner needs a density (the GPS learner's gates it only with
     ``density_gate_gps`` or without the GPS monitor; its density is still output)."""
     config = selector_config or SelectorConfig()
     densities = densities or {}
-    if config.stop_steering == "estimate" and not (config.monitors.enabled and "gps" in models):
-        raise ConfigError("stop_steering 'estimate' steers by the GPS monitor's estimate: "
-                          "it needs the monitors and a GPS learner")
     if config.density_gate and set(models) - set(densities):
         raise ConfigError(f"the density gate needs the feature density of "
                           f"{sorted(set(models) - set(densities))}: run `ebnn-drake calibrate`")
@@ -294,8 +292,8 @@ def add_ensemble(builder, world, models, selector_config=None, n_mc=DEFAULT_N_MC
     if departure and config.monitors.departure_grip_action == "brake":
         builder.Connect(departure.GetOutputPort("too_fast"), selector.GetInputPort("too_fast"))
     control = selector.GetOutputPort("control")
-    from_estimate = config.stop_steering == "estimate"
-    if config.stop_steering in ("track", "estimate") and "gps" in policies:
+    from_estimate = "gps" in monitors
+    if config.stop_steering == "track" and "gps" in policies:
         steering = builder.AddNamedSystem("fail_safe_steering", FailSafeSteering(
             world.track, world.config.vehicle, from_estimate))
         for name in ("control", "selected"):

@@ -202,11 +202,11 @@ def make_parser():
     drive.add_argument("--fail-safe", default="calibrated",
                        help="ensemble stop when no learner is below its threshold: calibrated "
                             "(the learners' calibration.json) or off")
-    drive.add_argument("--stop-steering", choices=("track", "estimate", "hold"),
-                       default="track",
-                       help="how the ensemble's fail-safe stop steers: along the track from "
-                            "the state dead-reckoned from the last trusted GPS fix, from the "
-                            "GPS monitor's estimate, or holding the last command")
+    drive.add_argument("--stop-steering", choices=("track", "hold"), default="track",
+                       help="how the ensemble's fail-safe stop steers: along the track (from "
+                            "the GPS monitor's estimate, or with --monitors off from the state "
+                            "dead-reckoned from the last trusted GPS fix), or holding the last "
+                            "command")
     from ebnn_drake.systems.min_variance_selector import SelectorConfig
 
     on_off = lambda flag: "on" if flag else "off"

@@ -170,15 +170,13 @@ def test_the_departure_monitor_reads_the_gps_estimate_and_stops_the_car(
             source(f"{learner}_monitor", "suspect"), departing}
 
 
-def test_the_stop_steers_by_the_gps_monitors_estimate_where_asked(world_builder, tiny_models):
+def test_with_the_monitors_the_stop_steers_by_the_gps_monitors_estimate(world_builder,
+                                                                      tiny_models):
+    """(Without them it dead-reckons from the trusted fix:
+    test_each_policy_reads_its_own_sensor_and_feeds_its_own_selector_inputs.)"""
     builder, world = world_builder
     models = load_models(tiny_models, LEARNERS)
-    config = SelectorConfig(density_gate=False, stop_steering="estimate",
-                            monitors=MonitorConfig(enabled=True))
-    with pytest.raises(ConfigError, match="needs the monitors"):
-        b.add_ensemble(builder, world, models, SelectorConfig(
-            density_gate=False, stop_steering="estimate", monitors=MonitorConfig(enabled=False)),
-            calibrated=b.calibrated_thresholds(tiny_models, config))
+    config = SelectorConfig(density_gate=False, monitors=MonitorConfig(enabled=True))
     ensemble = b.add_ensemble(builder, world, models, config,
                               calibrated=b.calibrated_thresholds(tiny_models, config))
     diagram = builder.Build()

@@ -111,7 +111,7 @@ def test_the_density_gate_without_a_density_is_a_one_line_exit_2(tiny_models, tm
     assert "ebnn-drake calibrate" in err and not (tmp_path / "o").exists()
 
 
-def stop_in_a_turn(tmp_path, stop_steering):
+def stop_in_a_turn(tmp_path, stop_steering, monitors=False):
     """The shipped learners from the middle of a turn at speed; GPS is the only learner below
     its (here made-up) threshold until its fix drops out at 0.5 s. (The car starts without
     the turn's yaw rate and drifts outward at first: with the dropout at 1 s it was ~1 m out
@@ -131,7 +131,7 @@ def stop_in_a_turn(tmp_path, stop_steering):
                     progress=False, replay=False, max_time_s=6.0,
                     selector_config=SelectorConfig(  # The stop alone: the thresholds force it.
                         stop_steering=stop_steering, density_gate=False,
-                        monitors=MonitorConfig(enabled=False)))
+                        monitors=MonitorConfig(enabled=monitors)))
     assert not summary["crashed"] and summary["stopped_safely"]
     assert summary["fail_safe_engaged_s"] == pytest.approx(0.5)
     assert summary["stopped_at_s"] < 0.5 + 3.0
@@ -149,10 +149,12 @@ def test_fail_safe_holding_the_steering_stops_on_the_arc_of_a_turn(tmp_path):
     np.testing.assert_array_equal(steer[engaged], steer[engaged[0] - 1])  # ...held.
 
 
-def test_fail_safe_steering_along_the_track_stops_nearer_the_line(tmp_path):
-    """By default the stop steers from the state dead-reckoned from the last fix: holding the
-    steering this drive's car got 1.10 m off the line (0.36 m at the onset), steering 0.75 m."""
-    _, _, log = stop_in_a_turn(tmp_path, "track")
+@pytest.mark.parametrize("monitors", [False, True])
+def test_fail_safe_steering_along_the_track_stops_nearer_the_line(tmp_path, monitors):
+    """The stop steers from the state dead-reckoned from the last fix (its own, or with the
+    monitors the GPS monitor's estimate): holding the steering this drive's car got 1.10 m off
+    the line (0.36 m at the onset), steering 0.75 m."""
+    _, _, log = stop_in_a_turn(tmp_path, "track", monitors)
     after = log["time"] >= 0.5
     assert np.abs(log["frenet"][after, 1]).max() < 0.9
     steer = log["control"][:-1, 0][after[:-1]]

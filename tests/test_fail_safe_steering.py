@@ -61,8 +61,8 @@ def test_it_dead_reckons_from_the_last_trusted_fix_through_the_applied_controls(
 
 
 def test_from_the_estimate_it_steers_where_the_gps_monitor_knows_the_car():
-    """stop_steering "estimate": no state of its own, no trusted fix needed; a NaN estimate
-    (none yet) passes the selector's held steering through."""
+    """With the monitors (from_estimate): no state of its own, no trusted fix needed; a NaN
+    estimate (none yet) passes the selector's held steering through."""
     system = FailSafeSteering(TRACK, CONFIG.vehicle, from_estimate=True)
     context = system.CreateDefaultContext()
     assert context.num_discrete_state_groups() == 0

@@ -1,4 +1,4 @@
-"""FailSafeSteering: steers the fail-safe stop along the track from a dead-reckoned state."""
+"""FailSafeSteering: steers the fail-safe stop along the track from an estimate of the car."""
 
 import numpy as np
 from pydrake.systems.framework import LeafSystem
@@ -7,7 +7,7 @@ from ebnn_drake.config import TICK_S
 from ebnn_drake.dynamics import NUM_CONTROLS, NUM_STATES, vehicle_params, vehicle_step
 from ebnn_drake.systems.min_variance_selector import FAIL_SAFE
 
-# Stanley's path-tracking law (Hoffmann et al. 2007) on the dead-reckoned state: the track's
+# Stanley's path-tracking law (Hoffmann et al. 2007) on the estimated state: the track's
 # curvature fed forward, the heading error and atan(gain * lateral error / speed) fed back.
 LATERAL_GAIN_PER_S = 1.0
 SUBSTEPS = 5  # Integration steps of the vehicle model per tick (the expert's model: 5 ms).
@@ -15,7 +15,8 @@ SUBSTEPS = 5  # Integration steps of the vehicle model per tick (the expert's mo
 
 class FailSafeSteering(LeafSystem):
     """Passes the selector's control through, but while the fail-safe stop is engaged steers
-    along the track from a dead-reckoned state instead of holding the last steering command.
+    along the track from an estimate of the car's state instead of holding the last steering
+    command.
 
     .. pydrake_system::
 
@@ -23,30 +24,32 @@ class FailSafeSteering(LeafSystem):
         input_ports:
         - control
         - selected
+        - estimate (from_estimate)
         - gps (without from_estimate)
         - gps_trusted (without from_estimate)
-        - estimate (with from_estimate)
         output_ports:
         - control
 
-    ``control`` and ``selected`` are the MinVarianceSelector's; ``gps`` the GPS fix and
+    ``control`` and ``selected`` are the MinVarianceSelector's. While ``selected`` is -1 the
+    output brakes with the selector's throttle and steers with Stanley's law on the estimate
+    (the track's curvature, the heading error, atan(gain x lateral error / speed)). Without an
+    estimate (NaN) the selector's held steering passes through (a component that cannot know
+    where the car is does not pretend to).
+
+    With ``from_estimate`` (what the builder does where the monitors are on) the estimate is
+    the ``estimate`` input, the GpsInnovationMonitor's (the last fix it passed, dead-reckoned
+    to this tick; the state the TrackDepartureMonitor judges), and the system keeps no state.
+
+    Without it (the monitors off) the system dead-reckons its own: ``gps`` is the GPS fix and
     ``gps_trusted`` the selector's flag that the GPS learner could drive (then its fix is taken
-    as true). The state is an estimate of the car's state at the last tick and the fix read
+    as true). The state is the estimate of the car's state at the last tick and the fix read
     then: each 20 Hz update carries the previous tick's fix, if the GPS learner trusted it,
     else the previous estimate, forward through the control applied since, with the vehicle
-    model (dynamics.vehicle_step, the model the MPC-DDP expert plans with): dead reckoning from
-    the last trusted fix. (At an update every input still shows the previous tick: the
-    learners' held outputs, the selector's flag and control; only the fix is this tick's,
-    which is why the state keeps the fix until the next tick.) While ``selected`` is -1 the
-    output brakes with the selector's throttle and steers with Stanley's law on the estimate
-    (the track's curvature, the heading error, atan(gain x lateral error / speed)). Without a
-    trusted fix yet the estimate is NaN and the selector's held steering passes through (a
-    component that cannot know where the car is does not pretend to).
-
-    With ``from_estimate`` the state is instead the ``estimate`` input, the GpsInnovationMonitor's
-    (the last fix it passed, dead-reckoned to this tick), and the system keeps no state of its
-    own: the stop steers wherever the monitor knows the car, also when the GPS learner was
-    never trusted (SelectorConfig.stop_steering "estimate").
+    model (dynamics.vehicle_step, the model the MPC-DDP expert plans with). (At an update every
+    input still shows the previous tick: the learners' held outputs, the selector's flag and
+    control; only the fix is this tick's, which is why the state keeps the fix until the next
+    tick.) Where the GPS learner is never trusted there is no estimate: on ovals it was not
+    trained on, the stop then held its steering off the track (docs/results/stop_estimate).
 
     Braking from 5 m/s holding the steering of the moment takes the car 0.35-0.8 m outward in
     a turn, and off the track where the stop begins at a turn's entry (docs/design.md §6).

@@ -11,7 +11,7 @@ from ebnn_drake.dynamics import NUM_CONTROLS
 
 STRATEGIES = ("min_variance", "inverse_variance", "hysteresis")
 FAIL_SAFE_MODES = ("calibrated", "fixed", "off")
-STOP_STEERING = ("track", "estimate", "hold")
+STOP_STEERING = ("track", "hold")
 FAIL_SAFE = -1  # The `selected` value while the fail-safe stop is engaged.
 
 
@@ -55,11 +55,12 @@ class SelectorConfig:
     # fault_matrix_unseen3's tight turns the camera nets, alone, braked to a standstill
     # before each turn they took too fast (the rule before).
     departure_counts_as_distrust: bool = False
-    # How the fail-safe stop steers: "track", along the track from the state dead-reckoned
-    # from the last trusted GPS fix (FailSafeSteering, after the selector); "estimate", along
-    # the track from the GPS monitor's estimate (needs the monitors; a first screen in
-    # docs/results/stop_estimate, not a default); "hold", the last steering command (the
-    # selector alone).
+    # How the fail-safe stop steers: "track", along the track (FailSafeSteering, after the
+    # selector) from the GPS monitor's estimate where the monitors are on (the last fix it
+    # passed, dead-reckoned; since docs/results/stop_estimate), else from a state it
+    # dead-reckons itself from the last fix the GPS learner was trusted on (the rule before,
+    # and none where the GPS learner was never trusted); "hold", the last steering command
+    # (the selector alone).
     stop_steering: str = "track"
     # The sensor-stream monitors: a learner whose sensor they flag is passed over.
     monitors: MonitorConfig = field(default_factory=MonitorConfig)

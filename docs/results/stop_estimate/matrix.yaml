@@ -1,3 +1,5 @@
+# Ran as `stop_steering: estimate`, the name of the rule before it became what `track` does
+# with the monitors on (the default since this README's verdict); `track` runs the same.
 # stop_steering "estimate" for a default, fixed after the screen (spec.yaml) and before any of
 # these drives: fault_matrix_release's grids (seeds 0-2, the unseen stop grid; against
 # runs/campaigns/frame_travel_matrix, today's defaults on them: the grip brake changes none),
@@ -16,7 +18,7 @@ learner_sets:
 drives:
   - name: constant
     learner_sets: [shipped]
-    selectors: [{density_gate: true, stop_steering: estimate, monitors: {enabled: true}}]
+    selectors: [{density_gate: true, stop_steering: track, monitors: {enabled: true}}]
     seeds: [0, 1, 2]
     scenarios:
       - stretch:gps=jump@1
@@ -46,7 +48,7 @@ drives:
       - stretch:gps=freeze,left=blackout,right=blackout@1
   - name: intermittent
     learner_sets: [shipped]
-    selectors: [{density_gate: true, stop_steering: estimate, monitors: {enabled: true}}]
+    selectors: [{density_gate: true, stop_steering: track, monitors: {enabled: true}}]
     seeds: [0, 1, 2]
     scenarios:
       - stretch:gps=jump@0.7
@@ -76,13 +78,13 @@ drives:
       - stretch:gps=freeze,left=blackout,right=blackout@0.7
   - name: clean
     learner_sets: [shipped]
-    selectors: [{density_gate: true, stop_steering: estimate, monitors: {enabled: true}}]
+    selectors: [{density_gate: true, stop_steering: track, monitors: {enabled: true}}]
     seeds: [0, 1, 2]
     laps: 3
     scenarios: [clean]
   - name: mild
     learner_sets: [shipped]
-    selectors: [{density_gate: true, stop_steering: estimate, monitors: {enabled: true}}]
+    selectors: [{density_gate: true, stop_steering: track, monitors: {enabled: true}}]
     seeds: [0, 1, 2]
     config:
       gps: {jump_min_offset_m: 0.25, jump_max_offset_m: 1.0, drift_rate_mps: 0.05,
@@ -110,7 +112,7 @@ drives:
   # the rest of the drive under the rule before departure_needs_outward.
   - name: unseen_stop
     learner_sets: [shipped]
-    selectors: [{density_gate: true, stop_steering: estimate, monitors: {enabled: true}}]
+    selectors: [{density_gate: true, stop_steering: track, monitors: {enabled: true}}]
     seeds: [7, 8]
     config:
       track: {straight_length_m: 12.0, radius_m: 5.5, width_m: 2.8}
@@ -122,7 +124,7 @@ drives:
       - stretch:gps=jump,left=frozen,right=blur@1/8-20
   - name: unseen5_constant
     learner_sets: [shipped]
-    selectors: [{density_gate: true, stop_steering: estimate, monitors: {enabled: true}}]
+    selectors: [{density_gate: true, stop_steering: track, monitors: {enabled: true}}]
     seeds: [51, 52]
     config:
       track: {straight_length_m: 16.0, radius_m: 5.0, width_m: 2.6}
@@ -155,7 +157,7 @@ drives:
       - stretch:gps=noise,left=frozen,right=blackout@1/5-15
   - name: unseen5_intermittent
     learner_sets: [shipped]
-    selectors: [{density_gate: true, stop_steering: estimate, monitors: {enabled: true}}]
+    selectors: [{density_gate: true, stop_steering: track, monitors: {enabled: true}}]
     seeds: [51, 52]
     config:
       track: {straight_length_m: 16.0, radius_m: 5.0, width_m: 2.6}
@@ -188,7 +190,7 @@ drives:
       - stretch:gps=noise,left=frozen,right=blackout@0.6/5-15
   - name: unseen5_clean
     learner_sets: [shipped]
-    selectors: [{density_gate: true, stop_steering: estimate, monitors: {enabled: true}}]
+    selectors: [{density_gate: true, stop_steering: track, monitors: {enabled: true}}]
     seeds: [51, 52]
     config:
       track: {straight_length_m: 16.0, radius_m: 5.0, width_m: 2.6}
@@ -199,7 +201,7 @@ drives:
     scenarios: [clean]
   - name: narrow
     learner_sets: [shipped_cpu]
-    selectors: [{density_gate: true, stop_steering: estimate, monitors: {enabled: true}}]
+    selectors: [{density_gate: true, stop_steering: track, monitors: {enabled: true}}]
     config: {track: {width_m: 2.4}}
     scenarios: [clean, "stretch:gps=jump@1", "stretch:left=bars@1",
                 "stretch:gps=jump,left=bars,right=bars@1"]

@@ -1,3 +1,5 @@
+# Ran as `stop_steering: estimate`, the name of the rule before it became what `track` does
+# with the monitors on (the default since this README's verdict); `track` runs the same.
 # SelectorConfig.stop_steering "estimate": the fail-safe stop steers along the track from the
 # GPS monitor's estimate (the last fix it passed, dead-reckoned) instead of FailSafeSteering's
 # own dead reckoning from the last fix the GPS learner was trusted on. Why: the one drive of
@@ -15,7 +17,7 @@ learner_sets:
   - {name: s2, group: shipped_cpu, models: shipped/cpu_s2}
 drives:
   - name: tight
-    selectors: [{density_gate: true, stop_steering: estimate, monitors: {enabled: true, departure_grip_action: brake}}]
+    selectors: [{density_gate: true, stop_steering: track, monitors: {enabled: true, departure_grip_action: brake}}]
     config: {track: {straight_length_m: 10.0, radius_m: 4.5}}
     scenarios: [clean, "stretch:gps=jump@1", "stretch:left=bars@1",
                 "stretch:gps=jump,left=bars,right=bars@1"]
@@ -23,7 +25,7 @@ drives:
     laps: 3
     replay: false
   - name: long
-    selectors: [{density_gate: true, stop_steering: estimate, monitors: {enabled: true, departure_grip_action: brake}}]
+    selectors: [{density_gate: true, stop_steering: track, monitors: {enabled: true, departure_grip_action: brake}}]
     config: {track: {straight_length_m: 22.0, radius_m: 8.0}}
     scenarios: [clean, "stretch:gps=jump@1", "stretch:left=bars@1",
                 "stretch:gps=jump,left=bars,right=bars@1"]
