@@ -167,6 +167,13 @@ class MonitorConfig:
     # until it moved (docs/results/frame_standing). 5 x that noise; 0: every speed counts (the
     # rule before).
     frame_travel_min_speed_mps: float = 0.05
+    # A frame equal to the one a tick before in every pixel while the car moves (its estimated
+    # speed at least frame_travel_min_speed_mps) is suspect at once, before the car has moved
+    # frame_min_travel_m: a moving camera's rendered frame always changes somewhat (the
+    # training launches' first tick from rest, 0.2-0.5 cm: at least 0.73 gray levels, mean),
+    # a frozen one repeats itself exactly. Off by default (a screen in
+    # docs/results/frame_repeat); the camera-side twin of gps_flag_repeated_fix.
+    frame_flag_repeats: bool = False
     # TrackDepartureMonitor (a monitor of the car, not of a sensor): the fail-safe stop is
     # engaged and steers the car along the track (SelectorConfig.departure_counts_as_distrust:
     # whether it also counts against the learners' trust), while the GPS monitor's

@@ -139,3 +139,18 @@ def test_a_standing_car_s_speed_noise_adds_no_travel():
     noisy = GpsConfig(velocity_noise_mps=0.05)  # 5x: the floor is 0.25 m/s.
     assert suspects(creep, [0.2] * 6, noisy) == [0.0] * 6
     assert suspects(creep, [0.3] * 6, noisy) == [0.0, 0.0, 1.0, 1.0, 1.0, 1.0]  # 1.5 cm a tick.
+
+
+def test_with_frame_flag_repeats_an_exact_repeat_of_a_moving_car_is_flagged_at_once():
+    """A frozen frame at 0.2 m/s is suspect on its first repeat (the travel rule alone waits for
+    2.5 cm: the third tick); a frame that changed by one pixel is no repeat, and a standing
+    car's exact repeat (below frame_travel_min_speed_mps) or one at an unknown speed is not
+    judged."""
+    frozen, slow = [frame(5)] * 4, [0.2] * 4
+    assert suspects(frozen, slow) == [0.0, 0.0, 0.0, 1.0]
+    assert suspects(frozen, slow, frame_flag_repeats=True) == [0.0, 1.0, 1.0, 1.0]
+    live = creeping(4, 1 / frame(0).size)  # One pixel a level brighter each tick.
+    assert suspects(live, slow, frame_flag_repeats=True) == suspects(live, slow) == [
+        0.0, 0.0, 0.0, 1.0]  # Only the travel rule's flag, after 2.5 cm below the limit.
+    assert suspects(frozen, [0.02] * 4, frame_flag_repeats=True) == [0.0] * 4
+    assert suspects(frozen, [np.nan] * 4, frame_flag_repeats=True) == [0.0] * 4

@@ -40,7 +40,10 @@ class FrameChangeMonitor(LeafSystem):
     distance, and its frames stay unjudged). The distance counts only speeds of at least
     ``frame_travel_min_speed_mps`` (scaled by the GpsConfig's velocity noise like the GPS
     monitor's limits): a standing car's estimated speed is its fixes' noise, which would
-    otherwise add up to the distance in about two seconds.
+    otherwise add up to the distance in about two seconds. With ``frame_flag_repeats`` a frame
+    equal in every pixel to the one a tick before is suspect as soon as the car moves (its
+    estimated speed at least that floor), whatever the distance: a live camera of a moving car
+    never repeats its frame exactly, a frozen one does.
 
     The reference frame, the distance and the flag are discrete state, updated with the
     other systems' discrete updates: at a tick every system reads the flag of the tick
@@ -58,6 +61,7 @@ class FrameChangeMonitor(LeafSystem):
         self._travel = config.frame_min_travel_m
         self._travel_min_speed = config.frame_travel_min_speed_mps * noise_scales(
             gps_config or GpsConfig())[2]
+        self._repeats = config.frame_flag_repeats
         c = camera_config or CameraConfig()
         self._shape = (c.height_px, c.width_px, 3)
         self._image = self.DeclareAbstractInputPort(
@@ -67,6 +71,8 @@ class FrameChangeMonitor(LeafSystem):
         # changed: NaN before the first) and the distance moved since it.
         self._reference = self.DeclareDiscreteState(np.full(np.prod(self._shape), np.nan))
         self._moved = self.DeclareDiscreteState(1)
+        if self._repeats:  # The frame of the tick before (NaN before the first).
+            self._previous = self.DeclareDiscreteState(np.full(np.prod(self._shape), np.nan))
         self._suspect = self.DeclareDiscreteState(1)
         self.DeclarePeriodicDiscreteUpdateEvent(TICK_S, 0.0, self._update)
         self.DeclareStateOutputPort("suspect", self._suspect)
@@ -82,9 +88,14 @@ class FrameChangeMonitor(LeafSystem):
         speed = self._speed.Eval(context)[0] if connected else np.nan
         unknown = connected and self._min_speed > 0 and np.isnan(speed)
         fast = not speed < self._min_speed and not unknown
+        moving = connected and speed >= self._travel_min_speed
         moved = context.get_discrete_state(self._moved).get_value()[0] + (
-            speed * TICK_S if connected and speed >= self._travel_min_speed else 0.0)
+            speed * TICK_S if moving else 0.0)
         judged = fast or (self._travel > 0 and not unknown and moved >= self._travel - 1e-12)
+        if self._repeats:
+            judged = judged or (moving and np.array_equal(
+                frame, context.get_discrete_state(self._previous).get_value()))
+            discrete_state.set_value(self._previous, frame)
         stale = self._latch and context.get_discrete_state(self._suspect).get_value()[0] > 0.5
         unchanged = not np.isnan(reference[0]) and np.abs(frame - reference).mean() < self._limit
         keep = self._travel > 0 and not fast and unchanged  # Below the speed: the last change.
