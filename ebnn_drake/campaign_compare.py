@@ -6,8 +6,11 @@ default changes).
         [--base-prefix Q]
 
 The new campaign's grid ``P<name>`` is compared with the base's ``Q<name>`` (no prefixes: the
-same names; one campaign with itself: the grids of one name and another); grids without a
-counterpart are left out. Prints JSON: each survival criterion
+same names; one campaign with itself: the grids of one name and another). Only conditions
+(grid, controller, scenario) with finished drives on both sides are compared; the others are
+listed as ``not_compared``, so a screen of a few scenarios loses nothing it did not drive, and
+``unpaired_drives`` counts the drives of a compared condition on one side only (an unfinished
+campaign). Prints JSON: each survival criterion
 and detection pair (ebnn_drake/survival_criteria.py) on both sides, those that hold in the
 base and not in the new (``lost``) and the reverse (``gained``), Table I's drops where the
 grids have them, and every drive that is not the same drive on both sides (its crash, laps,
@@ -45,9 +48,12 @@ def compare(base, new, prefix="", base_prefix=""):
     base, new = ([dict(c, grid=c["grid"][len(p):]) for c in conditions
                   if c["grid"].startswith(p)]
                  for conditions, p in ((base, base_prefix), (new, prefix)))
-    grids = {c["grid"] for c in base} & {c["grid"] for c in new}
-    sides = {"base": [c for c in base if c["grid"] in grids],
-             "new": [c for c in new if c["grid"] in grids]}
+    driven = {side: {_condition_key(c) for c in conditions if c["done"]}
+              for side, conditions in (("base", base), ("new", new))}
+    both = driven["base"] & driven["new"]
+    sides = {"base": [c for c in base if _condition_key(c) in both],
+             "new": [c for c in new if _condition_key(c) in both]}
+    grids = {grid for grid, *_ in both}
     criteria = {side: survival_criteria(conditions) or {"drives": [], "detection": []}
                 for side, conditions in sides.items()}
     rows = {"drives": _side_by_side(criteria, "drives", lambda r: r["criterion"]),
@@ -68,7 +74,15 @@ def compare(base, new, prefix="", base_prefix=""):
             "gained": [name for part in rows.values() for name, r in part.items()
                        if r["new"]["pass"] and not r["base"]["pass"]],
             "table_i_drops": _table_i_drops(sides),
-            "drive_pairs": len(paired), "drives_that_differ": differ}
+            "drive_pairs": len(paired), "drives_that_differ": differ,
+            "unpaired_drives": {side: len(set(drives[side]) - set(paired)) for side in drives},
+            "not_compared": {side: sorted(" ".join(k) for k in driven[side] - both)
+                             for side in driven}}
+
+
+def _condition_key(condition):
+    """What makes a condition the same on both sides (its selector may be what changed)."""
+    return condition["grid"], condition["controller"], condition["scenario"]
 
 
 def _side_by_side(criteria, part, name):

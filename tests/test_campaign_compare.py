@@ -45,3 +45,18 @@ def test_a_criterion_that_held_and_breaks_is_lost_and_the_drive_is_named(tmp_pat
     one = campaign(tmp_path, "one", "stop_constant", 10)
     one = (one[0] + campaign(tmp_path, "one", "constant", 30)[0], one[1])  # Two grids.
     assert compare(one, one, base_prefix="stop_")["lost"] == [criterion]
+
+
+def test_a_condition_driven_on_one_side_only_is_not_compared(tmp_path):
+    base = campaign(tmp_path, "base", "constant", fail_safe_ticks=10)
+    key = "drives/constant/shipped/drive_s1"
+    (tmp_path / "base" / key).mkdir(parents=True)
+    crash = dict(result("stretch:gps=jump@1"), crashed=True, laps_completed=1)
+    base[0].append({"grid": "constant", "scenario": "stretch:gps=jump@1", "selector": "min_variance",
+                    "controller": "ensemble", "done": {key: crash}, "detection": []})
+    screen = compare(base, campaign(tmp_path, "new", "constant", fail_safe_ticks=10))
+    assert screen["drives"]["no drive leaves the track"]["base"]["value"] == "0 of 1 crashed"
+    assert screen["not_compared"] == {"base": ["constant ensemble stretch:gps=jump@1"], "new": []}
+    assert (screen["lost"], screen["gained"], screen["unpaired_drives"]) == (
+        [], [], {"base": 0, "new": 0})
+    assert compare(base, base)["drives"]["no drive leaves the track"]["base"]["pass"] is False
