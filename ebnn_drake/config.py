@@ -171,9 +171,11 @@ class MonitorConfig:
     # speed at least frame_travel_min_speed_mps) is suspect at once, before the car has moved
     # frame_min_travel_m: a moving camera's rendered frame always changes somewhat (the
     # training launches' first tick from rest, 0.2-0.5 cm: at least 0.73 gray levels, mean),
-    # a frozen one repeats itself exactly. Off by default (a screen in
-    # docs/results/frame_repeat); the camera-side twin of gps_flag_repeated_fix.
-    frame_flag_repeats: bool = False
+    # a frozen one repeats itself exactly. The camera-side twin of gps_flag_repeated_fix.
+    # Default since its screen, the full fault matrix, the paper schedule and
+    # fault_matrix_unseen7 (held out for it) with it (docs/results/frame_repeat). False: a
+    # repeat waits for the distance (the rule before).
+    frame_flag_repeats: bool = True
     # TrackDepartureMonitor (a monitor of the car, not of a sensor): the fail-safe stop is
     # engaged and steers the car along the track (SelectorConfig.departure_counts_as_distrust:
     # whether it also counts against the learners' trust), while the GPS monitor's

@@ -43,17 +43,20 @@ def test_the_frames_of_a_standing_car_are_not_judged():
     car standing at its start with the GPS out could never start."""
     frames = [frame(0), frame(2)] + [frame(2)] * 5
     speeds = [0.0, 0.2, 0.0, np.nan, 0.3, 5.0, 5.0]
-    assert suspects(frames, speeds) == [0.0, 0.0, 0.0, 0.0, 0.0, 1.0, 1.0]
+    assert suspects(frames, speeds) == [0.0, 0.0, 0.0, 0.0, 1.0, 1.0, 1.0]  # 0.3 m/s: moving.
+    assert suspects(frames, speeds, frame_flag_repeats=False) == [
+        0.0, 0.0, 0.0, 0.0, 0.0, 1.0, 1.0]
 
 
 def test_a_stale_stream_stays_suspect_until_it_changes():
     """Flagged while the car moves, a frame that still does not change stays suspect when the
     car slows or its speed is lost; a changed frame clears it, and a slow car's repeated
-    frames after that are not judged. With frame_stale_until_change off: the rule before."""
+    frames after that are not judged. With frame_stale_until_change (and frame_flag_repeats)
+    off: the rule before."""
     frames = [frame(0), frame(2), frame(2), frame(2), frame(2), frame(9), frame(9), frame(9)]
     speeds = [5.0, 5.0, 5.0, 0.2, np.nan, 0.1, 0.0, 0.0]
     assert suspects(frames, speeds) == [0.0, 0.0, 1.0, 1.0, 1.0, 0.0, 0.0, 0.0]
-    assert suspects(frames, speeds, frame_stale_until_change=False) == [
+    assert suspects(frames, speeds, frame_stale_until_change=False, frame_flag_repeats=False) == [
         0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 0.0, 0.0]
 
 
@@ -107,6 +110,11 @@ def creeping(ticks, step):
     return out
 
 
+def travel_rule(frames, speeds, gps_config=None, **config):
+    """suspects() with exact repeats left to the travel rule (frame_flag_repeats off)."""
+    return suspects(frames, speeds, gps_config, frame_flag_repeats=False, **config)
+
+
 def test_with_a_travel_a_creeping_car_s_stale_frame_is_flagged():
     """frame_min_travel_m: below the judging speed a frame is judged once the car has moved
     that far since the last frame that changed: a frozen frame at 0.2 m/s is flagged on the
@@ -114,15 +122,14 @@ def test_with_a_travel_a_creeping_car_s_stale_frame_is_flagged():
     picture changes by less than the limit a tick but more over the distance is not, and a
     standing car's are never."""
     frozen, slow = [frame(5)] * 6, [0.2] * 6
-    assert suspects(frozen, slow, frame_min_travel_m=0.025) == [0.0, 0.0, 0.0, 1.0, 1.0, 1.0]
-    assert suspects(frozen, slow) == [0.0, 0.0, 0.0, 1.0, 1.0, 1.0]  # The default.
+    assert travel_rule(frozen, slow) == [0.0, 0.0, 0.0, 1.0, 1.0, 1.0]  # The default 2.5 cm.
     # The rule before: not judged below 0.5 m/s.
-    assert suspects(frozen, slow, frame_min_travel_m=0.0) == [0.0] * 6
+    assert travel_rule(frozen, slow, frame_min_travel_m=0.0) == [0.0] * 6
     live = creeping(8, 0.3)  # 0.3 levels a tick; 0.6 over two.
-    assert suspects(live, [0.2] * 8, frame_min_travel_m=0.025) == [0.0] * 8
+    assert suspects(live, [0.2] * 8) == [0.0] * 8
     assert suspects(live, [5.0] * 8) == [0.0] + [1.0] * 7  # Judged tick by tick it would be.
-    assert suspects(frozen, [0.0] * 6, frame_min_travel_m=0.025) == [0.0] * 6
-    assert suspects(frozen, [np.nan] * 6, frame_min_travel_m=0.025) == [0.0] * 6
+    assert suspects(frozen, [0.0] * 6) == [0.0] * 6
+    assert suspects(frozen, [np.nan] * 6) == [0.0] * 6
 
 
 def test_a_standing_car_s_speed_noise_adds_no_travel():
@@ -132,25 +139,25 @@ def test_a_standing_car_s_speed_noise_adds_no_travel():
     after about two seconds; a GPS 10x noisier raises the floor with it."""
     standing, noise = [frame(5)] * 1200, np.abs(np.random.default_rng(0).normal(0.012, 0.005, 1200))
     assert max(suspects(standing, noise)) == 0.0
-    before = suspects(standing, noise, frame_travel_min_speed_mps=0.0)
+    before = travel_rule(standing, noise, frame_travel_min_speed_mps=0.0)
     assert before.index(1.0) in range(30, 60)
     creep = [frame(5)] * 6
-    assert suspects(creep, [0.2] * 6) == [0.0, 0.0, 0.0, 1.0, 1.0, 1.0]  # Above the floor.
+    assert travel_rule(creep, [0.2] * 6) == [0.0, 0.0, 0.0, 1.0, 1.0, 1.0]  # Above the floor.
     noisy = GpsConfig(velocity_noise_mps=0.05)  # 5x: the floor is 0.25 m/s.
     assert suspects(creep, [0.2] * 6, noisy) == [0.0] * 6
-    assert suspects(creep, [0.3] * 6, noisy) == [0.0, 0.0, 1.0, 1.0, 1.0, 1.0]  # 1.5 cm a tick.
+    assert travel_rule(creep, [0.3] * 6, noisy) == [0.0, 0.0, 1.0, 1.0, 1.0, 1.0]  # 1.5 cm a tick.
 
 
-def test_with_frame_flag_repeats_an_exact_repeat_of_a_moving_car_is_flagged_at_once():
+def test_an_exact_repeat_of_a_moving_car_is_flagged_at_once():
     """A frozen frame at 0.2 m/s is suspect on its first repeat (the travel rule alone waits for
     2.5 cm: the third tick); a frame that changed by one pixel is no repeat, and a standing
     car's exact repeat (below frame_travel_min_speed_mps) or one at an unknown speed is not
     judged."""
     frozen, slow = [frame(5)] * 4, [0.2] * 4
-    assert suspects(frozen, slow) == [0.0, 0.0, 0.0, 1.0]
-    assert suspects(frozen, slow, frame_flag_repeats=True) == [0.0, 1.0, 1.0, 1.0]
+    assert suspects(frozen, slow, frame_flag_repeats=False) == [0.0, 0.0, 0.0, 1.0]
+    assert suspects(frozen, slow) == [0.0, 1.0, 1.0, 1.0]
     live = creeping(4, 1 / frame(0).size)  # One pixel a level brighter each tick.
-    assert suspects(live, slow, frame_flag_repeats=True) == suspects(live, slow) == [
+    assert suspects(live, slow) == suspects(live, slow, frame_flag_repeats=False) == [
         0.0, 0.0, 0.0, 1.0]  # Only the travel rule's flag, after 2.5 cm below the limit.
-    assert suspects(frozen, [0.02] * 4, frame_flag_repeats=True) == [0.0] * 4
-    assert suspects(frozen, [np.nan] * 4, frame_flag_repeats=True) == [0.0] * 4
+    assert suspects(frozen, [0.02] * 4) == [0.0] * 4
+    assert suspects(frozen, [np.nan] * 4) == [0.0] * 4
