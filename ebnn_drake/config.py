@@ -257,6 +257,9 @@ class CameraConfig:
     overexposure_gain: float = 3.0
     # NOISE: std of the additive Gaussian pixel noise (in 0-255 levels).
     noise_std: float = 40.0
+    # The sensor's own read noise on every frame, fault or none (std, gray levels; drawn per
+    # tick). 0: the rendered frame as it is (a standing car's frames repeat exactly).
+    sensor_noise_std: float = 0.0
 
 
 @dataclass

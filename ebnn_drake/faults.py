@@ -46,10 +46,11 @@ def tick_index(time_s):
 STREAMS = {"gps": 0, "gps_drift": 1, "left": 101, "right": 102, "action_perturbation": 200}
 
 
-def tick_rng(seed, stream, time_s):
+def tick_rng(seed, stream, time_s, draw=0):
     """A generator that depends only on (seed, stream, tick): re-evaluating a port within a tick
-    gives the same draw, and runs are reproducible."""
-    return np.random.default_rng([int(seed), int(stream), tick_index(time_s)])
+    gives the same draw, and runs are reproducible. ``draw`` > 0: another independent draw of
+    the same tick (0: the fault's)."""
+    return np.random.default_rng([int(seed), int(stream), tick_index(time_s)] + [draw] * (draw > 0))
 
 
 def fault_present(fault, rng):

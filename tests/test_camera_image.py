@@ -184,3 +184,31 @@ def test_intermittent_frozen_holds_each_run_of_faulted_ticks():
         while present[run_start] and run_start > 0 and present[run_start - 1]:
             run_start -= 1
         assert image == run_start
+
+
+def test_sensor_noise_is_drawn_per_tick_and_a_frozen_fault_holds_it():
+    """With CameraConfig.sensor_noise_std every frame carries the sensor's own noise: the same
+    within a tick, new each tick (a standing car's frames differ), held exactly by a frozen
+    fault, and drawn apart from the faults' draws (the bars' phases are as without it)."""
+    noisy = CameraConfig(sensor_noise_std=2.0)
+    system = CameraImage(noisy, seed=3, stream=101)
+    context = system.CreateDefaultContext()
+    simulator = Simulator(system, context)
+    system.GetInputPort("rgba").FixValue(context, AbstractValue.Make(rgba(value=128)))
+    frames = []
+    for k, fault in enumerate([(0, 0)] * 2 + [(float(CameraFault.FROZEN), 1.0)] * 3):
+        system.GetInputPort("fault").FixValue(context, np.asarray(fault, dtype=float))
+        frames.append(system.GetOutputPort("image").Eval(context).astype(float))
+        np.testing.assert_array_equal(frames[-1], system.GetOutputPort("image").Eval(context))
+        simulator.AdvanceTo((k + 1) * TICK_S)
+    assert (frames[0] - 128).std() == pytest.approx(2.0, rel=0.05)
+    assert not np.array_equal(frames[0], frames[1])
+    np.testing.assert_array_equal(frames[2], frames[3])  # Frozen at tick 2, noise and all.
+    np.testing.assert_array_equal(frames[3], frames[4])
+    system = CameraImage(noisy, seed=3, stream=101)
+    context = system.CreateDefaultContext()
+    system.GetInputPort("rgba").FixValue(context, AbstractValue.Make(rgba(value=10)))
+    system.GetInputPort("fault").FixValue(context, np.array([BARS, 1.0]))
+    barred = system.GetOutputPort("image").Eval(context)
+    np.testing.assert_array_equal(barred == CONFIG.bar_gray, evaluate(
+        (BARS, 1.0), rgba(value=10), stream=101) == CONFIG.bar_gray)

@@ -10,6 +10,8 @@ from ebnn_drake.config import TICK_S, CameraConfig
 from ebnn_drake.fault_effects import CAMERA_EFFECTS
 from ebnn_drake.faults import FAULT_PORT_SIZE, CameraFault, fault_present, tick_rng
 
+SENSOR_NOISE = 1  # tick_rng's draw of the sensor noise, apart from the fault's.
+
 
 class CameraImage(LeafSystem):
     """Drops alpha, resizes to the configured size and applies the camera fault.
@@ -44,6 +46,10 @@ class CameraImage(LeafSystem):
     - OVEREXPOSURE: pixel values times ``overexposure_gain``, clipped at 255;
     - NOISE: Gaussian noise of std ``noise_std``, drawn per tick.
 
+    With ``sensor_noise_std`` > 0 every frame carries the sensor's own Gaussian noise, drawn
+    per tick (a real camera never repeats a frame exactly; the renderer does, for a standing
+    car); the faults act on that noisy frame.
+
     ``fault_deviation`` is the mean absolute difference, in gray levels, between ``image``
     and the clean frame of this tick (0 on ticks without a fault): how much the fault changes
     what the learner sees (a frame frozen a tick ago hardly does yet; docs/design.md §7).
@@ -71,7 +77,7 @@ class CameraImage(LeafSystem):
         return (*fault_present(self._fault_input.Eval(context), rng), rng)
 
     def _calc(self, context, output):
-        image = self.clean_image(self._rgba.Eval(context))
+        image = self._sensed(context)
         code, present, rng = self._fault(context)
         if present and code == CameraFault.FROZEN:
             frozen = context.get_abstract_state(self._frozen).get_value()
@@ -86,7 +92,7 @@ class CameraImage(LeafSystem):
         deviation = 0.0
         if self._fault(context)[1]:
             image = self.GetOutputPort("image").Eval(context)
-            clean = self.clean_image(self._rgba.Eval(context))
+            clean = self._sensed(context)
             deviation = float(np.abs(image.astype(np.int16) - clean).mean())
         output.SetAtIndex(0, deviation)
 
@@ -96,7 +102,18 @@ class CameraImage(LeafSystem):
         if not (present and code == CameraFault.FROZEN):
             frozen.set_value(None)
         elif frozen.get_value() is None:
-            frozen.set_value(self.clean_image(self._rgba.Eval(context)))
+            frozen.set_value(self._sensed(context))
+
+    def _sensed(self, context):
+        """This tick's fault-free frame: the render with the sensor's own noise
+        (CameraConfig.sensor_noise_std, drawn per tick from its own stream), which a FROZEN
+        fault holds along with the picture."""
+        image = self.clean_image(self._rgba.Eval(context))
+        std = self._config.sensor_noise_std
+        if std <= 0:
+            return image
+        rng = tick_rng(self._seed, self._stream, context.get_time(), SENSOR_NOISE)
+        return np.clip(image + rng.normal(0.0, std, image.shape), 0, 255).round().astype(np.uint8)
 
     def clean_image(self, rgba):
         """The (H, W, 3) uint8 array of an ImageRgba8U, resized if needed."""
