@@ -1,0 +1,1 @@
+cameras: {sensor_noise_std: 2.0}
