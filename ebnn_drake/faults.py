@@ -50,7 +50,8 @@ def tick_rng(seed, stream, time_s, draw=0):
     """A generator that depends only on (seed, stream, tick): re-evaluating a port within a tick
     gives the same draw, and runs are reproducible. ``draw`` > 0: another independent draw of
     the same tick (0: the fault's)."""
-    return np.random.default_rng([int(seed), int(stream), tick_index(time_s)] + [draw] * (draw > 0))
+    extra = [int(draw)] if draw else []  # Draw 0's key is the one before draws existed.
+    return np.random.default_rng([int(seed), int(stream), tick_index(time_s), *extra])
 
 
 def fault_present(fault, rng):

@@ -1,5 +1,5 @@
 """Where a drifting GPS fix is still driven: for each log's material GPS-fault ticks on which
-the selector drove the GPS net (campaign_metrics' materiality: deviation > 4 noise stds), the
+the selector drove the GPS net (campaign_metrics.fault_codes' materiality), the
 deviation, the fix's position error and the ticks since the first material tick of its run.
 
     python docs/results/fault_matrix_unseen8/drift_driven.py 'GLOB' [...] > drift_driven.json
@@ -11,16 +11,16 @@ import sys
 
 import numpy as np
 
-from ebnn_drake.campaign_metrics import MATERIAL_DEVIATION
+from ebnn_drake.campaign_metrics import fault_codes
 from ebnn_drake.config import LEARNERS
 
 
 def driven(pattern):
     rows, material_ticks, runs = [], 0, 0
     for path in sorted(glob.glob(pattern)):
-        z = np.load(path)
+        z = dict(np.load(path))
         deviation = z["gps_fault_deviation"][:, 0]
-        material = (z["gps_fault_present"][:, 0] > 0) & (deviation > MATERIAL_DEVIATION["gps"])
+        material = fault_codes(z, "gps", len(deviation)) > 0
         onsets = np.flatnonzero(material & ~np.r_[False, material[:-1]])
         error_mm = 1000 * np.hypot(*(z["gps"][:, :2] - z["state"][:, :2]).T)
         material_ticks, runs = material_ticks + int(material.sum()), runs + len(onsets)
