@@ -101,6 +101,17 @@ class MonitorConfig:
     # 22.0); the limit is that maximum with the shift limit's room (45 / 35). 0: not checked
     # (the rule before docs/results/gps_newest_shift).
     gps_max_newest_shift_m: float = 0.03
+    # The same window's fixes against a bias growing linearly over the newest n of them, n up
+    # to gps_ramp_fixes (gps_innovation_monitor.window_ramps_m): a slow drift's evidence
+    # summed as it grows. Each ramp is divided by the spread the dead reckoning's random walk
+    # adds to it, gps_ramp_walk times a fix's noise per fix: the value that makes the
+    # statistic's clean 99.9th percentile the same at every n (docs/results/gps_ramp: 0.108,
+    # on 137 668 full windows of 156 logged drives without a GPS fault). Those windows: at
+    # most 23.0 mm over n <= 10; the limit is that maximum with the shift limit's room
+    # (45 / 35). 0: not checked (the rule before docs/results/gps_ramp).
+    gps_max_ramp_m: float = 0.0
+    gps_ramp_fixes: int = 10
+    gps_ramp_walk: float = 0.1
     # A suspect stream is passed again when this many fixes in a row return to the state
     # carried from the last passed fix through the applied controls (the vehicle model):
     # within the limit plus gps_reckoning_growth_mps per second since that fix. Clean fixes

@@ -1,5 +1,7 @@
 """GpsInnovationMonitor: flags a GPS fix that does not follow from the recent ones."""
 
+import functools
+
 import numpy as np
 from pydrake.systems.framework import BasicVector, LeafSystem
 
@@ -66,6 +68,34 @@ def window_shifts_m(offsets):
     n = np.arange(1, m)[:, None]
     gap = newest / n - (newest[-1] + offsets[0] - newest) / (m - n)
     return np.hypot(*gap.T) * np.sqrt(n[:, 0] * (m - n[:, 0]) / m)
+
+
+@functools.cache
+def _ramps(m, fixes, walk):
+    """(min(fixes, m - 1), m): for n = 1 .. fixes a ramp rising by one per fix over the
+    newest n of m offsets, less its mean, of unit norm, and divided by the spread that a
+    random walk ``walk`` times a fix's noise per fix adds to it (see window_ramps_m)."""
+    n = np.arange(1, min(fixes, m - 1) + 1)[:, None]
+    ramp = np.maximum(0.0, np.arange(1, m + 1) - (m - n))
+    ramp -= ramp.mean(axis=1, keepdims=True)
+    ramp /= np.linalg.norm(ramp, axis=1, keepdims=True)
+    tails = np.cumsum(ramp[:, ::-1], axis=1)[:, ::-1][:, 1:]  # A walk step's weight.
+    return ramp / np.sqrt(1.0 + walk ** 2 * (tails ** 2).sum(axis=1, keepdims=True))
+
+
+def window_ramps_m(offsets, fixes, walk):
+    """As window_shifts_m, for a bias growing linearly over the newest n = 1 .. ``fixes`` of
+    ``offsets`` (a drift from its onset) instead of a step: the projection of the offsets on
+    that ramp, less its mean, of unit norm (the likelihood-ratio test of a ramp in the mean
+    of Gaussian noise), so that each fix is weighed by the bias it would carry and a slow
+    drift's evidence is summed as it grows. The offsets are not white: each dead-reckoned
+    step adds its velocity's error, a random walk whose steps are ``walk`` times a fix's
+    noise, and each ramp is divided by the spread that walk adds to it (1 + walk^2 * the sum
+    of its squared tail sums, under the square root), so that every n has the clean spread
+    of one fix's offset (docs/design.md §6). At least one value (0.0 where m < 2)."""
+    if len(offsets) < 2 or fixes < 1:
+        return np.zeros(1)
+    return np.hypot(*(_ramps(len(offsets), fixes, walk) @ offsets).T)
 
 
 def noise_scales(gps_config):
@@ -155,6 +185,8 @@ class GpsInnovationMonitor(LeafSystem):
         self._limit = config.gps_max_innovation_m * position
         self._shift_limit = config.gps_max_shift_m * position
         self._newest_shift_limit = config.gps_max_newest_shift_m * position
+        self._ramp_limit = config.gps_max_ramp_m * position
+        self._ramp_fixes, self._ramp_walk = config.gps_ramp_fixes, config.gps_ramp_walk
         self._growth = config.gps_reckoning_growth_mps
         self._yaw_limit = config.gps_max_yaw_innovation_rad * yaw
         self._check_fix_yaw = config.gps_check_fix_yaw
@@ -223,13 +255,15 @@ class GpsInnovationMonitor(LeafSystem):
     def _shifted(self, history, placing, fix, entry, chain=OWN):
         """Whether the window's fixes, ``fix`` the newest (``entry`` its chain entry), shift
         by more than the limit, or ``fix`` alone by more than its own (window_shifts_m)."""
-        if not (self._shift_limit or self._newest_shift_limit):
+        if not (self._shift_limit or self._newest_shift_limit or self._ramp_limit):
             return False
         kept = history[placing]
-        shifts = window_shifts_m(np.vstack([kept[:, :2] - kept[:, chain:chain + 2],
-                                            fix[:2] - entry[:2]]))
+        offsets = np.vstack([kept[:, :2] - kept[:, chain:chain + 2], fix[:2] - entry[:2]])
+        shifts = window_shifts_m(offsets)
         return bool((self._shift_limit and shifts.max() > self._shift_limit)
-                    or (self._newest_shift_limit and shifts[0] > self._newest_shift_limit))
+                    or (self._newest_shift_limit and shifts[0] > self._newest_shift_limit)
+                    or (self._ramp_limit and window_ramps_m(offsets, self._ramp_fixes,
+                                                      self._ramp_walk).max() > self._ramp_limit))
 
     def _agrees_with_passed(self, fix, history, placing):
         """Whether a returning ``fix`` agrees with the passed fixes still in the window, by
