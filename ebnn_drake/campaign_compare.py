@@ -3,10 +3,12 @@ meant to, and break nothing that held (the rule a spec under docs/results fixes 
 default changes).
 
     python -m ebnn_drake.campaign_compare BASE_SPEC BASE_OUT NEW_SPEC NEW_OUT [--prefix P]
-        [--base-prefix Q]
+        [--base-prefix Q] [--selector S --base-selector R]
 
 The new campaign's grid ``P<name>`` is compared with the base's ``Q<name>`` (no prefixes: the
-same names; one campaign with itself: the grids of one name and another). Only conditions
+same names; one campaign with itself: the grids of one name and another, or with
+``--selector`` and ``--base-selector`` the drives of one selector label, ``min_variance0``
+say, and another). Only conditions
 (grid, controller, scenario) with finished drives on both sides are compared; the others are
 listed as ``not_compared``, so a screen of a few scenarios loses nothing it did not drive, and
 ``unpaired_drives`` counts the drives of a compared condition on one side only (an unfinished
@@ -40,14 +42,15 @@ def load(spec_path, out):
     return condition_metrics(out, spec, plan(spec, out)), Path(out)
 
 
-def compare(base, new, prefix="", base_prefix=""):
+def compare(base, new, prefix="", base_prefix="", selector=None, base_selector=None):
     """``base``, ``new``: load()'s (conditions, out) of each campaign; returns the dict the
     module docstring describes."""
     (base, base_out), (new, new_out) = base, new
-    prefixes = {"base": base_prefix, "new": prefix}
+    prefixes = {"base": (base_prefix, base_selector), "new": (prefix, selector)}
     base, new = ([dict(c, grid=c["grid"][len(p):]) for c in conditions
-                  if c["grid"].startswith(p)]
-                 for conditions, p in ((base, base_prefix), (new, prefix)))
+                  if c["grid"].startswith(p) and label in (None, c["selector"])]
+                 for conditions, (p, label) in ((base, prefixes["base"]),
+                                                (new, prefixes["new"])))
     driven = {side: {_condition_key(c) for c in conditions if c["done"]}
               for side, conditions in (("base", base), ("new", new))}
     both = driven["base"] & driven["new"]
@@ -60,7 +63,7 @@ def compare(base, new, prefix="", base_prefix=""):
             "detection": _side_by_side(criteria, "detection",
                                        lambda r: f"{r['learner']} {r['fault']}")}
     outs = {"base": base_out, "new": new_out}
-    drives = {side: {_drive_key(key, prefixes[side]): (outs[side] / key, r)
+    drives = {side: {_drive_key(key, *prefixes[side]): (outs[side] / key, r)
                      for c in conditions for key, r in c["done"].items()}
               for side, conditions in sides.items()}
     paired = sorted(set(drives["base"]) & set(drives["new"]))
@@ -96,9 +99,12 @@ def _side_by_side(criteria, part, name):
     return rows
 
 
-def _drive_key(key, prefix):
-    """``drives/<grid>/<set>/<drive>`` with the grid's prefix taken off."""
+def _drive_key(key, prefix, selector=None):
+    """``drives/<grid>/<set>/<drive>`` with the grid's prefix taken off (and the selector's
+    label from the drive's name, where one is compared with another)."""
     _, grid, *rest = Path(key).parts
+    if selector:
+        rest[-1] = rest[-1].replace(f"_{selector}_s", "_s")
     return "/".join([grid[len(prefix):], *rest])
 
 
@@ -128,10 +134,12 @@ def main(argv=None):
     parser.add_argument("--prefix", default="",
                         help="the new campaign's grids are the base's with this prefix")
     parser.add_argument("--base-prefix", default="", help="... the base's with this one")
+    parser.add_argument("--selector", help="the new side's drives of this selector label only")
+    parser.add_argument("--base-selector", help="... the base's of this one")
     args = parser.parse_args(argv)
     print(json.dumps(compare(load(args.base_spec, args.base_out),
                              load(args.new_spec, args.new_out), args.prefix,
-                             args.base_prefix), indent=1))
+                             args.base_prefix, args.selector, args.base_selector), indent=1))
 
 
 if __name__ == "__main__":

@@ -105,11 +105,11 @@ class MonitorConfig:
     # to gps_ramp_fixes (gps_innovation_monitor.window_ramps_m): a slow drift's evidence
     # summed as it grows. Each ramp is divided by the spread the dead reckoning's random walk
     # adds to it, gps_ramp_walk times a fix's noise per fix: the value that makes the
-    # statistic's clean 99.9th percentile the same at every n (docs/results/gps_ramp: 0.108,
-    # on 137 668 full windows of 156 logged drives without a GPS fault). Those windows: at
-    # most 23.0 mm over n <= 10; the limit is that maximum with the shift limit's room
-    # (45 / 35). 0: not checked (the rule before docs/results/gps_ramp).
-    gps_max_ramp_m: float = 0.0
+    # statistic's clean 99.9th percentile the flattest over n (0.104 on 137 512 full windows of
+    # the 156 fix streams logged without a GPS fault). Over their 142 348 ticks with 10 fixes
+    # or more: at most 23.0 mm (99.99th percentile 22.7); the limit is that maximum with the
+    # shift limit's room (45 / 35). 0: not checked (the rule before docs/results/gps_ramp).
+    gps_max_ramp_m: float = 0.03
     gps_ramp_fixes: int = 10
     gps_ramp_walk: float = 0.1
     # A suspect stream is passed again when this many fixes in a row return to the state

@@ -7,6 +7,7 @@ from ebnn_drake.systems.gps_innovation_monitor import (
     ROW,
     GpsInnovationMonitor,
     innovations_m,
+    window_ramps_m,
     window_shifts_m,
 )
 
@@ -141,18 +142,21 @@ def test_a_stale_fix_of_a_car_speeding_up_from_rest_is_suspect_by_its_velocity()
 def test_a_slow_drift_is_suspect_once_it_has_grown_by_the_limit_and_while_it_grows():
     """A 0.2 m/s drift (1 cm per tick) under the 6 cm limit: each step is ordinary, but over
     the 2 s window the fixes part from dead reckoning after 7 ticks, the newest fixes' mean
-    from the older ones' by the 4.5 cm shift limit after 5, and the newest fix alone from the
-    others' mean by its 3 cm limit after 4; it stays suspect while it grows (a smooth stream
-    never returns), and once the drift is gone the fixes agree with the car's motion from the
-    last passed fix: passed at the third."""
+    from the older ones' by the 4.5 cm shift limit after 5, the newest fix alone from the
+    others' mean by its 3 cm limit after 4, and the ramp over the newest fixes sums to its 3
+    cm after 3 (the bias 2 cm); it stays suspect while it grows (a smooth stream never
+    returns), and once the drift is gone the fixes agree with the car's motion from the last
+    passed fix: passed at the third."""
     clean = fixes(100)
     drifting = [shifted(f, 0.01 * min(max(0, k - 5), 80)) for k, f in enumerate(clean)]
     drifting[86:] = clean[86:]
     flags = suspects(drifting, window_s=2.0)
-    assert flags[:9] == [0.0] * 9 and all(flags[9:88]) and flags[88:] == [0.0] * 12
-    assert suspects(drifting, window_s=2.0, gps_max_newest_shift_m=0.0).index(1.0) == 10
-    assert suspects(drifting, window_s=2.0, gps_max_newest_shift_m=0.0,
-                    gps_max_shift_m=0.0).index(1.0) == 12
+    assert flags[:8] == [0.0] * 8 and all(flags[8:88]) and flags[88:] == [0.0] * 12
+    off = {"gps_max_ramp_m": 0.0}
+    assert suspects(drifting, window_s=2.0, **off).index(1.0) == 9
+    assert suspects(drifting, window_s=2.0, gps_max_newest_shift_m=0.0, **off).index(1.0) == 10
+    assert suspects(drifting, window_s=2.0, gps_max_newest_shift_m=0.0, gps_max_shift_m=0.0,
+                    **off).index(1.0) == 12
     # The one-tick check alone (a window of one tick) never sees it.
     assert not any(suspects(drifting[:40], window_s=TICK_S))
 
@@ -164,7 +168,7 @@ def test_an_intermittent_drift_does_not_return_to_a_state_anchored_on_its_own_bi
     state alone such returns ratchet the anchor along the drift (fixes 10-57 cm off passed in
     one of these streams); judged also against the passed fixes of the window, none beyond
     the 6 cm limit is passed, and the clean fixes are passed as often. (Without the newest
-    fix's own shift limit, which flags most of those fixes before any return:
+    fix's own shift limit and the ramp, which flag most of those fixes before any return:
     test_a_sparse_drift_is_seen_in_the_newest_fix_alone; and with returns of two fixes, the
     default before docs/results/gps_reacquire: of three, no biased run here is long enough.)"""
     passed_biased = {}
@@ -173,7 +177,8 @@ def test_an_intermittent_drift_does_not_return_to_a_state_anchored_on_its_own_bi
         readings = [shifted(f, b) for f, b in zip(noisy, bias)]
         for rule in (False, True):
             flags = np.array(suspects(readings, window_s=2.0, gps_return_checks_window=rule,
-                                      gps_max_newest_shift_m=0.0, gps_reacquire_ticks=2))
+                                      gps_max_newest_shift_m=0.0, gps_max_ramp_m=0.0,
+                                      gps_reacquire_ticks=2))
             found = passed_biased.setdefault(rule, [0, 0])
             found[0] += int(((flags == 0) & (bias > 0.06)).sum())
             found[1] += int(((flags == 0) & (bias == 0))[40:].sum())
@@ -353,17 +358,59 @@ def test_a_sparse_drift_is_seen_in_the_newest_fix_alone():
     ones, so the mean of the newest fixes hardly moves and the largest shift (4.5 cm) misses
     the biased fix until its bias is about 5 cm; the newest fix alone against the others'
     mean, at its own 3 cm limit (its clean spread is the smallest), passes at most one of
-    them, none beyond 3 cm. The clean streams are flagged nowhere either way."""
+    them, none beyond 3 cm (the ramp, whose n = 1 is that split, off). The clean streams are
+    flagged nowhere either way."""
     passed = {0.0: [], 0.03: []}
     for seed in range(12):
         noisy, bias = noisy_drift(seed, 0.3)
         assert not any(suspects(noisy, window_s=2.0))
         readings = [shifted(f, b) for f, b in zip(noisy, bias)]
         for limit, found in passed.items():
-            flags = np.array(suspects(readings, window_s=2.0, gps_max_newest_shift_m=limit))
+            flags = np.array(suspects(readings, window_s=2.0, gps_max_newest_shift_m=limit,
+                                      gps_max_ramp_m=0.0))
             found += bias[(flags == 0) & (bias > 0.02)].tolist()  # Material: > 4 noise stds.
     assert len(passed[0.0]) >= 5 and max(passed[0.0]) > 0.04
     assert len(passed[0.03]) <= 1 and max(passed[0.03], default=0.0) <= 0.03 + 1e-9
+
+
+def test_the_window_ramps_weigh_each_fix_by_the_bias_a_drift_would_carry():
+    assert window_ramps_m(np.zeros((1, 2)), 10, 0.1).tolist() == [0.0]
+    assert np.allclose(window_ramps_m(np.ones((8, 2)), 10, 0.1), 0.0)
+    offsets = np.zeros((8, 2))
+    offsets[-4:, 1] = 0.01 * np.arange(1, 5)  # 1 cm a fix over the newest 4.
+    ramps = window_ramps_m(offsets, 10, 0.0)
+    ramp = np.r_[np.zeros(4), np.arange(1, 5)]
+    assert len(ramps) == 7 and ramps.max() == ramps[3] == pytest.approx(
+        0.01 * np.linalg.norm(ramp - ramp.mean()))
+    assert ramps[0] == pytest.approx(window_shifts_m(offsets)[0])  # The newest fix alone.
+    assert len(window_ramps_m(offsets, 3, 0.0)) == 3  # Up to the newest 3 only.
+    assert np.all(window_ramps_m(offsets, 10, 0.1) < ramps)  # The walk's spread divides them.
+    # Each n has the spread of one fix's white noise, with a random walk of `walk` times it
+    # per fix added too: the ramps are divided by the walk's share.
+    rng = np.random.default_rng(0)
+    white = rng.standard_normal((4000, 40, 2))
+    walked = white + 0.3 * np.cumsum(rng.standard_normal((4000, 40, 2)), axis=1)
+    for draws, walk in ((white, 0.0), (walked, 0.3)):
+        spread = np.sqrt(np.mean([window_ramps_m(o, 39, walk) ** 2 for o in draws], axis=0) / 2)
+        assert np.all(np.abs(spread - 1.0) < 0.06)
+    assert np.sqrt(np.mean([window_ramps_m(o, 39, 0.0)[-1] ** 2 for o in walked]) / 2) > 3.0
+
+
+def test_a_slow_drift_is_seen_sooner_by_the_ramp_and_a_clean_stream_nowhere():
+    """A 0.07 m/s drift (3.5 mm a tick, 0.7 noise stds) on noisy fixes: it is material (2 cm)
+    from its sixth tick, and a single fix parts from the others by the 3 cm limit some ticks
+    later; the ramp sums the window's evidence as the bias grows and passes about half as many
+    material fixes (26 and 14 here). The clean streams are flagged nowhere either way."""
+    default = MonitorConfig().gps_max_ramp_m
+    passed = {0.0: 0, default: 0}
+    for seed in range(12):
+        noisy, bias = noisy_drift(seed, 1.0, ticks=100)
+        assert not any(suspects(noisy, window_s=2.0))
+        readings = [shifted(f, b * 0.07 / 0.2) for f, b in zip(noisy, bias)]
+        for limit in passed:
+            flags = np.array(suspects(readings, window_s=2.0, gps_max_ramp_m=limit))
+            passed[limit] += int(((flags == 0) & (bias * 0.07 / 0.2 > 0.02)).sum())
+    assert passed[0.0] >= 24 and passed[default] <= 0.6 * passed[0.0]
 
 
 def test_the_noise_sweep_counts_the_missed_fixes_and_the_flags_after_the_fault():

@@ -129,7 +129,8 @@ class GpsInnovationMonitor(LeafSystem):
     ``suspect`` (held, like the learners' outputs) is 1.0 when a distance exceeds
     ``gps_max_innovation_m``, the newest fixes shift from the older ones of the window by
     more than ``gps_max_shift_m`` or the newest alone by more than ``gps_max_newest_shift_m``
-    (window_shifts_m), the velocities differ by more than
+    (window_shifts_m), a bias growing over the newest ``gps_ramp_fixes`` parts them by more
+    than ``gps_max_ramp_m`` (window_ramps_m), the velocities differ by more than
     ``gps_max_velocity_innovation_mps`` or (``gps_check_fix_yaw``) the yaws by more than
     ``gps_max_yaw_innovation_rad`` (each within ``gps_velocity_max_s`` of the last passed
     fix), the fix repeats the one before in every number (``gps_flag_repeated_fix``, where
@@ -137,8 +138,9 @@ class GpsInnovationMonitor(LeafSystem):
     stale one however slowly the car moves), or the fix is not finite, else 0.0. A stale fix
     of a moving car (it does not move) or of one speeding up or slowing down (its velocity
     does not change), a jump and large noise are suspect from their first material tick, a
-    drift once its bias has grown by a shift limit within the window (on some ticks only: once
-    one biased fix parts from the others by the newest fix's limit).
+    drift once its bias has grown by a shift limit within the window or its ramp has summed
+    to the ramp's (on some ticks only: once one biased fix parts from the others by the newest
+    fix's limit).
 
     By the window alone a fix after any of these stays suspect until the corrupted ones have
     left the window. So the monitor also carries the last fix it passed through the
