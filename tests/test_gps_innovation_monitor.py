@@ -186,6 +186,24 @@ def test_an_intermittent_drift_does_not_return_to_a_state_anchored_on_its_own_bi
     assert passed_biased[True][1] >= passed_biased[False][1]
 
 
+def test_a_slow_drift_on_most_ticks_does_not_return_away_from_the_carried_state():
+    """A 0.035 m/s drift on 80 % of the ticks, noisy fixes, for 10 s: once the passed fixes
+    have left the window, a biased run that breaks off from a clean fix agrees with the state
+    carried from the last passed one within its allowance, which grows 2 cm/s while the bias
+    grows 3.5, and would be passed as a return, anchoring the carried state on the drift
+    (hundreds of fixes 6-30 cm off passed). Its first fix is farther from the carried state
+    than the clean fix it broke off from: a stream coming back to the car's motion comes
+    nearer. With that rule none beyond 6 cm is passed."""
+    passed = {False: 0, True: 0}
+    for seed in range(1, 4):
+        noisy, bias = noisy_drift(seed, 0.8, ticks=240)
+        readings = [shifted(f, b * 0.035 / 0.2) for f, b in zip(noisy, bias)]
+        for rule in passed:
+            flags = np.array(suspects(readings, window_s=2.0, gps_return_nearer=rule))
+            passed[rule] += int(((flags == 0) & (bias * 0.035 / 0.2 > 0.06)).sum())
+    assert passed[False] > 100 and passed[True] == 0
+
+
 def test_a_return_after_noisy_fixes_is_judged_through_them_with_the_cars_motion():
     """Large noise on 70 % of the ticks for 2 s corrupts the fixes' yaws too: reckoned through
     their own headings the window's passed fixes would disagree with every clean fix that

@@ -195,6 +195,7 @@ class GpsInnovationMonitor(LeafSystem):
         self._speed_limit = config.gps_max_velocity_innovation_mps * velocity
         self._speed_max_s = config.gps_velocity_max_s
         self._reacquire = config.gps_reacquire_ticks
+        self._return_nearer = config.gps_return_nearer
         self._return_checks_window = config.gps_return_checks_window
         self._rows = max(1, round(config.gps_window_s / TICK_S))
         self._params = vehicle_params(vehicle_config)
@@ -213,7 +214,7 @@ class GpsInnovationMonitor(LeafSystem):
         self.DeclareVectorOutputPort("estimate", BasicVector(NUM_STATES), self._calc_estimate,
                                      {self.discrete_state_ticket(self._state)})
 
-    def _run(self, fix, distances, history, carried, elapsed):
+    def _run(self, fix, distances, history, placing, carried, elapsed):
         """The length of the run of suspect fixes ending at ``fix`` that agree with each other
         and with the carried state and began where the stream broke off (0: no such run)."""
         if not (np.all(np.isfinite(carried)) and len(distances)
@@ -222,9 +223,21 @@ class GpsInnovationMonitor(LeafSystem):
                 and not self._velocity_off(fix, carried, elapsed)):
             return 0.0
         if distances[-1] > self._limit:  # It broke off from the last fix placing the car.
-            return 1.0
+            return 1.0 if self._came_nearer(fix, history, placing, carried) else 0.0
         previous = history[-1, _RUN]
         return previous + 1.0 if previous > 0.0 else 0.0
+
+    def _came_nearer(self, fix, history, placing, carried):
+        """Whether, with gps_return_nearer, ``fix`` is nearer the carried state than the fix it
+        broke off from (the last one placing the car, dead-reckoned to this tick): a stream
+        that comes back to the car's motion does, and a biased one that parts from a clean fix
+        moves away from it (design §6)."""
+        if not self._return_nearer:
+            return True
+        last = history[placing][-1]
+        entry = chain_entry(fix, history)
+        before = last[:2] + entry[:2] - last[OWN:OWN + 2]
+        return bool(np.hypot(*(fix[:2] - carried[:2])) < np.hypot(*(before - carried[:2])))
 
     def _yaw_off(self, fix, carried):
         """Whether the fix's yaw parts from the carried state's by more than the limit."""
@@ -306,7 +319,7 @@ class GpsInnovationMonitor(LeafSystem):
                        or self._shifted(history, placing, fix, own)
                        or self._velocity_off(fix, carried, elapsed)
                        or self._turned(fix, carried, elapsed))
-            run = (self._run(fix, distances, history, carried, elapsed)
+            run = (self._run(fix, distances, history, placing, carried, elapsed)
                    if suspect and self._reacquire else 0.0)
             if run >= self._reacquire > 0 and self._agrees_with_passed(fix, history, placing):
                 suspect = False
