@@ -1,7 +1,8 @@
 """What MonitorConfig.gps_return_nearer changes in logged drives: the GPS monitor replayed on
 each drive's fixes and controls with the defaults and with the rule, JSON on stdout: per
 (campaign, grid, GPS fault) the material ticks, those not flagged either way, and the flags on
-ticks without a GPS fault either way; and the drives whose flags change (first tick, count).
+ticks without a GPS fault either way; and the drives whose flags change as [log, first changed
+tick, changed ticks].
 
     python docs/results/gps_ramp/nearer_replay.py 'runs/campaigns/X/drives/*/*/*/log.npz' ...
 """
@@ -17,8 +18,8 @@ from ebnn_drake.campaign_metrics import fault_codes
 from ebnn_drake.faults import fault_name
 from ebnn_drake.monitor_replay import replay
 
-NAMES = ("material", "missed_default", "missed_nearer", "no_fault_flags_default",
-         "no_fault_flags_nearer")
+NAMES = ("material", "missed_default", "missed_nearer", "nofault_flags_default",
+         "nofault_flags_nearer")
 
 
 def main(patterns):
@@ -36,8 +37,8 @@ def main(patterns):
             material.sum(), (material & ~default).sum(), (material & ~nearer).sum(),
             (no_fault & default).sum(), (no_fault & nearer).sum()]
         if (default != nearer).any():
-            changed.append({"log": path, "first_changed_tick": int(np.argmax(default != nearer)),
-                            "changed_ticks": int((default != nearer).sum())})
+            changed.append([path, int(np.argmax(default != nearer)),
+                            int((default != nearer).sum())])
     print(json.dumps({"cells": {k: dict(zip(NAMES, map(int, v))) for k, v in sorted(cells.items())},
                       "changed": changed}, indent=1))
 
