@@ -131,9 +131,9 @@ class MonitorConfig:
     # The first fix of a returning run is also nearer the carried state than the fix it broke
     # off from: a slow drift present on most ticks formed runs that broke off from the clean
     # fixes between and, its bias still inside the carried state's growing allowance, were
-    # passed as returns, anchoring the carried state on the drift (docs/results/gps_ramp).
-    # False: not checked (the rule before).
-    gps_return_nearer: bool = False
+    # passed as returns, anchoring the carried state on the drift (docs/results/gps_ramp;
+    # the default since its held-out unseen10). False: not checked (the rule before).
+    gps_return_nearer: bool = True
     # Its yaw and the fix's (the same starts): at most 5 mrad apart after a tick, 11 mrad
     # within 10 s.
     gps_max_yaw_innovation_rad: float = 0.03

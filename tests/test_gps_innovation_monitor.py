@@ -170,7 +170,8 @@ def test_an_intermittent_drift_does_not_return_to_a_state_anchored_on_its_own_bi
     the 6 cm limit is passed, and the clean fixes are passed as often. (Without the newest
     fix's own shift limit and the ramp, which flag most of those fixes before any return:
     test_a_sparse_drift_is_seen_in_the_newest_fix_alone; and with returns of two fixes, the
-    default before docs/results/gps_reacquire: of three, no biased run here is long enough.)"""
+    default before docs/results/gps_reacquire: of three, no biased run here is long enough;
+    and without gps_return_nearer, which alone passes none of these returns either.)"""
     passed_biased = {}
     for seed in range(4):
         noisy, bias = noisy_drift(seed, 0.7)
@@ -178,7 +179,7 @@ def test_an_intermittent_drift_does_not_return_to_a_state_anchored_on_its_own_bi
         for rule in (False, True):
             flags = np.array(suspects(readings, window_s=2.0, gps_return_checks_window=rule,
                                       gps_max_newest_shift_m=0.0, gps_max_ramp_m=0.0,
-                                      gps_reacquire_ticks=2))
+                                      gps_reacquire_ticks=2, gps_return_nearer=False))
             found = passed_biased.setdefault(rule, [0, 0])
             found[0] += int(((flags == 0) & (bias > 0.06)).sum())
             found[1] += int(((flags == 0) & (bias == 0))[40:].sum())
