@@ -1,5 +1,6 @@
 """What MonitorConfig.gps_return_nearer changes in logged drives: the GPS monitor replayed on
-each drive's fixes and controls with the defaults and with the rule, JSON on stdout: per
+each drive's fixes and controls without the rule ("default": the default before unseen10) and
+with it, JSON on stdout: per
 (campaign, grid, GPS fault) the material ticks, those not flagged either way, and the flags on
 ticks without a GPS fault either way; and the drives whose flags change as [log, first changed
 tick, changed ticks].
@@ -29,7 +30,7 @@ def main(patterns):
         n = len(log["time"]) - 1
         codes = fault_codes(log, "gps", n)
         default, nearer = (replay(log["gps"], log["control"], **settings)[:n] > 0.5
-                           for settings in ({}, {"gps_return_nearer": True}))
+                           for settings in ({"gps_return_nearer": False}, {"gps_return_nearer": True}))
         faults = sorted({fault_name("gps", c) for c in np.unique(codes[codes > 0])}) or ["none"]
         campaign, grid = path.split("/drives/")[0].split("/")[-1], path.split("/")[-4]
         material, no_fault = codes > 0, codes == 0
