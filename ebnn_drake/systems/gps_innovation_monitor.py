@@ -214,20 +214,21 @@ class GpsInnovationMonitor(LeafSystem):
         self.DeclareVectorOutputPort("estimate", BasicVector(NUM_STATES), self._calc_estimate,
                                      {self.discrete_state_ticket(self._state)})
 
-    def _run(self, fix, distances, history, placing, carried, elapsed):
-        """The length of the run of suspect fixes ending at ``fix`` that agree with each other
-        and with the carried state and began where the stream broke off (0: no such run)."""
+    def _run(self, fix, distances, entry, history, placing, carried, elapsed):
+        """The length of the run of suspect fixes ending at ``fix`` (``entry`` its OWN chain
+        entry) that agree with each other and with the carried state and began where the
+        stream broke off (0: no such run)."""
         if not (np.all(np.isfinite(carried)) and len(distances)
                 and np.hypot(*(fix[:2] - carried[:2])) <= self._limit + self._growth * elapsed
                 and not self._yaw_off(fix, carried)
                 and not self._velocity_off(fix, carried, elapsed)):
             return 0.0
         if distances[-1] > self._limit:  # It broke off from the last fix placing the car.
-            return 1.0 if self._came_nearer(fix, history, placing, carried) else 0.0
+            return 1.0 if self._came_nearer(fix, entry, history, placing, carried) else 0.0
         previous = history[-1, _RUN]
         return previous + 1.0 if previous > 0.0 else 0.0
 
-    def _came_nearer(self, fix, history, placing, carried):
+    def _came_nearer(self, fix, entry, history, placing, carried):
         """Whether, with gps_return_nearer, ``fix`` is nearer the carried state than the fix it
         broke off from (the last one placing the car, dead-reckoned to this tick): a stream
         that comes back to the car's motion does, and a biased one that parts from a clean fix
@@ -235,7 +236,6 @@ class GpsInnovationMonitor(LeafSystem):
         if not self._return_nearer:
             return True
         last = history[placing][-1]
-        entry = chain_entry(fix, history)
         before = last[:2] + entry[:2] - last[OWN:OWN + 2]
         return bool(np.hypot(*(fix[:2] - carried[:2])) < np.hypot(*(before - carried[:2])))
 
@@ -319,7 +319,7 @@ class GpsInnovationMonitor(LeafSystem):
                        or self._shifted(history, placing, fix, own)
                        or self._velocity_off(fix, carried, elapsed)
                        or self._turned(fix, carried, elapsed))
-            run = (self._run(fix, distances, history, placing, carried, elapsed)
+            run = (self._run(fix, distances, own, history, placing, carried, elapsed)
                    if suspect and self._reacquire else 0.0)
             if run >= self._reacquire > 0 and self._agrees_with_passed(fix, history, placing):
                 suspect = False
